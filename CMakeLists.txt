@@ -1,0 +1,55 @@
+# fuzzyface: fuzzy facial-expression analysis and synthesis for ECAs.
+# SPDX-License-Identifier: GPL-3.0-or-later
+cmake_minimum_required(VERSION 3.18)
+project(fuzzyface VERSION 0.1.0 LANGUAGES C
+        DESCRIPTION "Fuzzy facial-expression analysis and synthesis (Greta complex expressions)")
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FFACE_WERROR   "Treat warnings as errors" OFF)
+option(FFACE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FFACE_FUZZ     "Build libFuzzer harnesses (needs clang)" OFF)
+option(FFACE_OPENMP   "Use OpenMP for large matrices and batches" ON)
+option(FFACE_TESTS    "Build the tests" ON)
+option(FFACE_BENCH    "Build the benchmarks" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+find_package(GSL REQUIRED)
+find_package(LibXml2 REQUIRED)
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
+if(FFACE_OPENMP)
+  find_package(OpenMP COMPONENTS C)
+endif()
+
+# Flags shared by every target of the project.
+add_library(fface_flags INTERFACE)
+target_compile_options(fface_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+                       -Wno-unused-parameter $<$<BOOL:${FFACE_WERROR}>:-Werror>)
+target_compile_definitions(fface_flags INTERFACE _POSIX_C_SOURCE=200809L)
+if(FFACE_SANITIZE)
+  target_compile_options(fface_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                         -fno-sanitize-recover=undefined)
+  target_link_options(fface_flags INTERFACE -fsanitize=address,undefined)
+endif()
+if(FFACE_FUZZ)
+  target_compile_options(fface_flags INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  target_link_options(fface_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+set(FFACE_DATADIR_BUILD "${PROJECT_SOURCE_DIR}")
+set(FFACE_DATADIR_INSTALL "${CMAKE_INSTALL_FULL_DATADIR}/fuzzyface")
+
+add_subdirectory(libfuzzyface)
+add_subdirectory(tools)
+if(FFACE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY rules/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyface/rules FILES_MATCHING PATTERN "*.fll" PATTERN "*.md")
+install(DIRECTORY datasets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/fuzzyface/datasets)

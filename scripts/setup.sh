@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Install the Debian packages fuzzyface needs (only the missing ones), then configure and build.
+# Usage: scripts/setup.sh [BUILD_DIR [extra cmake args...]]
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-"$here/build"}
+shift || true
+
+packages=(
+  build-essential cmake pkg-config git     # toolchain
+  clang libclang-rt-14-dev                 # libFuzzer harnesses, sanitizers
+  libgsl-dev                               # interpolation, RNG, statistics, integration
+  libxml2-dev libxml2-utils                # XML with RelaxNG/DTD validation
+  libcmocka-dev                            # unit tests
+  libjansson-dev                           # JSON
+  libsndfile1-dev                          # wav
+  gnuplot-nox                              # plots (external program)
+  fuzzylite                                # independent oracle for the rule engine (not linked)
+  valgrind                                 # leak checks of the CLI examples
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}" >&2
+  SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE="${FFACE_BUILD_TYPE:-RelWithDebInfo}" "$@" >/dev/null
+cmake --build "$build" -j "$(nproc)"

@@ -1,0 +1,25 @@
+/* Helpers for the cmocka unit tests. SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef FFACE_TESTUTIL_H
+#define FFACE_TESTUTIL_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+/* Assert |a - b| <= tol, printing both values on failure. */
+#define assert_close(a, b, tol) fface_assert_close((a), (b), (tol), #a, __FILE__, __LINE__)
+void fface_assert_close(double a, double b, double tol, const char *expr, const char *file, int line);
+
+/* Path of the shared corpus folder (../shared/corpus beside the repository), or NULL with a
+ * message on stdout when it is absent: tests then call skip(). */
+const char *fface_test_corpus(const char *relative, char *buf, size_t n);
+
+/* Path of a file in the source tree (FFACE_SRC), e.g. "datasets/basic.xml". */
+const char *fface_test_src(const char *relative, char *buf, size_t n);
+
+/* Write text to a fresh temporary file; returns its path in buf (caller unlinks). */
+const char *fface_test_tmpfile(const char *text, size_t len, char *buf, size_t n);
+
+#endif

@@ -1,0 +1,11 @@
+# The `fuzzyface` command: main.c dispatches to one file per subcommand.
+file(GLOB FFACE_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+add_executable(fuzzyface-cli ${FFACE_TOOL_SOURCES})
+set_target_properties(fuzzyface-cli PROPERTIES OUTPUT_NAME fuzzyface)
+target_link_libraries(fuzzyface-cli PRIVATE fuzzyface PkgConfig::JANSSON fface_flags)
+if(FFACE_OPENMP AND OpenMP_C_FOUND)
+  target_link_libraries(fuzzyface-cli PRIVATE OpenMP::OpenMP_C)
+  target_compile_definitions(fuzzyface-cli PRIVATE FFACE_HAVE_OPENMP=1)
+endif()
+install(TARGETS fuzzyface-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/fuzzyface.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)

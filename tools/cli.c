@@ -1,0 +1,171 @@
+/* Shared CLI helpers. SPDX-License-Identifier: GPL-3.0-or-later */
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static void vprint(const char *prefix, const char *fmt, va_list ap)
+{
+    fprintf(stderr, "fuzzyface: %s", prefix);
+    vfprintf(stderr, fmt, ap);
+    fputc('\n', stderr);
+}
+
+void cli_error(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vprint("", fmt, ap);
+    va_end(ap);
+}
+
+void cli_warn(const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vprint("warning: ", fmt, ap);
+    va_end(ap);
+}
+
+int cli_report(const fface_error *err)
+{
+    char buf[1200];
+    fprintf(stderr, "%s\n", fface_error_format(err, buf, sizeof buf));
+    return CLI_FAIL;
+}
+
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "fuzzyface %s: ", cmd);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\nTry 'fuzzyface %s --help'.\n", cmd);
+    return CLI_USAGE;
+}
+
+int cli_out_open(cli_out *out, const char *path)
+{
+    memset(out, 0, sizeof *out);
+    if (!path || strcmp(path, "-") == 0) {
+        out->fp = stdout;
+        return CLI_OK;
+    }
+    size_t n = strlen(path) + 16;
+    out->path = malloc(strlen(path) + 1);
+    out->tmp = malloc(n);
+    if (!out->path || !out->tmp) {
+        cli_out_abort(out);
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    strcpy(out->path, path);
+    snprintf(out->tmp, n, "%s.tmpXXXXXX", path);
+    int fd = mkstemp(out->tmp);
+    if (fd < 0) {
+        cli_error("%s: cannot create output: %s", path, strerror(errno));
+        free(out->tmp);
+        out->tmp = NULL;
+        cli_out_abort(out);
+        return CLI_FAIL;
+    }
+    out->fp = fdopen(fd, "w");
+    if (!out->fp) {
+        close(fd);
+        cli_error("%s: cannot open output: %s", path, strerror(errno));
+        cli_out_abort(out);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+int cli_out_commit(cli_out *out)
+{
+    int status = CLI_OK;
+    if (!out->tmp) {
+        if (fflush(stdout) != 0 || ferror(stdout)) {
+            cli_error("error writing to standard output");
+            status = CLI_FAIL;
+        }
+        memset(out, 0, sizeof *out);
+        return status;
+    }
+    bool bad = ferror(out->fp) != 0;
+    bad |= fclose(out->fp) != 0;
+    out->fp = NULL;
+    if (bad || rename(out->tmp, out->path) != 0) {
+        cli_error("%s: cannot write output: %s", out->path, strerror(errno));
+        cli_out_abort(out);
+        return CLI_FAIL;
+    }
+    free(out->tmp);
+    free(out->path);
+    memset(out, 0, sizeof *out);
+    return status;
+}
+
+void cli_out_abort(cli_out *out)
+{
+    if (out->fp && out->fp != stdout)
+        fclose(out->fp);
+    if (out->tmp)
+        unlink(out->tmp);
+    free(out->tmp);
+    free(out->path);
+    memset(out, 0, sizeof *out);
+}
+
+bool cli_parse_double(const char *s, double *value)
+{
+    if (!s || !*s)
+        return false;
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (*end != '\0' || errno == ERANGE || !isfinite(v))
+        return false;
+    *value = v;
+    return true;
+}
+
+bool cli_parse_long(const char *s, long *value)
+{
+    if (!s || !*s)
+        return false;
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (*end != '\0' || errno == ERANGE)
+        return false;
+    *value = v;
+    return true;
+}
+
+bool cli_wants_help(int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--") == 0)
+            return false;
+        if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0)
+            return true;
+    }
+    return false;
+}
+
+void cli_progress(bool quiet, const char *label, size_t done, size_t total)
+{
+    if (quiet || total == 0 || !isatty(STDERR_FILENO))
+        return;
+    int width = 40;
+    int filled = (int)((double)done / (double)total * width);
+    fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu", label, filled, "########################################",
+            width - filled, "", done, total);
+    if (done >= total)
+        fputc('\n', stderr);
+    fflush(stderr);
+}

@@ -1,0 +1,59 @@
+/* Helpers every subcommand uses: exit statuses, error printing, safe output files, number parsing.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef FFACE_CLI_H
+#define FFACE_CLI_H
+
+#include <stdio.h>
+#include <stdbool.h>
+#include "fuzzyface/error.h"
+
+/* Exit statuses, documented in the README and in every --help. */
+enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
+
+/* Print "fuzzyface: <message>" to stderr. */
+void cli_error(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* Print "fuzzyface: warning: <message>" to stderr. */
+void cli_warn(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* Print a library error as "file:line:column: message" to stderr; returns CLI_FAIL. */
+int cli_report(const fface_error *err);
+
+/* Print "fuzzyface <cmd>: <message>" and a pointer to --help; returns CLI_USAGE. */
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+/* An output that appears only when complete: written to a temporary file beside the target and
+ * renamed into place by cli_out_commit. "-" or NULL means stdout. */
+typedef struct cli_out {
+    FILE *fp;
+    char *path;   /* final path, NULL for stdout */
+    char *tmp;    /* temporary path, NULL for stdout */
+} cli_out;
+
+int cli_out_open(cli_out *out, const char *path);     /* CLI_OK or CLI_FAIL (message printed) */
+int cli_out_commit(cli_out *out);                     /* flush, close, rename; CLI_OK or CLI_FAIL */
+void cli_out_abort(cli_out *out);                     /* close and remove the temporary file */
+
+/* Strict number parsing: the whole string must be a finite number. */
+bool cli_parse_double(const char *s, double *value);
+bool cli_parse_long(const char *s, long *value);
+
+/* True when argv holds -h or --help before any "--". */
+bool cli_wants_help(int argc, char **argv);
+
+/* Progress on stderr, only when stderr is a terminal and quiet is false. */
+void cli_progress(bool quiet, const char *label, size_t done, size_t total);
+
+#endif
