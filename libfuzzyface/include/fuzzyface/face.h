@@ -26,6 +26,34 @@ typedef struct fface_fuzzifier {
     double divisor;          /* default 15 */
 } fface_fuzzifier;
 
+/* Forward declarations of the types below. */
+typedef struct fface_library fface_library;
+
+/* Valid FAP numbers in an expression: the low-level FAPs 3..68 (FAP 1 and 2, viseme and expression,
+ * are indices, not displacements). */
+#define FFACE_FAP_FIRST 3
+/* Largest |value| accepted anywhere in an expression (FAPU; 1e6 angle units = 10 rad). */
+#define FFACE_FAP_VALUE_MAX 1e6
+
+/* Every range [0, 0]. */
+void fface_ranges_clear(fface_ranges *r);
+/* Ranges of the loaded libraries: for each FAP, the extreme values over every expression of libs[0..n)
+ * (the crisp value, or the support of a given set), with 0 always included (an expression that does
+ * not carry a FAP has value 0 there, and every library has a neutral face). FFACE_EINVAL on NULL. */
+int fface_ranges_from_libraries(const fface_library *const *libs, size_t n, fface_ranges *r);
+/* A named profile ("greta2007" = datasets/ranges/greta2007.csv, MODEL.md §6) or the path of a ranges
+ * file: CSV with the header "fap,lo,hi", one row per FAP 3..68 (lo <= hi, finite), FAPs not listed
+ * range [0, 0], '#' lines are comments. Errors: FFACE_EIO, FFACE_EPARSE, FFACE_EINVAL (lo > hi, a
+ * FAP outside 3..68), FFACE_EDUP (a FAP listed twice), each with file:line. */
+int fface_ranges_load(const char *profile_or_path, fface_ranges *r, fface_error *err);
+/* Write r in the CSV format above (only FAPs of nonzero range). FFACE_EIO on a write error. */
+int fface_ranges_save(const fface_ranges *r, FILE *fp, fface_error *err);
+
+/* Copy r and set the divisor (a divisor that is not finite or not > 0 selects the default 15). */
+#define FFACE_FUZZIFY_DIVISOR 15.0
+void fface_fuzzifier_init(fface_fuzzifier *fz, const fface_ranges *r, double divisor);
+/* Write the trapezoid of MODEL.md §2 for crisp value x of FAP fap (1..68; another number is treated as
+ * a FAP of range 0). x must be finite. No allocation. */
 void fface_fuzzify(const fface_fuzzifier *fz, int fap, double x, fface_set *out);
 
 /* ---- Expressions ---- */
@@ -46,7 +74,33 @@ typedef struct fface_expr {
     fface_fapvalue *v;
 } fface_expr;
 
-/* ... the face module adds: init/free/copy, set/get a FAP, intensity scaling ... */
+/* Initialise e as an expression with this name (copied; must be non-empty) and no FAP.
+ * FFACE_EINVAL (NULL or empty name), FFACE_ENOMEM; on failure e is left empty (safe to free). */
+int fface_expr_init(fface_expr *e, const char *name);
+/* Free what e owns and leave it empty (name NULL, n 0); e itself is the caller's. NULL is a no-op. */
+void fface_expr_free(fface_expr *e);
+/* Deep copy of src into dst (dst is overwritten, not freed first). FFACE_ENOMEM leaves dst empty. */
+int fface_expr_copy(fface_expr *dst, const fface_expr *src);
+/* Replace the name, source or notes (copied; source/notes may be NULL to clear). FFACE_EINVAL for an
+ * empty or NULL name, FFACE_ENOMEM (e unchanged). */
+int fface_expr_set_name(fface_expr *e, const char *name);
+int fface_expr_set_source(fface_expr *e, const char *source);
+int fface_expr_set_notes(fface_expr *e, const char *notes);
+/* Set FAP fap to a crisp value (its set: the singleton at the value until fuzzified), replacing any
+ * entry for that FAP. FFACE_ERANGE when fap is not in 3..68 or |value| > FFACE_FAP_VALUE_MAX,
+ * FFACE_EINVAL for a value that is not finite, FFACE_ENOMEM. */
+int fface_expr_set_crisp(fface_expr *e, int fap, double value);
+/* Set FAP fap to a given fuzzy set (copied; its crisp value is the centre of its core). Errors as
+ * fface_expr_set_crisp, plus FFACE_EINVAL for a set that is not a valid fface_set. */
+int fface_expr_set_set(fface_expr *e, int fap, const fface_set *s);
+/* The entry for FAP fap, or NULL when e does not carry it (value 0). Binary search, no allocation. */
+const fface_fapvalue *fface_expr_get(const fface_expr *e, int fap);
+/* Remove the entry of FAP fap; FFACE_ENOTFOUND when e does not carry it. */
+int fface_expr_remove(fface_expr *e, int fap);
+/* Intensity scaling about 0: every crisp value and every set (given or fuzzified) is multiplied by
+ * factor (a negative factor mirrors the sets). FFACE_EINVAL (e unchanged) when factor is not finite
+ * or a scaled value would exceed FFACE_FAP_VALUE_MAX. */
+int fface_expr_scale(fface_expr *e, double factor);
 
 /* ---- Facial areas (MODEL.md §1), loaded from datasets/areas.xml ---- */
 #define FFACE_MAX_AREAS 16
@@ -58,12 +112,94 @@ typedef struct fface_areamap {
     int area_of_fap[FFACE_NFAPS + 1];      /* 0-based area index, -1 = in no area */
 } fface_areamap;
 
+/* Read map map_name from an area file (datasets/areas.xml format, validated against
+ * datasets/areas.rng): a partition of FAPs into at most FFACE_MAX_AREAS named areas. Errors, with
+ * file:line: FFACE_EIO, FFACE_EPARSE, FFACE_ESCHEMA, FFACE_ENOTFOUND (no such map), FFACE_EDUP (a map,
+ * area or FAP given twice in one map), FFACE_ERANGE (FAP outside 1..68, too many areas, name too
+ * long). */
+int fface_areamap_load(const char *path, const char *map_name, fface_areamap *m, fface_error *err);
+/* The same from the bundled datasets/areas.xml: maps "masking" and "superposition" (MODEL.md §1). */
+int fface_areamap_default(const char *map_name, fface_areamap *m, fface_error *err);
+/* Index (0-based) of an area given by name ("brows") or label ("F1", i.e. index + 1), both
+ * case-insensitive; -1 when unknown. */
+long fface_areamap_index(const fface_areamap *m, const char *area_name);
+/* The area of a FAP (0-based), or -1 when the FAP is in no area or out of 1..68. */
+int fface_areamap_area_of(const fface_areamap *m, int fap);
+/* The FAPs of area (0-based), increasing, written to faps[0..cap); returns how many the area has (may
+ * exceed cap: then only cap are written). 0 for an unknown area. */
+size_t fface_areamap_faps(const fface_areamap *m, int area, int *faps, size_t cap);
+
 /* ---- Libraries ---- */
-typedef struct fface_library {
+struct fface_library {
+    char *name;               /* the library's name (root attribute); may be NULL */
     char *path;               /* where it was loaded from (for error messages); may be NULL */
     size_t n, cap;
-    fface_expr *expr;
-} fface_library;
+    fface_expr *expr;         /* in file order */
+};
+
+/* An empty library (name NULL). NULL when out of memory. */
+fface_library *fface_library_alloc(void);
+/* Free the library and its expressions. NULL is a no-op. */
+void fface_library_free(fface_library *lib);
+/* Set the library's name (copied; NULL clears). FFACE_ENOMEM. */
+int fface_library_set_name(fface_library *lib, const char *name);
+/* Read an expression library (format: docs/library.md), validated against datasets/library.rng, then
+ * checked: FAP numbers 3..68, a FAP's name (if given) matching its number, values finite and
+ * |x| <= FFACE_FAP_VALUE_MAX, sets ordered, no FAP twice in an expression, no expression name twice.
+ * On success *lib is a new library the caller frees; on failure *lib is NULL and err holds
+ * file:line and the message. Errors: FFACE_EIO (cannot read the file or the schema), FFACE_EPARSE
+ * (not well-formed, DTD or entity declarations, which are refused), FFACE_ESCHEMA, FFACE_ERANGE,
+ * FFACE_EINVAL, FFACE_ENOTFOUND (FAP name), FFACE_EDUP, FFACE_ENOMEM. The library is not fuzzified. */
+int fface_library_load(const char *path, fface_library **lib, fface_error *err);
+/* The same from memory; name is used as the file name in errors (NULL: "<memory>"). */
+int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,
+                              fface_error *err);
+/* Load the bundled default library datasets/expressions.xml. */
+int fface_library_load_default(fface_library **lib, fface_error *err);
+/* Write lib in the library format: canonical layout (2-space indentation, FAPs in number order with
+ * their names, numbers in the shortest form that reads back exactly, source and notes with their
+ * white space collapsed and wrapped at 100 columns), so loading what was saved and saving it again
+ * gives identical bytes. FFACE_EINVAL (a name or text that is not valid UTF-8 or holds control
+ * characters; an expression without a name), FFACE_EIO (write error). */
+int fface_library_save(const fface_library *lib, FILE *fp, fface_error *err);
+/* The expression of that name (exact, case-sensitive match), or NULL. Linear search. */
+const fface_expr *fface_library_find(const fface_library *lib, const char *name);
+/* Append a deep copy of e. FFACE_EDUP when the name is taken, FFACE_EINVAL (no name), FFACE_ENOMEM. */
+int fface_library_add(fface_library *lib, const fface_expr *e);
+/* Fill the set of every crisp entry with fz's trapezoid for its value; given sets are kept. */
+void fface_library_fuzzify(fface_library *lib, const fface_fuzzifier *fz);
+
+/* ---- Warnings: a list of reports the library fills and the caller prints ---- */
+typedef struct fface_warnings {
+    size_t n, cap;
+    fface_error *item;        /* code, file, line and message of each warning, in order */
+} fface_warnings;
+
+void fface_warnings_init(fface_warnings *w);
+/* Free the items and empty the list. NULL is a no-op. */
+void fface_warnings_free(fface_warnings *w);
+
+/* ---- Import of Greta 2.0 libraries (MODEL.md §8) ---- */
+typedef struct fface_greta_sources {
+    const char *faces;           /* facelibrary.xml: expressions as action units (required) */
+    const char *aus;             /* aulibrary.xml: each action unit as FAP values (required) */
+    const char *fallback_faces;  /* default library for expressions the character lacks; may be NULL */
+    const char *fallback_aus;    /* default AU library for AUs the character lacks; may be NULL */
+    const char *name;            /* name of the new library; NULL = "greta:" + base name of faces */
+    fface_warnings *warnings;    /* where warnings go (missing AU, ignored element...); may be NULL */
+} fface_greta_sources;
+
+/* Build an expression library from Greta's facelibrary.xml + aulibrary.xml: per expression, each
+ * action AU (intensity i, side) contributes trunc(i * v) to each FAP (FAP, v) of the AU that its side
+ * moves; on one FAP the largest positive and the most negative contributions are added; the same AU
+ * twice on one side: the later wins; an AU not found (nor in the fallback AU library) contributes
+ * nothing and adds a warning. Expressions of fallback_faces that faces lacks are added after those of
+ * faces. FAPs of value 0 are left out. Each expression's source names the files, its notes list the
+ * actions. On success *lib is new (caller frees); on failure NULL, with err. Errors: FFACE_EIO,
+ * FFACE_EPARSE (not well-formed, entity declarations, a bad number), FFACE_ESCHEMA (wrong root or a
+ * missing required attribute), FFACE_ERANGE (|value| too large, FAP outside 3..68 in an AU is only a
+ * warning), FFACE_ENOMEM. */
+int fface_greta_import(const fface_greta_sources *src, fface_library **lib, fface_error *err);
 
 #ifdef __cplusplus
 }
