@@ -1,11 +1,20 @@
-/* Similarity of two facial expressions (paper §5.1, MODEL.md §3): a measure per FAP, OWA over FAPs.
- * SPDX-License-Identifier: GPL-3.0-or-later */
+/* Similarity of two facial expressions (paper §5.1, MODEL.md §3): a measure per FAP, OWA over FAPs;
+ * its restriction to facial areas; similarity matrices streamed row by row; nearest neighbours.
+ * SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * Per FAP k compared, each expression contributes a fuzzy set: the set it gives for k (a crisp value
+ * is fuzzified by opts->fuzzifier, a given set is used as is) or, when it does not carry k, the
+ * fuzzified 0 of k. The per-FAP degrees are aggregated by opts->owa. The FAPs compared are the
+ * low-level FAPs FFACE_FAP_FIRST..68 (3..68: FAP 1 and 2 are codes, not displacements), minus the
+ * never-used list (opts->skip_unused) and minus FAPs 0 in both expressions (opts->skip_neutral).
+ * When no FAP is left the similarity is 1: nothing differs. */
 #ifndef FFACE_SIMILARITY_H
 #define FFACE_SIMILARITY_H
 
 #include <stddef.h>
 #include "fuzzyface/error.h"
 #include "fuzzyface/face.h"
+#include "fuzzyface/fap.h"
 #include "fuzzyface/fuzzy.h"
 
 #ifdef __cplusplus
@@ -13,24 +22,97 @@ extern "C" {
 #endif
 
 typedef struct fface_simopts {
-    const fface_measure *measure;   /* NULL = resemblance; see also greta2007 below */
-    int greta2007;                  /* 1 = the original asymmetric "membership of B's crisp value in A's set" */
+    const fface_measure *measure;   /* NULL = resemblance; ignored when greta2007 is set */
+    int greta2007;                  /* 1 = the original asymmetric variant: per FAP the membership of
+                                       B's crisp value (0 if absent; a given set's core centre) in A's set */
     fface_owa owa;                  /* default mean */
-    int skip_neutral;               /* 1 (default) = leave out FAPs that are 0 in both */
-    int skip_unused;                /* 1 (default) = leave out the never-used FAPs of MODEL.md §3 */
-    const fface_fuzzifier *fuzzifier; /* sets for FAPs an expression does not carry (value 0) */
+    int skip_neutral;               /* 1 (default) = leave out FAPs that are 0 in both (absent or crisp 0) */
+    int skip_unused;                /* 1 (default) = leave out the FAPs flagged in `unused` */
+    unsigned char unused[FFACE_NFAPS + 1]; /* by FAP number: 1 = never used (default: MODEL.md §3) */
+    int truncate_decimals;          /* > 0: round results down to that many decimals (the original
+                                       rounded down to 4); 0 (default) = exact */
+    const fface_fuzzifier *fuzzifier; /* required: fuzzifies crisp values and the 0 of absent FAPs */
 } fface_simopts;
 
-/* Defaults of MODEL.md §3 (resemblance, mean, both skips on); fuzzifier must still be set. */
+/* Defaults of MODEL.md §3: resemblance, mean, both skips on, no truncation, unused = the table
+ * 14 15 16 23-30 39 40 43-50 63-68 (also shipped as datasets/unused-faps.txt). fuzzifier = NULL:
+ * the caller must set it. */
 void fface_simopts_default(fface_simopts *opts);
 
-typedef struct fface_sim_workspace fface_sim_workspace;
-fface_sim_workspace *fface_sim_workspace_alloc(void);
-void fface_sim_workspace_free(fface_sim_workspace *ws);
+/* Choose the per-FAP measure by name: a name of the fuzzy module's table (fface_measure_lookup) or
+ * "greta2007" for the original variant. FFACE_ENOTFOUND (message lists the names) when unknown. */
+int fface_simopts_set_measure(fface_simopts *opts, const char *name, fface_error *err);
 
-/* Similarity of a and b in [0,1]. No allocation. */
+/* Parse a FAP list "14 15 16 23-30 ..." (numbers or ranges A-B, separated by blanks or commas;
+ * '#' starts a comment running to the end of the line) into mask (by FAP number, 1 = listed).
+ * file (may be NULL) only names the source in errors. FFACE_EPARSE on a malformed token,
+ * FFACE_ERANGE on a FAP outside 1..68 or a reversed range, with the line number. */
+int fface_fapset_parse(const char *text, const char *file, unsigned char mask[FFACE_NFAPS + 1],
+                       fface_error *err);
+
+/* Replace opts->unused by the list read from a file in the syntax above. FFACE_EIO if it cannot be
+ * read; parse errors as above. opts is unchanged on failure. */
+int fface_simopts_load_unused(fface_simopts *opts, const char *path, fface_error *err);
+
+/* Scratch space of fface_similarity and friends (per thread: not shareable between threads). */
+typedef struct fface_sim_workspace fface_sim_workspace;
+fface_sim_workspace *fface_sim_workspace_alloc(void);   /* NULL when out of memory */
+void fface_sim_workspace_free(fface_sim_workspace *ws); /* NULL is a no-op */
+
+/* Similarity of a and b in [0,1] into *result. No allocation. FFACE_EINVAL (message in the
+ * workspace, see fface_sim_workspace_error) when opts->fuzzifier is NULL, when an OWA with explicit
+ * weights meets another number of FAPs, or when a measure returns a value outside [0,1]. */
 int fface_similarity(const fface_expr *a, const fface_expr *b, const fface_simopts *opts,
                      fface_sim_workspace *ws, double *result);
+
+/* The per-FAP degrees that fface_similarity aggregates: up to FFACE_NFAPS entries, FAPs in
+ * increasing order, written to faps[] and values[] (caller-allocated, FFACE_NFAPS slots each);
+ * their number in *n. Same errors as fface_similarity. */
+int fface_similarity_faps(const fface_expr *a, const fface_expr *b, const fface_simopts *opts,
+                          fface_sim_workspace *ws, int *faps, double *values, size_t *n);
+
+/* The similarity restricted to each area of areamap: per_area[k] (areamap->n_areas slots) is the
+ * OWA of the degrees of the FAPs of area k (an area with no FAP left is 1, as for the whole face).
+ * FAPs in no area are ignored. Same errors as fface_similarity. */
+int fface_similarity_areas(const fface_expr *a, const fface_expr *b, const fface_simopts *opts,
+                           const fface_areamap *areamap, fface_sim_workspace *ws, double *per_area);
+
+/* The message of the last failure of a call on ws ("" if none). */
+const char *fface_sim_workspace_error(const fface_sim_workspace *ws);
+
+/* ---- Matrices ---- */
+
+/* One finished row of a matrix, handed to the row callback. */
+typedef struct fface_sim_row {
+    size_t row;              /* index into rows[] */
+    size_t ncols;
+    const double *sim;       /* ncols similarities */
+    int n_areas;             /* 0 unless an area map was given */
+    const double *areas;     /* ncols * n_areas: areas[j * n_areas + k] = area k of column j */
+} fface_sim_row;
+
+/* Called once per row, rows in increasing order, never concurrently. Return 0 to go on; any other
+ * value stops the computation and is returned by fface_similarity_matrix. The row's memory is
+ * reused after the call returns. */
+typedef int (*fface_sim_row_fn)(const fface_sim_row *row, void *user);
+
+/* Compute the similarity of every rows[i] to every cols[j] and stream the rows in order to fn.
+ * Rows are computed in parallel when built with OpenMP: nthreads threads (0 = all cores, 1 =
+ * sequential). Memory beyond the inputs: one row buffer per thread (ncols * (1 + n_areas) doubles),
+ * so O(ncols). areamap may be NULL (no per-area values). Errors: FFACE_EINVAL (bad arguments or a
+ * failed pair, message in err naming the pair), FFACE_ENOMEM, or the callback's non-zero value
+ * (err untouched). */
+int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const fface_expr *const *cols,
+                            size_t ncols, const fface_simopts *opts, const fface_areamap *areamap,
+                            int nthreads, fface_sim_row_fn fn, void *user, fface_error *err);
+
+/* The k largest entries of sim[0..n) by decreasing value (ties: lower index first), skipping index
+ * `exclude` (pass (size_t)-1 to skip nothing). Writes up to k indices to idx and returns how many. */
+size_t fface_similarity_nearest(const double *sim, size_t n, size_t k, size_t exclude, size_t *idx);
+
+/* Round x down to `decimals` places (decimals <= 0: x unchanged), robust to binary representation:
+ * 0.3 gives 0.3, not 0.2999. */
+double fface_similarity_truncate(double x, int decimals);
 
 #ifdef __cplusplus
 }
