@@ -1,0 +1,653 @@
+/* Piecewise-linear fuzzy sets: construction and validation, FLL term syntax, membership, cuts, and
+ * the exact areas of a set, of min(A,B) and of max(A,B) that every measure is built on.
+ * SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * Areas are exact for polylines: on each interval between two consecutive merged breakpoints both
+ * sets are linear, so min and max are linear except at one possible crossing, which is added; the
+ * interval is integrated from the one-sided values at its ends, so vertical edges need no special
+ * case. Two trapezoids (the hot path) go through a closed form over alpha instead. */
+#include "fuzzyface/fuzzy.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- Validation and constructors ---- */
+
+int fface_set_validate(const fface_set *s, fface_error *err)
+{
+    if (s->n < 1 || s->n > FFACE_SET_MAX_POINTS)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "a set needs 1 to %d points, got %u",
+                               FFACE_SET_MAX_POINTS, s->n);
+    int positive = 0;
+    for (unsigned i = 0; i < s->n; i++) {
+        const fface_point *q = &s->p[i];
+        if (!isfinite(q->x) || !isfinite(q->mu))
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "point %u is not finite", i + 1);
+        if (q->mu < 0 || q->mu > 1)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                                   "point %u: membership %.17g is outside [0, 1]", i + 1, q->mu);
+        if (i > 0 && q->x < s->p[i - 1].x)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                                   "point %u: x = %.17g is less than the previous x = %.17g", i + 1,
+                                   q->x, s->p[i - 1].x);
+        positive |= q->mu > 0;
+    }
+    if (!positive)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "every membership is 0 (empty set)");
+    return FFACE_OK;
+}
+
+int fface_set_polyline(fface_set *s, const fface_point *pts, size_t n, fface_error *err)
+{
+    if (n < 1 || n > FFACE_SET_MAX_POINTS)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "a set needs 1 to %d points, got %zu",
+                               FFACE_SET_MAX_POINTS, n);
+    fface_set t;
+    t.n = (unsigned)n;
+    memcpy(t.p, pts, n * sizeof *pts);
+    int status = fface_set_validate(&t, err);
+    if (status == FFACE_OK)
+        *s = t;
+    return status;
+}
+
+int fface_set_trapezoid(fface_set *s, double a, double b, double c, double d, double h, fface_error *err)
+{
+    if (!isfinite(a) || !isfinite(b) || !isfinite(c) || !isfinite(d) || !isfinite(h))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "trapezoid parameters must be finite");
+    if (!(a <= b && b <= c && c <= d))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                               "trapezoid needs a <= b <= c <= d, got %.17g %.17g %.17g %.17g", a, b, c, d);
+    if (!(h > 0 && h <= 1))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "height must be in (0, 1], got %.17g", h);
+    s->n = 4;
+    s->p[0] = (fface_point){a, 0};
+    s->p[1] = (fface_point){b, h};
+    s->p[2] = (fface_point){c, h};
+    s->p[3] = (fface_point){d, 0};
+    return FFACE_OK;
+}
+
+int fface_set_triangle(fface_set *s, double a, double b, double c, double h, fface_error *err)
+{
+    if (isfinite(a) && isfinite(b) && isfinite(c) && !(a <= b && b <= c))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                               "triangle needs a <= b <= c, got %.17g %.17g %.17g", a, b, c);
+    return fface_set_trapezoid(s, a, b, b, c, h, err);
+}
+
+int fface_set_interval(fface_set *s, double a, double b, fface_error *err)
+{
+    if (isfinite(a) && isfinite(b) && !(a <= b))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "interval needs a <= b, got %.17g %.17g", a, b);
+    return fface_set_trapezoid(s, a, a, b, b, 1, err);
+}
+
+int fface_set_singleton(fface_set *s, double x, fface_error *err)
+{
+    if (!isfinite(x))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "singleton position must be finite");
+    return fface_set_trapezoid(s, x, x, x, x, 1, err);
+}
+
+int fface_set_as_trapezoid(const fface_set *s, double *a, double *b, double *c, double *d, double *h)
+{
+    const fface_point *p = s->p;
+    if (s->n != 4 || p[0].mu != 0 || p[3].mu != 0 || p[1].mu != p[2].mu || !(p[1].mu > 0))
+        return 0;
+    if (a) *a = p[0].x;
+    if (b) *b = p[1].x;
+    if (c) *c = p[2].x;
+    if (d) *d = p[3].x;
+    if (h) *h = p[1].mu;
+    return 1;
+}
+
+int fface_set_equal(const fface_set *a, const fface_set *b)
+{
+    if (a->n != b->n)
+        return 0;
+    for (unsigned i = 0; i < a->n; i++)
+        if (a->p[i].x != b->p[i].x || a->p[i].mu != b->p[i].mu)
+            return 0;
+    return 1;
+}
+
+/* ---- Membership ---- */
+
+/* The values of s at x: the left and right limits and the largest value at x itself (which differs
+ * from both limits only at a spike). */
+static void values_at(const fface_set *s, double x, double *left, double *right, double *peak)
+{
+    const fface_point *p = s->p;
+    unsigned n = s->n, j = 0;
+    while (j < n && p[j].x < x)
+        j++;
+    if (j == n || (j == 0 && p[0].x > x)) {
+        *left = *right = *peak = 0;
+        return;
+    }
+    if (p[j].x > x) {
+        double t = (x - p[j - 1].x) / (p[j].x - p[j - 1].x);
+        *left = *right = *peak = p[j - 1].mu + (p[j].mu - p[j - 1].mu) * t;
+        return;
+    }
+    unsigned m = j;
+    double top = p[j].mu;
+    while (m + 1 < n && p[m + 1].x == x)
+        top = fmax(top, p[++m].mu);
+    *left = j > 0 ? p[j].mu : 0;
+    *right = m + 1 < n ? p[m].mu : 0;
+    *peak = top;
+}
+
+double fface_set_membership(const fface_set *s, double x)
+{
+    double l, r, v;
+    values_at(s, x, &l, &r, &v);
+    return v;
+}
+
+double fface_set_membership_left(const fface_set *s, double x)
+{
+    double l, r, v;
+    values_at(s, x, &l, &r, &v);
+    return l;
+}
+
+double fface_set_membership_right(const fface_set *s, double x)
+{
+    double l, r, v;
+    values_at(s, x, &l, &r, &v);
+    return r;
+}
+
+/* ---- Shape: height, support, core, cuts ---- */
+
+double fface_set_height(const fface_set *s)
+{
+    double h = 0;
+    for (unsigned i = 0; i < s->n; i++)
+        h = fmax(h, s->p[i].mu);
+    return h;
+}
+
+void fface_set_support(const fface_set *s, double *lo, double *hi)
+{
+    unsigned n = s->n, i = 0, k = n - 1;
+    while (i < n - 1 && s->p[i].mu == 0)
+        i++;
+    while (k > 0 && s->p[k].mu == 0)
+        k--;
+    /* A rising edge from a zero point is in the closure of the support. */
+    *lo = i > 0 ? s->p[i - 1].x : s->p[0].x;
+    *hi = k + 1 < n ? s->p[k + 1].x : s->p[n - 1].x;
+}
+
+void fface_set_core(const fface_set *s, double *lo, double *hi)
+{
+    double h = fface_set_height(s);
+    unsigned n = s->n, i = 0, k = n - 1;
+    while (s->p[i].mu != h)
+        i++;
+    while (s->p[k].mu != h)
+        k--;
+    *lo = s->p[i].x;
+    *hi = s->p[k].x;
+}
+
+/* Abscissa where the segment p -> q reaches level alpha (between their memberships); the ends are
+ * returned exactly so that a cut at a breakpoint's level lands on the breakpoint. */
+static double level_x(const fface_point *p, const fface_point *q, double alpha)
+{
+    if (alpha == p->mu)
+        return p->x;
+    if (alpha == q->mu)
+        return q->x;
+    return p->x + (alpha - p->mu) / (q->mu - p->mu) * (q->x - p->x);
+}
+
+int fface_set_alpha_cut(const fface_set *s, double alpha, double *lo, double *hi)
+{
+    if (!(alpha > 0 && alpha <= 1))
+        return FFACE_EINVAL;
+    const fface_point *p = s->p;
+    unsigned n = s->n, i = 0, k = n - 1;
+    while (i < n && p[i].mu < alpha)
+        i++;
+    if (i == n)
+        return FFACE_ENOTFOUND;
+    while (p[k].mu < alpha)
+        k--;
+    *lo = i > 0 ? level_x(&p[i - 1], &p[i], alpha) : p[0].x;
+    *hi = k + 1 < n ? level_x(&p[k + 1], &p[k], alpha) : p[n - 1].x;
+    return FFACE_OK;
+}
+
+/* ---- Transformations ---- */
+
+int fface_set_scale(fface_set *s, double factor)
+{
+    if (!isfinite(factor))
+        return FFACE_EINVAL;
+    fface_set t = *s;
+    unsigned n = s->n;
+    for (unsigned i = 0; i < n; i++) {
+        /* A negative factor reverses the order of the abscissae: write the points back to front. */
+        const fface_point *q = &s->p[factor < 0 ? n - 1 - i : i];
+        t.p[i] = (fface_point){q->x * factor, q->mu};
+        if (!isfinite(t.p[i].x))
+            return FFACE_EINVAL;
+        if (t.p[i].x == 0)
+            t.p[i].x = 0;   /* no -0 from a mirror */
+    }
+    *s = t;
+    return FFACE_OK;
+}
+
+int fface_set_shift(fface_set *s, double dx)
+{
+    if (!isfinite(dx))
+        return FFACE_EINVAL;
+    fface_set t = *s;
+    for (unsigned i = 0; i < s->n; i++) {
+        t.p[i].x = s->p[i].x + dx;
+        if (!isfinite(t.p[i].x))
+            return FFACE_EINVAL;
+    }
+    *s = t;
+    return FFACE_OK;
+}
+
+/* ---- FLL term syntax ---- */
+
+enum { MAX_NUMBERS = 2 * FFACE_SET_MAX_POINTS };
+
+static int is_blank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/* Length of a decimal number at s ([+-]digits[.digits][e[+-]digits], digits on at least one side of
+ * the point), 0 if s does not start with one. strtod alone would also take hex, inf and nan. */
+static size_t decimal_length(const char *s)
+{
+    size_t i = 0, digits = 0;
+    if (s[i] == '+' || s[i] == '-')
+        i++;
+    for (; isdigit((unsigned char)s[i]); i++)
+        digits++;
+    if (s[i] == '.')
+        for (i++; isdigit((unsigned char)s[i]); i++)
+            digits++;
+    if (digits == 0)
+        return 0;
+    if (s[i] == 'e' || s[i] == 'E') {
+        size_t j = i + 1;
+        if (s[j] == '+' || s[j] == '-')
+            j++;
+        if (!isdigit((unsigned char)s[j]))
+            return 0;
+        while (isdigit((unsigned char)s[j]))
+            j++;
+        i = j;
+    }
+    return i;
+}
+
+enum shape_kind { SHAPE_TRAPEZOID, SHAPE_TRIANGLE, SHAPE_RECTANGLE, SHAPE_SINGLETON, SHAPE_DISCRETE };
+
+struct shape {
+    enum shape_kind kind;
+    const char *name;   /* as written by fface_set_format */
+    int min, max;       /* count of numbers */
+    const char *args;   /* for messages */
+};
+
+static const struct shape shapes[] = {
+    {SHAPE_TRAPEZOID, "Trapezoid", 4, 5, "a b c d [height]"},
+    {SHAPE_TRIANGLE, "Triangle", 3, 4, "a b c [height]"},
+    {SHAPE_RECTANGLE, "Rectangle", 2, 3, "a b [height]"},
+    {SHAPE_SINGLETON, "Singleton", 1, 1, "x"},
+    {SHAPE_SINGLETON, "Constant", 1, 1, "x"},
+    {SHAPE_DISCRETE, "Discrete", 2, MAX_NUMBERS, "pairs x1 mu1 x2 mu2 ..."},
+};
+
+static const struct shape *find_shape(const char *word, size_t len)
+{
+    for (size_t i = 0; i < sizeof shapes / sizeof shapes[0]; i++) {
+        const char *name = shapes[i].name;
+        size_t k = 0;
+        while (k < len && name[k] && tolower((unsigned char)word[k]) == tolower((unsigned char)name[k]))
+            k++;
+        if (k == len && name[k] == '\0')
+            return &shapes[i];
+    }
+    return NULL;
+}
+
+static long column_of(const char *text, const char *at)
+{
+    return (long)(at - text) + 1;
+}
+
+/* Read the blank-separated numbers after the shape name. */
+static int parse_numbers(const char *text, const char *s, double *v, int *count, long *first_col,
+                         fface_error *err)
+{
+    *count = 0;
+    *first_col = 0;
+    for (;;) {
+        while (is_blank(*s))
+            s++;
+        if (*s == '\0')
+            return FFACE_OK;
+        size_t tok = 0;
+        while (s[tok] && !is_blank(s[tok]))
+            tok++;
+        long col = column_of(text, s);
+        if (*count == MAX_NUMBERS)
+            return fface_error_set(err, FFACE_EPARSE, NULL, 1, col, "too many numbers (at most %d)",
+                                   MAX_NUMBERS);
+        if (decimal_length(s) != tok)
+            return fface_error_set(err, FFACE_EPARSE, NULL, 1, col, "expected a number, got '%.*s'",
+                                   (int)(tok > 40 ? 40 : tok), s);
+        double x = strtod(s, NULL);
+        if (!isfinite(x))
+            return fface_error_set(err, FFACE_EINVAL, NULL, 1, col, "number '%.*s' is out of range",
+                                   (int)(tok > 40 ? 40 : tok), s);
+        if (*count == 0)
+            *first_col = col;
+        v[(*count)++] = x;
+        s += tok;
+    }
+}
+
+static int build_shape(const struct shape *sh, const double *v, int count, fface_set *s, fface_error *err)
+{
+    switch (sh->kind) {
+    case SHAPE_TRAPEZOID:
+        return fface_set_trapezoid(s, v[0], v[1], v[2], v[3], count == 5 ? v[4] : 1, err);
+    case SHAPE_TRIANGLE:
+        return fface_set_triangle(s, v[0], v[1], v[2], count == 4 ? v[3] : 1, err);
+    case SHAPE_RECTANGLE: /* a crisp interval, of the given height */
+        if (isfinite(v[0]) && isfinite(v[1]) && v[0] > v[1])
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                                   "rectangle needs a <= b, got %.17g %.17g", v[0], v[1]);
+        return fface_set_trapezoid(s, v[0], v[0], v[1], v[1], count == 3 ? v[2] : 1, err);
+    case SHAPE_SINGLETON:
+        return fface_set_singleton(s, v[0], err);
+    case SHAPE_DISCRETE:
+    default: {
+        fface_point pts[FFACE_SET_MAX_POINTS];
+        for (int i = 0; i < count / 2; i++)
+            pts[i] = (fface_point){v[2 * i], v[2 * i + 1]};
+        return fface_set_polyline(s, pts, (size_t)count / 2, err);
+    }
+    }
+}
+
+int fface_set_parse(const char *text, fface_set *s, fface_error *err)
+{
+    const char *w = text;
+    while (is_blank(*w))
+        w++;
+    size_t len = 0;
+    while (w[len] && !is_blank(w[len]))
+        len++;
+    if (len == 0)
+        return fface_error_set(err, FFACE_EPARSE, NULL, 1, column_of(text, w), "empty set description");
+    const struct shape *sh = find_shape(w, len);
+    if (!sh)
+        return fface_error_set(err, FFACE_EPARSE, NULL, 1, column_of(text, w),
+                               "unknown set type '%.*s' (expected Trapezoid, Triangle, Rectangle, "
+                               "Singleton, Constant or Discrete)", (int)(len > 40 ? 40 : len), w);
+    double v[MAX_NUMBERS];
+    int count;
+    long first_col;
+    int status = parse_numbers(text, w + len, v, &count, &first_col, err);
+    if (status != FFACE_OK)
+        return status;
+    int odd = sh->kind == SHAPE_DISCRETE && count % 2 != 0;
+    if (count < sh->min || count > sh->max || odd)
+        return fface_error_set(err, FFACE_EPARSE, NULL, 1, column_of(text, w),
+                               "%s takes %s, got %d number%s", sh->name, sh->args, count,
+                               count == 1 ? "" : "s");
+    status = build_shape(sh, v, count, s, err);
+    if (status != FFACE_OK && err) {
+        err->line = 1;
+        err->column = first_col;
+    }
+    return status;
+}
+
+/* Append the shortest decimal form of x that reads back as x. */
+static void put_number(char *buf, size_t n, size_t *used, double x)
+{
+    char tmp[40];
+    if (x == 0)
+        x = 0;   /* print -0 as 0: the same point */
+    for (int prec = 1; prec <= 17; prec++) {
+        snprintf(tmp, sizeof tmp, "%.*g", prec, x);
+        if (strtod(tmp, NULL) == x)
+            break;
+    }
+    int k = snprintf(*used < n ? buf + *used : NULL, *used < n ? n - *used : 0, " %s", tmp);
+    *used += (size_t)k;
+}
+
+int fface_set_format(const fface_set *s, char *buf, size_t n)
+{
+    double a, b, c, d, h;
+    size_t used = 0;
+    double args[MAX_NUMBERS];
+    int count = 0;
+    const char *name;
+    if (fface_set_as_trapezoid(s, &a, &b, &c, &d, &h)) {
+        if (a == d && h == 1) {
+            name = "Singleton";
+            args[count++] = a;
+        } else if (a == b && c == d) {
+            name = "Rectangle";
+            args[count++] = a;
+            args[count++] = c;
+        } else if (b == c) {
+            name = "Triangle";
+            args[count++] = a;
+            args[count++] = b;
+            args[count++] = d;
+        } else {
+            name = "Trapezoid";
+            args[count++] = a;
+            args[count++] = b;
+            args[count++] = c;
+            args[count++] = d;
+        }
+        if (h != 1 && count > 1)
+            args[count++] = h;
+    } else {
+        name = "Discrete";
+        for (unsigned i = 0; i < s->n; i++) {
+            args[count++] = s->p[i].x;
+            args[count++] = s->p[i].mu;
+        }
+    }
+    used = (size_t)snprintf(buf, n, "%s", name);
+    for (int i = 0; i < count; i++)
+        put_number(buf, n, &used, args[i]);
+    return used < n ? FFACE_OK : FFACE_ERANGE;
+}
+
+/* ---- Exact areas ---- */
+
+double fface_set_area(const fface_set *s)
+{
+    double m = 0;
+    for (unsigned i = 0; i + 1 < s->n; i++)
+        m += (s->p[i + 1].x - s->p[i].x) * (s->p[i].mu + s->p[i + 1].mu);
+    return 0.5 * m;
+}
+
+/* Integral over [0, w] of max(0, g) for g linear from g0 to g1. Written as
+ * w/2 (p0 + p1) (p0 - p1)/(g0 - g1), p = max(g, 0), which covers all four sign cases without
+ * branches: the last factor is exactly 1 when both are positive and the fraction of the interval
+ * where g > 0 otherwise. */
+static inline double positive_part(double g0, double g1, double w)
+{
+    double p0 = fmax(g0, 0), p1 = fmax(g1, 0), dg = g0 - g1;
+    double frac = dg != 0 ? (p0 - p1) / dg : (g0 > 0 ? 1.0 : 0.0);
+    return 0.5 * w * (p0 + p1) * frac;
+}
+
+static inline double clamp01(double t)
+{
+    return t < 0 ? 0 : (t > 1 ? 1 : t);
+}
+
+/* M(A ∩ B) for two trapezoids, by the alpha-cuts: the area of min(A,B) is the integral over alpha of
+ * the length of A_alpha ∩ B_alpha = [max(loA, loB), min(hiA, hiB)]. With t = alpha / min(hA, hB) the
+ * four cut ends are linear in t, so g = min(hi) - max(lo) is linear between the (at most two) values
+ * of t where loA = loB or hiA = hiB, and its positive part integrates in closed form. */
+static double trapezoid_intersection(const fface_point *A, const fface_point *B)
+{
+    double ha = A[1].mu, hb = B[1].mu, hm = fmin(ha, hb);
+    double ka = hm / ha, kb = hm / hb;
+    double a1 = A[0].x, d1 = A[3].x, a2 = B[0].x, d2 = B[3].x;
+    double ua = (A[1].x - a1) * ka, va = (d1 - A[2].x) * ka;
+    double ub = (B[1].x - a2) * kb, vb = (d2 - B[2].x) * kb;
+    double du = ua - ub, dv = va - vb;
+    double tl = du != 0 ? clamp01((a2 - a1) / du) : 0;
+    double tr = dv != 0 ? clamp01((d1 - d2) / dv) : 0;
+    double t1 = fmin(tl, tr), t2 = fmax(tl, tr);
+#define FFACE_GAP(t) (fmin(d1 - va * (t), d2 - vb * (t)) - fmax(a1 + ua * (t), a2 + ub * (t)))
+    double g0 = FFACE_GAP(0.0), g1 = FFACE_GAP(t1), g2 = FFACE_GAP(t2), g3 = FFACE_GAP(1.0);
+#undef FFACE_GAP
+    return hm * (positive_part(g0, g1, t1) + positive_part(g1, g2, t2 - t1) + positive_part(g2, g3, 1 - t2));
+}
+
+static inline int is_trapezoid(const fface_set *s)
+{
+    const fface_point *p = s->p;
+    return s->n == 4 && p[0].mu == 0 && p[3].mu == 0 && p[1].mu == p[2].mu;
+}
+
+static inline double trapezoid_area(const fface_point *p)
+{
+    return 0.5 * p[1].mu * ((p[3].x - p[0].x) + (p[2].x - p[1].x));
+}
+
+enum { MAX_MERGED = 2 * FFACE_SET_MAX_POINTS };
+
+/* The distinct abscissae of both sets, increasing. */
+static unsigned merge_abscissae(const fface_set *a, const fface_set *b, double *u)
+{
+    unsigned i = 0, j = 0, m = 0;
+    while (i < a->n || j < b->n) {
+        double x;
+        if (j == b->n || (i < a->n && a->p[i].x <= b->p[j].x))
+            x = a->p[i++].x;
+        else
+            x = b->p[j++].x;
+        if (m == 0 || x != u[m - 1])
+            u[m++] = x;
+    }
+    return m;
+}
+
+/* One-sided values and peaks of s at the increasing abscissae u[0..m-1], in one pass. */
+static void sample_sides(const fface_set *s, const double *u, unsigned m, double *left, double *right,
+                         double *peak)
+{
+    const fface_point *p = s->p;
+    unsigned n = s->n, j = 0;
+    for (unsigned k = 0; k < m; k++) {
+        double x = u[k];
+        while (j < n && p[j].x < x)
+            j++;
+        if (j == n || (j == 0 && p[0].x > x)) {
+            left[k] = right[k] = peak[k] = 0;
+        } else if (p[j].x > x) {
+            double t = (x - p[j - 1].x) / (p[j].x - p[j - 1].x);
+            left[k] = right[k] = peak[k] = p[j - 1].mu + (p[j].mu - p[j - 1].mu) * t;
+        } else {
+            unsigned e = j;
+            double top = p[j].mu;
+            while (e + 1 < n && p[e + 1].x == x)
+                top = fmax(top, p[++e].mu);
+            left[k] = j > 0 ? p[j].mu : 0;
+            right[k] = e + 1 < n ? p[e].mu : 0;
+            peak[k] = top;
+        }
+    }
+}
+
+/* The general path: M(A∩B), M(A∪B) and sup min(A,B) for any two polylines. */
+static void sweep(const fface_set *a, const fface_set *b, double *inter, double *uni, double *height)
+{
+    double u[MAX_MERGED], al[MAX_MERGED], ar[MAX_MERGED], ap[MAX_MERGED];
+    double bl[MAX_MERGED], br[MAX_MERGED], bp[MAX_MERGED];
+    unsigned m = merge_abscissae(a, b, u);
+    sample_sides(a, u, m, al, ar, ap);
+    sample_sides(b, u, m, bl, br, bp);
+    double lo = 0, hi = 0, top = 0;
+    for (unsigned k = 0; k < m; k++)
+        top = fmax(top, fmin(ap[k], bp[k]));
+    for (unsigned k = 0; k + 1 < m; k++) {
+        double w = u[k + 1] - u[k];
+        double a0 = ar[k], a1 = al[k + 1], b0 = br[k], b1 = bl[k + 1];
+        double d0 = a0 - b0, d1 = a1 - b1;
+        if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) {
+            /* The edges cross at fraction t of the interval, at height c. */
+            double t = d0 / (d0 - d1), c = a0 + t * (a1 - a0);
+            lo += w * (t * (fmin(a0, b0) + c) + (1 - t) * (c + fmin(a1, b1)));
+            hi += w * (t * (fmax(a0, b0) + c) + (1 - t) * (c + fmax(a1, b1)));
+            top = fmax(top, c);
+        } else {
+            lo += w * (fmin(a0, b0) + fmin(a1, b1));
+            hi += w * (fmax(a0, b0) + fmax(a1, b1));
+        }
+    }
+    if (inter)
+        *inter = 0.5 * lo;
+    if (uni)
+        *uni = 0.5 * hi;
+    if (height)
+        *height = top;
+}
+
+void fface_set_areas(const fface_set *a, const fface_set *b, double *inter, double *uni)
+{
+    if (is_trapezoid(a) && is_trapezoid(b)) {
+        double i = trapezoid_intersection(a->p, b->p);
+        if (inter)
+            *inter = i;
+        if (uni)
+            *uni = trapezoid_area(a->p) + trapezoid_area(b->p) - i;
+        return;
+    }
+    sweep(a, b, inter, uni, NULL);
+}
+
+double fface_set_area_min(const fface_set *a, const fface_set *b)
+{
+    double i;
+    fface_set_areas(a, b, &i, NULL);
+    return i;
+}
+
+double fface_set_area_max(const fface_set *a, const fface_set *b)
+{
+    double u;
+    fface_set_areas(a, b, NULL, &u);
+    return u;
+}
+
+double fface_set_height_min(const fface_set *a, const fface_set *b)
+{
+    double h;
+    sweep(a, b, NULL, NULL, &h);
+    return h;
+}
