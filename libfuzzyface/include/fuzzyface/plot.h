@@ -1,0 +1,141 @@
+/* Plots as gnuplot scripts: membership functions, similarity heatmaps (with a hierarchical
+ * clustering of rows and columns), curves over time (FAP tracks), the terms of a rule base, and
+ * the per-area sources of a complex expression drawn on a face diagram.
+ * SPDX-License-Identifier: GPL-3.0-or-later
+ *
+ * Every writer emits one self-contained gnuplot (>= 5.0) script to a FILE*: the data go into
+ * inline datablocks (`$name << EOD`), so the script needs no other file. The library never runs
+ * gnuplot; the `fuzzyface plot` tool does. Scripts are deterministic (same input, same bytes), so
+ * they can be compared as golden files. */
+#ifndef FFACE_PLOT_H
+#define FFACE_PLOT_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include <gsl/gsl_matrix.h>
+#include <gsl/gsl_permutation.h>
+#include "fuzzyface/error.h"
+#include "fuzzyface/fap.h"
+#include "fuzzyface/face.h"
+#include "fuzzyface/fuzzy.h"
+#include "fuzzyface/rules.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---- Options shared by every plot kind ---- */
+typedef enum {
+    FFACE_PLOT_TERM_NONE = 0,   /* no `set terminal` line: the caller's terminal is used */
+    FFACE_PLOT_TERM_PNG,        /* pngcairo */
+    FFACE_PLOT_TERM_SVG,        /* svg */
+    FFACE_PLOT_TERM_PDF         /* pdfcairo */
+} fface_plot_terminal;
+
+typedef struct fface_plot_opts {
+    fface_plot_terminal terminal;
+    int width, height;          /* pixels (PDF: 100 px per inch); 0 = the plot kind's default */
+    const char *output;         /* `set output` target; NULL = no such line (gnuplot writes stdout) */
+    const char *title;          /* overall title; NULL = a title derived from the data */
+} fface_plot_opts;
+
+/* No terminal, default size, no output, derived title. */
+void fface_plot_opts_default(fface_plot_opts *opts);
+
+/* The terminal implied by a file name's extension (.png, .svg, .pdf, case-insensitive).
+ * FFACE_EUNSUPPORTED (message in err) for any other or no extension. */
+int fface_plot_terminal_from_path(const char *path, fface_plot_terminal *terminal, fface_error *err);
+
+/* ---- Membership functions ----
+ * One panel per FAP: the fuzzy set of expression a and, when b is not NULL, of b on the same axes,
+ * with the overlap min(mu_a, mu_b) shaded: the area M(A ∩ B) that the M-measure of resemblance
+ * divides by M(A ∪ B). Each panel's title gives the FAP and S(A, B) (fface_resemblance).
+ * faps: the FAPs to draw (nfaps of them, each 1..68), or NULL/0 for every FAP either expression
+ * carries. Each panel shows the sets the similarity module compares: a given set as is, a crisp
+ * value fuzzified by fz, and for a FAP an expression does not carry the fuzzified value 0. With
+ * fz NULL, crisp values use their stored set (fface_library_fuzzify) and every drawn FAP must be
+ * carried by both. Errors: FFACE_EINVAL (no FAP to draw, FAP out of 1..68, an uncarried FAP or an
+ * unfuzzified crisp value without fz, more than 64 panels), FFACE_EIO. */
+int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_expr *a,
+                          const fface_expr *b, const int *faps, size_t nfaps,
+                          const fface_fuzzifier *fz, fface_error *err);
+
+/* The polyline that draws set s exactly, with the pointwise min against t when t is not NULL:
+ * rows (x, mu_s(x), mu_t(x), min) over the merged breakpoints of both sets plus the crossings of
+ * their edges, vertical edges as two rows at the same x and a singleton's spike as its own row.
+ * Writes up to cap rows into x/ms/mt/mn (mt/mn may be NULL when t is NULL) and returns the number
+ * of rows the full polyline has (so a call with cap 0 sizes the buffers); never more than
+ * FFACE_PLOT_MAX_ROWS. */
+#define FFACE_PLOT_MAX_ROWS (6 * 2 * FFACE_SET_MAX_POINTS + 4)
+size_t fface_plot_set_rows(const fface_set *s, const fface_set *t, double *x, double *ms, double *mt,
+                           double *mn, size_t cap);
+
+/* ---- Hierarchical clustering (average linkage, UPGMA) ----
+ * dist: a symmetric n×n matrix of non-negative distances (the diagonal is ignored). order: a
+ * permutation of size n, filled with the leaf order of the dendrogram (the leaves of every cluster
+ * are contiguous; when two clusters merge, the one holding the smaller original index comes first;
+ * equal distances merge the pair with the smallest indices first). heights: NULL or n-1 slots for
+ * the merge distances in merge order (non-decreasing for average linkage). Allocates O(n^2).
+ * Errors: FFACE_EINVAL (not square, size mismatch, negative or NaN distance, asymmetric by more
+ * than 1e-12), FFACE_ENOMEM. */
+int fface_plot_cluster(const gsl_matrix *dist, gsl_permutation *order, double *heights,
+                       fface_error *err);
+
+/* Row and column orders for a heatmap of m (nr×nc). symmetric != 0 (a similarity matrix of a set
+ * against itself: square, same labels): one clustering on the distance max(m) - (m_ij + m_ji)/2
+ * (1 - s for similarities with a unit diagonal) and rows = cols. Otherwise rows are clustered on the Euclidean distance between row vectors and
+ * columns on that between column vectors. rows has size nr, cols size nc. Errors as above. */
+int fface_plot_heatmap_order(const gsl_matrix *m, int symmetric, gsl_permutation *rows,
+                             gsl_permutation *cols, fface_error *err);
+
+/* Heatmap of m with row and column labels and a colour bar from lo to hi (lo < hi; use 0 and 1
+ * for similarities) titled value_label (NULL = none). rows/cols: the display order (top row = rows[0]), or NULL for the given
+ * order. Cell values are printed in the cells when the matrix has at most 20 rows and columns.
+ * Errors: FFACE_EINVAL (empty matrix, a NULL label, lo >= hi, a permutation of the wrong size,
+ * a NaN value), FFACE_EIO. */
+int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *m,
+                       const char *const *row_labels, const char *const *col_labels,
+                       const gsl_permutation *rows, const gsl_permutation *cols, double lo,
+                       double hi, const char *value_label, fface_error *err);
+
+/* ---- Curves ---- */
+typedef struct fface_plot_series {
+    const char *label;          /* legend entry */
+    size_t n;
+    const double *x, *y;        /* n points, x non-decreasing */
+} fface_plot_series;
+
+/* Line plot of n series on shared axes with the given axis labels (NULL = none).
+ * Errors: FFACE_EINVAL (no series, an empty series, NaN, x decreasing, NULL label), FFACE_EIO. */
+int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_series *series,
+                      size_t n, const char *xlabel, const char *ylabel, fface_error *err);
+
+/* ---- Areas of a complex expression (paper, Figure 5) ---- */
+typedef enum {
+    FFACE_PLOT_SOURCE_NEUTRAL = 0,
+    FFACE_PLOT_SOURCE_FELT,
+    FFACE_PLOT_SOURCE_FAKE
+} fface_plot_source;
+
+typedef struct fface_plot_area {
+    const char *name;           /* "brows", "upper_eyelids", "eyes", "lower_eyelids", "nose",
+                                   "cheeks", "upper_lip", "lower_lip" */
+    fface_plot_source source;
+    double felt, fake;          /* the degrees that decided it (NaN = unknown: not printed) */
+} fface_plot_area;
+
+/* Parse "felt", "fake", "neutral" (case-insensitive). FFACE_EINVAL otherwise. */
+int fface_plot_source_parse(const char *text, fface_plot_source *source, fface_error *err);
+
+/* A face diagram: each area an ellipse at its place on the face (paired areas on both sides),
+ * filled by its source (felt blue, fake red, neutral grey, as the circles of the paper's
+ * Figure 5), a legend naming the felt and fake expressions (either may be NULL), and a table of
+ * the areas with their degrees. Errors: FFACE_ENOTFOUND (an area name not in the list above),
+ * FFACE_EDUP (an area twice), FFACE_EINVAL (n == 0), FFACE_EIO. */
+int fface_plot_areas(FILE *fp, const fface_plot_opts *opts, const fface_plot_area *areas, size_t n,
+                     const char *felt_name, const char *fake_name, fface_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

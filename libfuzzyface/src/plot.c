@@ -1,0 +1,821 @@
+/* Plot module: writes self-contained gnuplot scripts (data in inline datablocks) for membership
+ * functions, clustered heatmaps, curves and the area diagram of complex expressions. The
+ * hierarchical clustering that orders heatmaps lives here too. Never runs gnuplot.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "fuzzyface/plot.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_statistics_double.h>
+
+#include "internal.h"
+
+/* Numbers in scripts: enough digits to draw exactly, few enough to keep golden files readable. */
+#define NUM "%.10g"
+
+/* Line colours, chosen to stay distinct for viewers with the common colour-vision deficiencies
+ * (Okabe–Ito palette). */
+static const char *const palette[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                      "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+#define NPALETTE (sizeof palette / sizeof palette[0])
+
+void fface_plot_opts_default(fface_plot_opts *opts)
+{
+    memset(opts, 0, sizeof *opts);
+    opts->terminal = FFACE_PLOT_TERM_NONE;
+}
+
+static int ends_with_ci(const char *s, const char *suffix)
+{
+    size_t n = strlen(s), m = strlen(suffix);
+    if (m > n)
+        return 0;
+    for (size_t i = 0; i < m; i++)
+        if (tolower((unsigned char)s[n - m + i]) != tolower((unsigned char)suffix[i]))
+            return 0;
+    return 1;
+}
+
+int fface_plot_terminal_from_path(const char *path, fface_plot_terminal *terminal, fface_error *err)
+{
+    static const struct {
+        const char *ext;
+        fface_plot_terminal t;
+    } known[] = {{".png", FFACE_PLOT_TERM_PNG}, {".svg", FFACE_PLOT_TERM_SVG}, {".pdf", FFACE_PLOT_TERM_PDF}};
+    for (size_t i = 0; path && i < sizeof known / sizeof known[0]; i++)
+        if (ends_with_ci(path, known[i].ext)) {
+            *terminal = known[i].t;
+            return FFACE_OK;
+        }
+    return fface_error_set(err, FFACE_EUNSUPPORTED, NULL, 0, 0,
+                           "%s: cannot tell the image format: use a name ending in .png, .svg or .pdf",
+                           path ? path : "(no name)");
+}
+
+/* ---- Script text helpers ---- */
+
+/* A gnuplot single-quoted string: '' stands for a quote; control characters become spaces so a
+ * hostile label cannot end the string or the line. */
+static void put_quoted(FILE *fp, const char *s)
+{
+    fputc('\'', fp);
+    for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+        if (*p == '\'')
+            fputs("''", fp);
+        else if (*p < 0x20 || *p == 0x7f)
+            fputc(' ', fp);
+        else
+            fputc(*p, fp);
+    }
+    fputc('\'', fp);
+}
+
+static void put_header(FILE *fp, const fface_plot_opts *opts, const char *kind, int defw, int defh)
+{
+    int w = opts && opts->width > 0 ? opts->width : defw;
+    int h = opts && opts->height > 0 ? opts->height : defh;
+    fprintf(fp, "# fuzzyface plot %s: a gnuplot (>= 5.0) script, data inline.\n", kind);
+    fputs("reset\n", fp);
+    switch (opts ? opts->terminal : FFACE_PLOT_TERM_NONE) {
+    case FFACE_PLOT_TERM_PNG:
+        fprintf(fp, "set terminal pngcairo size %d,%d noenhanced font 'Sans,10'\n", w, h);
+        break;
+    case FFACE_PLOT_TERM_SVG:
+        fprintf(fp, "set terminal svg size %d,%d noenhanced font 'Sans,10' background rgb 'white'\n", w, h);
+        break;
+    case FFACE_PLOT_TERM_PDF:
+        fprintf(fp, "set terminal pdfcairo size %gin,%gin noenhanced font 'Sans,9'\n", w / 100.0, h / 100.0);
+        break;
+    case FFACE_PLOT_TERM_NONE:
+        break;
+    }
+    if (opts && opts->output) {
+        fputs("set output ", fp);
+        put_quoted(fp, opts->output);
+        fputc('\n', fp);
+    }
+    /* Names such as raise_l_i_eyebrow must not turn into subscripts. */
+    fputs("set termoption noenhanced\n", fp);
+}
+
+static int finish(FILE *fp, fface_error *err)
+{
+    if (fflush(fp) != 0 || ferror(fp))
+        return fface_error_set(err, FFACE_EIO, NULL, 0, 0, "cannot write the gnuplot script");
+    return FFACE_OK;
+}
+
+/* ---- Membership functions ---- */
+
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+struct row {
+    double x, s, t;
+};
+
+/* Append a row unless it repeats the previous one (vertical edges give equal one-sided values
+ * wherever the sets are continuous). */
+static void add_row(struct row *rows, size_t *n, double x, double s, double t)
+{
+    if (*n > 0 && rows[*n - 1].x == x && rows[*n - 1].s == s && rows[*n - 1].t == t)
+        return;
+    rows[*n] = (struct row){x, s, t};
+    (*n)++;
+}
+
+size_t fface_plot_set_rows(const fface_set *s, const fface_set *t, double *x, double *ms, double *mt,
+                           double *mn, size_t cap)
+{
+    double xs[2 * FFACE_SET_MAX_POINTS];
+    size_t nx = 0;
+    for (unsigned i = 0; i < s->n; i++)
+        xs[nx++] = s->p[i].x;
+    for (unsigned i = 0; t && i < t->n; i++)
+        xs[nx++] = t->p[i].x;
+    qsort(xs, nx, sizeof xs[0], cmp_double);
+    size_t u = 0;
+    for (size_t i = 0; i < nx; i++)
+        if (u == 0 || xs[i] != xs[u - 1])
+            xs[u++] = xs[i];
+    nx = u;
+
+    double span = xs[nx - 1] - xs[0];
+    double pad = span > 0 ? 0.05 * span : 1.0;
+    struct row rows[FFACE_PLOT_MAX_ROWS];
+    size_t n = 0;
+    add_row(rows, &n, xs[0] - pad, 0, 0);
+    for (size_t i = 0; i < nx; i++) {
+        double l_s = fface_set_membership_left(s, xs[i]), r_s = fface_set_membership_right(s, xs[i]);
+        double l_t = t ? fface_set_membership_left(t, xs[i]) : 0, r_t = t ? fface_set_membership_right(t, xs[i]) : 0;
+        add_row(rows, &n, xs[i], l_s, l_t);
+        /* The value at x itself differs from both limits only at a spike (a singleton). */
+        add_row(rows, &n, xs[i], fface_set_membership(s, xs[i]), t ? fface_set_membership(t, xs[i]) : 0);
+        add_row(rows, &n, xs[i], r_s, r_t);
+        if (t && i + 1 < nx) {
+            /* Both sets are linear on (xs[i], xs[i+1]): their difference changes sign at most once. */
+            double d0 = r_s - r_t;
+            double d1 = fface_set_membership_left(s, xs[i + 1]) - fface_set_membership_left(t, xs[i + 1]);
+            if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) {
+                double f = d0 / (d0 - d1);
+                double xc = xs[i] + f * (xs[i + 1] - xs[i]);
+                double mu = r_s + f * (fface_set_membership_left(s, xs[i + 1]) - r_s);
+                add_row(rows, &n, xc, mu, mu);
+            }
+        }
+    }
+    add_row(rows, &n, xs[nx - 1] + pad, 0, 0);
+    for (size_t i = 0; i < n && i < cap; i++) {
+        x[i] = rows[i].x;
+        ms[i] = rows[i].s;
+        if (mt)
+            mt[i] = rows[i].t;
+        if (mn)
+            mn[i] = fmin(rows[i].s, rows[i].t);
+    }
+    return n;
+}
+
+static const char *unit_name(fface_fapu_unit u)
+{
+    switch (u) {
+    case FFACE_FAPU_ES: return "ES";
+    case FFACE_FAPU_IRISD: return "IRISD";
+    case FFACE_FAPU_ENS: return "ENS";
+    case FFACE_FAPU_MNS: return "MNS";
+    case FFACE_FAPU_MW: return "MW";
+    case FFACE_FAPU_AU: return "AU";
+    case FFACE_FAPU_NONE: break;
+    }
+    return "no unit";
+}
+
+static int expr_carries(const fface_expr *e, int fap)
+{
+    for (size_t i = 0; e && i < e->n; i++)
+        if (e->v[i].fap == fap)
+            return 1;
+    return 0;
+}
+
+/* The set expression e shows for fap, as the similarity module sees it: a given set as is, a
+ * crisp value fuzzified by fz (or its stored set when fz is NULL), the fuzzified 0 when e does
+ * not carry fap. */
+static int set_of(const fface_expr *e, int fap, const fface_fuzzifier *fz, fface_set *out,
+                  fface_error *err)
+{
+    for (size_t i = 0; i < e->n; i++)
+        if (e->v[i].fap == fap) {
+            if (e->v[i].kind == FFACE_VALUE_CRISP && fz)
+                fface_fuzzify(fz, fap, e->v[i].value, out);
+            else
+                *out = e->v[i].set;
+            if (out->n == 0)
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                                       "expression '%s', FAP %d: crisp value without a fuzzy set (no fuzzifier)",
+                                       e->name ? e->name : "?", fap);
+            return FFACE_OK;
+        }
+    if (!fz)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                               "expression '%s' has no FAP %d and no fuzzifier was given for its value 0",
+                               e->name ? e->name : "?", fap);
+    fface_fuzzify(fz, fap, 0.0, out);
+    return FFACE_OK;
+}
+
+#define MAX_PANELS 64
+
+/* The FAPs to draw: the caller's list, or every FAP a or b carries, in FAP order. */
+static int panel_faps(const fface_expr *a, const fface_expr *b, const int *faps, size_t nfaps,
+                      int *out, size_t *n, fface_error *err)
+{
+    *n = 0;
+    if (faps && nfaps > 0) {
+        if (nfaps > MAX_PANELS)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "%zu FAPs asked for; at most %d panels",
+                                   nfaps, MAX_PANELS);
+        for (size_t i = 0; i < nfaps; i++) {
+            if (faps[i] < 1 || faps[i] > FFACE_NFAPS)
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "FAP %d is not in 1..%d", faps[i],
+                                       FFACE_NFAPS);
+            out[(*n)++] = faps[i];
+        }
+        return FFACE_OK;
+    }
+    for (int k = 1; k <= FFACE_NFAPS; k++)
+        if (expr_carries(a, k) || expr_carries(b, k)) {
+            if (*n == MAX_PANELS)
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                                       "more than %d FAPs to draw; choose some", MAX_PANELS);
+            out[(*n)++] = k;
+        }
+    if (*n == 0)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                               "no FAP to draw: the expressions carry none (ask for some explicitly)");
+    return FFACE_OK;
+}
+
+static void put_set_block(FILE *fp, int fap, const fface_set *sa, const fface_set *sb)
+{
+    double x[FFACE_PLOT_MAX_ROWS], ma[FFACE_PLOT_MAX_ROWS], mb[FFACE_PLOT_MAX_ROWS], mn[FFACE_PLOT_MAX_ROWS];
+    size_t n = fface_plot_set_rows(sa, sb, x, ma, mb, mn, FFACE_PLOT_MAX_ROWS);
+    fprintf(fp, "$fap%d << EOD\n", fap);
+    for (size_t i = 0; i < n; i++) {
+        if (sb)
+            fprintf(fp, NUM " " NUM " " NUM " " NUM "\n", x[i], ma[i], mb[i], mn[i]);
+        else
+            fprintf(fp, NUM " " NUM "\n", x[i], ma[i]);
+    }
+    fputs("EOD\n", fp);
+}
+
+static void put_membership_panel(FILE *fp, int fap, const fface_expr *a, const fface_expr *b,
+                                 const fface_set *sa, const fface_set *sb, int first)
+{
+    const fface_fap_info *info = fface_fap_by_number(fap);
+    char title[160];
+    int len = snprintf(title, sizeof title, "FAP %d %s", fap, info ? info->name : "");
+    if (sb && len > 0 && (size_t)len < sizeof title)
+        snprintf(title + len, sizeof title - (size_t)len, "   S = %.3f", fface_resemblance(sa, sb));
+    fputs("set title ", fp);
+    put_quoted(fp, title);
+    fprintf(fp, "\nset xlabel '%s'\n", info ? unit_name(info->unit) : "value");
+    fprintf(fp, first ? "set key top left box opaque font ',8'\n" : "unset key\n");
+    fprintf(fp, "plot ");
+    if (sb)
+        fprintf(fp, "$fap%d using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder "
+                    "lc rgb '#9e9e9e' title 'overlap (min)', \\\n     ", fap);
+    fprintf(fp, "$fap%d using 1:2 with lines lw 2 lc rgb '%s' title ", fap, palette[0]);
+    put_quoted(fp, a->name);
+    if (sb) {
+        fprintf(fp, ", \\\n     $fap%d using 1:3 with lines lw 2 dt 2 lc rgb '%s' title ", fap, palette[1]);
+        put_quoted(fp, b->name);
+    }
+    fputc('\n', fp);
+}
+
+int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_expr *a,
+                          const fface_expr *b, const int *faps, size_t nfaps,
+                          const fface_fuzzifier *fz, fface_error *err)
+{
+    int list[MAX_PANELS];
+    size_t n;
+    int rc = panel_faps(a, b, faps, nfaps, list, &n, err);
+    if (rc)
+        return rc;
+    fface_set sa[MAX_PANELS], sb[MAX_PANELS];
+    for (size_t i = 0; i < n; i++) {
+        if ((rc = set_of(a, list[i], fz, &sa[i], err)) != FFACE_OK)
+            return rc;
+        if (b && (rc = set_of(b, list[i], fz, &sb[i], err)) != FFACE_OK)
+            return rc;
+    }
+    int cols = (int)ceil(sqrt((double)n));
+    int rows = (int)((n + (size_t)cols - 1) / (size_t)cols);
+    put_header(fp, opts, "membership", 330 * cols, 250 * rows + 40);
+    for (size_t i = 0; i < n; i++)
+        put_set_block(fp, list[i], &sa[i], b ? &sb[i] : NULL);
+
+    char title[300];
+    if (opts && opts->title)
+        snprintf(title, sizeof title, "%s", opts->title);
+    else if (b)
+        snprintf(title, sizeof title, "Fuzzy sets per FAP: %s vs %s", a->name, b->name);
+    else
+        snprintf(title, sizeof title, "Fuzzy sets per FAP: %s", a->name);
+    fputs("set yrange [0:1.15]\nset ytics 0,0.25,1\nset ylabel 'membership'\nset grid ytics lc rgb '#dddddd'\n", fp);
+    fprintf(fp, "set multiplot layout %d,%d title ", rows, cols);
+    put_quoted(fp, title);
+    fputs(" font ',12'\n", fp);
+    for (size_t i = 0; i < n; i++)
+        put_membership_panel(fp, list[i], a, b, &sa[i], b ? &sb[i] : NULL, i == 0);
+    fputs("unset multiplot\n", fp);
+    return finish(fp, err);
+}
+
+/* ---- Hierarchical clustering ---- */
+
+static int check_distances(const gsl_matrix *d, const gsl_permutation *order, fface_error *err)
+{
+    if (!d || d->size1 != d->size2 || d->size1 == 0)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "distance matrix must be square and not empty");
+    if (!order || order->size != d->size1)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "order has size %zu, matrix %zu",
+                               order ? order->size : 0, d->size1);
+    for (size_t i = 0; i < d->size1; i++)
+        for (size_t j = i + 1; j < d->size2; j++) {
+            double x = gsl_matrix_get(d, i, j), y = gsl_matrix_get(d, j, i);
+            if (!(x >= 0) || !(y >= 0))
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "distance (%zu,%zu) is negative or NaN", i, j);
+            if (fabs(x - y) > 1e-12)
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                                       "distance matrix is not symmetric at (%zu,%zu): %g vs %g", i, j, x, y);
+        }
+    return FFACE_OK;
+}
+
+/* The closest pair of live clusters; strict comparison keeps the first (smallest) pair on ties. */
+static void closest_pair(const gsl_matrix *d, const unsigned char *live, size_t *bi, size_t *bj)
+{
+    double best = INFINITY;
+    size_t n = d->size1;
+    for (size_t i = 0; i < n; i++) {
+        if (!live[i])
+            continue;
+        for (size_t j = i + 1; j < n; j++)
+            if (live[j] && gsl_matrix_get(d, i, j) < best) {
+                best = gsl_matrix_get(d, i, j);
+                *bi = i;
+                *bj = j;
+            }
+    }
+}
+
+int fface_plot_cluster(const gsl_matrix *dist, gsl_permutation *order, double *heights,
+                       fface_error *err)
+{
+    int rc = check_distances(dist, order, err);
+    if (rc)
+        return rc;
+    size_t n = dist->size1;
+    gsl_matrix *d = gsl_matrix_alloc(n, n);
+    size_t *size = malloc(n * sizeof *size), *next = malloc(n * sizeof *next), *tail = malloc(n * sizeof *tail);
+    unsigned char *live = malloc(n);
+    if (!d || !size || !next || !tail || !live) {
+        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "no memory for a %zu x %zu clustering", n, n);
+        goto done;
+    }
+    /* Use the upper triangle only, so a matrix symmetric within 1e-12 clusters deterministically. */
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++)
+            gsl_matrix_set(d, i, j, gsl_matrix_get(dist, i < j ? i : j, i < j ? j : i));
+    /* Each cluster lives in the slot of its smallest leaf and keeps its leaves as a linked list. */
+    for (size_t i = 0; i < n; i++) {
+        size[i] = 1;
+        next[i] = n;
+        tail[i] = i;
+        live[i] = 1;
+    }
+    for (size_t step = 0; step + 1 < n; step++) {
+        size_t i = 0, j = 1;
+        closest_pair(d, live, &i, &j);
+        if (heights)
+            heights[step] = gsl_matrix_get(d, i, j);
+        /* Lance–Williams update for average linkage: the mean of all leaf-to-leaf distances. */
+        for (size_t k = 0; k < n; k++) {
+            if (!live[k] || k == i || k == j)
+                continue;
+            double v = (size[i] * gsl_matrix_get(d, k, i) + size[j] * gsl_matrix_get(d, k, j)) /
+                       (double)(size[i] + size[j]);
+            gsl_matrix_set(d, k, i, v);
+            gsl_matrix_set(d, i, k, v);
+        }
+        next[tail[i]] = j;
+        tail[i] = tail[j];
+        size[i] += size[j];
+        live[j] = 0;
+    }
+    size_t k = 0;
+    for (size_t leaf = 0; leaf < n; leaf = next[leaf])
+        order->data[k++] = leaf;
+done:
+    gsl_matrix_free(d);
+    free(size);
+    free(next);
+    free(tail);
+    free(live);
+    return rc;
+}
+
+static int check_values(const gsl_matrix *m, fface_error *err)
+{
+    if (!m || m->size1 == 0 || m->size2 == 0)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "matrix is empty");
+    for (size_t i = 0; i < m->size1; i++)
+        for (size_t j = 0; j < m->size2; j++)
+            if (!isfinite(gsl_matrix_get(m, i, j)))
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "matrix value (%zu,%zu) is not a finite number", i, j);
+    return FFACE_OK;
+}
+
+/* Euclidean distances between the rows of m (by_rows) or between its columns. */
+static gsl_matrix *profile_distances(const gsl_matrix *m, int by_rows)
+{
+    size_t n = by_rows ? m->size1 : m->size2, len = by_rows ? m->size2 : m->size1;
+    gsl_matrix *d = gsl_matrix_calloc(n, n);
+    if (!d)
+        return NULL;
+    for (size_t a = 0; a < n; a++)
+        for (size_t b = a + 1; b < n; b++) {
+            double sum = 0;
+            for (size_t k = 0; k < len; k++) {
+                double diff = by_rows ? gsl_matrix_get(m, a, k) - gsl_matrix_get(m, b, k)
+                                      : gsl_matrix_get(m, k, a) - gsl_matrix_get(m, k, b);
+                sum += diff * diff;
+            }
+            gsl_matrix_set(d, a, b, sqrt(sum));
+            gsl_matrix_set(d, b, a, sqrt(sum));
+        }
+    return d;
+}
+
+static int order_symmetric(const gsl_matrix *m, gsl_permutation *rows, gsl_permutation *cols,
+                           fface_error *err)
+{
+    size_t n = m->size1;
+    if (m->size2 != n)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "a symmetric ordering needs a square matrix, not %zu x %zu",
+                               m->size1, m->size2);
+    if (cols->size != n || rows->size != n)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "permutation sizes do not match the matrix");
+    /* The largest entry, row by row (each row of a gsl_matrix is contiguous, whatever its tda). */
+    double top = -INFINITY;
+    for (size_t i = 0; i < n; i++)
+        top = fmax(top, gsl_stats_max(gsl_matrix_const_ptr(m, i, 0), 1, n));
+    gsl_matrix *d = gsl_matrix_calloc(n, n);
+    if (!d)
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "no memory for %zu x %zu distances", n, n);
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = i + 1; j < n; j++) {
+            double v = top - 0.5 * (gsl_matrix_get(m, i, j) + gsl_matrix_get(m, j, i));
+            gsl_matrix_set(d, i, j, v);
+            gsl_matrix_set(d, j, i, v);
+        }
+    int rc = fface_plot_cluster(d, rows, NULL, err);
+    gsl_matrix_free(d);
+    if (rc == FFACE_OK)
+        gsl_permutation_memcpy(cols, rows);
+    return rc;
+}
+
+static int order_profiles(const gsl_matrix *m, int by_rows, gsl_permutation *p, fface_error *err)
+{
+    gsl_matrix *d = profile_distances(m, by_rows);
+    if (!d)
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "no memory for the distances of a %zu x %zu matrix",
+                               m->size1, m->size2);
+    int rc = fface_plot_cluster(d, p, NULL, err);
+    gsl_matrix_free(d);
+    return rc;
+}
+
+int fface_plot_heatmap_order(const gsl_matrix *m, int symmetric, gsl_permutation *rows,
+                             gsl_permutation *cols, fface_error *err)
+{
+    int rc = check_values(m, err);
+    if (rc)
+        return rc;
+    if (!rows || !cols)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "no permutation to fill");
+    if (symmetric)
+        return order_symmetric(m, rows, cols, err);
+    if ((rc = order_profiles(m, 1, rows, err)) != FFACE_OK)
+        return rc;
+    return order_profiles(m, 0, cols, err);
+}
+
+/* ---- Heatmap ---- */
+
+static size_t perm_at(const gsl_permutation *p, size_t i)
+{
+    return p ? gsl_permutation_get(p, i) : i;
+}
+
+static void put_tics(FILE *fp, const char *axis, const char *const *labels, const gsl_permutation *p, size_t n)
+{
+    fprintf(fp, "set %stics (", axis);
+    for (size_t i = 0; i < n; i++) {
+        put_quoted(fp, labels[perm_at(p, i)]);
+        fprintf(fp, " %zu%s", i, i + 1 < n ? ", " : "");
+    }
+    fputs(")\n", fp);
+}
+
+static int check_heatmap(const gsl_matrix *m, const char *const *rl, const char *const *cl,
+                         const gsl_permutation *rows, const gsl_permutation *cols, double lo, double hi,
+                         fface_error *err)
+{
+    int rc = check_values(m, err);
+    if (rc)
+        return rc;
+    if (!(lo < hi))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "colour range [%g, %g] is empty", lo, hi);
+    if ((rows && rows->size != m->size1) || (cols && cols->size != m->size2))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "order sizes do not match the %zu x %zu matrix",
+                               m->size1, m->size2);
+    for (size_t i = 0; i < m->size1; i++)
+        if (!rl || !rl[i])
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "row %zu has no label", i);
+    for (size_t j = 0; j < m->size2; j++)
+        if (!cl || !cl[j])
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "column %zu has no label", j);
+    return FFACE_OK;
+}
+
+static size_t longest_label(const char *const *labels, size_t n)
+{
+    size_t best = 0;
+    for (size_t i = 0; i < n; i++)
+        if (strlen(labels[i]) > best)
+            best = strlen(labels[i]);
+    return best;
+}
+
+int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *m,
+                       const char *const *row_labels, const char *const *col_labels,
+                       const gsl_permutation *rows, const gsl_permutation *cols, double lo,
+                       double hi, const char *value_label, fface_error *err)
+{
+    int rc = check_heatmap(m, row_labels, col_labels, rows, cols, lo, hi, err);
+    if (rc)
+        return rc;
+    size_t nr = m->size1, nc = m->size2;
+    /* Room for the labels (about 7 px per character; column labels at 45 degrees) around cells
+     * of 48 px, and for the colour bar. */
+    int lab_r = (int)longest_label(row_labels, nr) * 7, lab_c = (int)longest_label(col_labels, nc) * 5;
+    int w = 200 + lab_r + 48 * (int)nc, h = 110 + lab_c + 48 * (int)nr;
+    put_header(fp, opts, "heatmap", w < 560 ? 560 : w, h < 360 ? 360 : h);
+    fputs("$map << EOD\n", fp);
+    for (size_t i = 0; i < nr; i++)
+        for (size_t j = 0; j < nc; j++)
+            fprintf(fp, NUM "%s", gsl_matrix_get(m, perm_at(rows, i), perm_at(cols, j)), j + 1 < nc ? " " : "\n");
+    fputs("EOD\n", fp);
+    fputs("set title ", fp);
+    put_quoted(fp, opts && opts->title ? opts->title : "Heatmap (clustered, average linkage)");
+    fputs(" font ',12'\n", fp);
+    put_tics(fp, "x", col_labels, cols, nc);
+    put_tics(fp, "y", row_labels, rows, nr);
+    fputs("set xtics rotate by 45 right scale 0\nset ytics scale 0\n", fp);
+    fprintf(fp, "set xrange [-0.5:%zu.5]\nset yrange [%zu.5:-0.5]\n", nc - 1, nr - 1);
+    fprintf(fp, "set cbrange [" NUM ":" NUM "]\n", lo, hi);
+    if (value_label) {
+        fputs("set cblabel ", fp);
+        put_quoted(fp, value_label);
+        fputc('\n', fp);
+    }
+    fputs("set palette defined (0 '#fff7ec', 0.35 '#fdbb84', 0.7 '#d7301f', 1 '#7f0000')\n", fp);
+    fprintf(fp, "set size ratio " NUM "\nunset key\nset tics nomirror\n", (double)nr / (double)nc);
+    fputs("plot $map matrix with image pixels", fp);
+    if (nr <= 20 && nc <= 20)
+        /* Dark cells get white figures, light cells black ones. */
+        fprintf(fp, ", \\\n     $map matrix using 1:2:(sprintf('%%.2f', $3)):($3 > " NUM
+                    " ? 0xffffff : 0x000000) with labels tc rgb variable font ',8'",
+                lo + 0.6 * (hi - lo));
+    fputc('\n', fp);
+    return finish(fp, err);
+}
+
+/* ---- Curves ---- */
+
+static int check_series(const fface_plot_series *s, size_t n, fface_error *err)
+{
+    if (!s || n == 0)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "no series to plot");
+    for (size_t i = 0; i < n; i++) {
+        if (!s[i].label)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "series %zu has no label", i + 1);
+        if (s[i].n == 0 || !s[i].x || !s[i].y)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "series '%s' has no points", s[i].label);
+        for (size_t k = 0; k < s[i].n; k++) {
+            if (!isfinite(s[i].x[k]) || !isfinite(s[i].y[k]))
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "series '%s': point %zu is not finite",
+                                       s[i].label, k + 1);
+            if (k > 0 && s[i].x[k] < s[i].x[k - 1])
+                return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "series '%s': x decreases at point %zu",
+                                       s[i].label, k + 1);
+        }
+    }
+    return FFACE_OK;
+}
+
+int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_series *series,
+                      size_t n, const char *xlabel, const char *ylabel, fface_error *err)
+{
+    int rc = check_series(series, n, err);
+    if (rc)
+        return rc;
+    put_header(fp, opts, "curves", 900, 480);
+    for (size_t i = 0; i < n; i++) {
+        fprintf(fp, "$s%zu << EOD\n", i + 1);
+        for (size_t k = 0; k < series[i].n; k++)
+            fprintf(fp, NUM " " NUM "\n", series[i].x[k], series[i].y[k]);
+        fputs("EOD\n", fp);
+    }
+    fputs("set title ", fp);
+    put_quoted(fp, opts && opts->title ? opts->title : "Curves");
+    fputs(" font ',12'\n", fp);
+    if (xlabel) {
+        fputs("set xlabel ", fp);
+        put_quoted(fp, xlabel);
+        fputc('\n', fp);
+    }
+    if (ylabel) {
+        fputs("set ylabel ", fp);
+        put_quoted(fp, ylabel);
+        fputc('\n', fp);
+    }
+    fputs("set grid lc rgb '#dddddd'\nset key outside right top Left reverse\nset offsets 0, 0, graph 0.05, graph 0.05\n", fp);
+    fputs("plot ", fp);
+    for (size_t i = 0; i < n; i++) {
+        fprintf(fp, "%s$s%zu using 1:2 with lines lw 2 lc rgb '%s' title ", i ? ", \\\n     " : "", i + 1,
+                palette[i % NPALETTE]);
+        put_quoted(fp, series[i].label);
+    }
+    fputc('\n', fp);
+    return finish(fp, err);
+}
+
+/* ---- Areas of a complex expression ---- */
+
+/* Where each area sits on a face of width 1.5 and height 1.9 centred at the origin: centre of
+ * the right-hand copy (x >= 0; paired areas are mirrored), full width and height of its ellipse. */
+static const struct shape {
+    const char *name, *alias, *label;
+    double x, y, w, h;
+    int paired;
+} shapes[] = {
+    {"brows", "F1", "brows", 0.33, 0.52, 0.42, 0.11, 1},
+    {"upper_eyelids", "F2", "upper eyelids", 0.33, 0.385, 0.32, 0.08, 1},
+    {"eyes", "F3", "eyes (gaze)", 0.33, 0.29, 0.17, 0.09, 1},
+    {"lower_eyelids", "F4", "lower eyelids", 0.33, 0.195, 0.32, 0.08, 1},
+    {"nose", "F5", "nose", 0.0, 0.0, 0.22, 0.30, 0},
+    {"cheeks", "F6", "cheeks", 0.48, -0.10, 0.26, 0.26, 1},
+    {"upper_lip", "F7", "upper lip", 0.0, -0.35, 0.50, 0.11, 0},
+    {"lower_lip", "F8", "lower lip", 0.0, -0.49, 0.44, 0.11, 0},
+};
+#define NSHAPES (sizeof shapes / sizeof shapes[0])
+
+static const char *const source_name[] = {"neutral", "felt", "fake"};
+static const char *const source_colour[] = {"#bdbdbd", "#2166ac", "#d6604d"};
+
+int fface_plot_source_parse(const char *text, fface_plot_source *source, fface_error *err)
+{
+    for (int i = 0; i < 3; i++) {
+        size_t k = 0;
+        while (text && text[k] && source_name[i][k] &&
+               tolower((unsigned char)text[k]) == source_name[i][k])
+            k++;
+        if (text && !text[k] && !source_name[i][k]) {
+            *source = (fface_plot_source)i;
+            return FFACE_OK;
+        }
+    }
+    return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "'%s' is not a source (felt, fake or neutral)",
+                           text ? text : "(null)");
+}
+
+static long shape_index(const char *name)
+{
+    for (size_t i = 0; name && i < NSHAPES; i++)
+        if (strcmp(name, shapes[i].name) == 0 || strcmp(name, shapes[i].alias) == 0)
+            return (long)i;
+    return -1;
+}
+
+/* areas indexed by shape; slot NULL = the area was not given. */
+static int match_areas(const fface_plot_area *areas, size_t n, const fface_plot_area **by_shape,
+                       fface_error *err)
+{
+    if (!areas || n == 0)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "no area to draw");
+    for (size_t i = 0; i < NSHAPES; i++)
+        by_shape[i] = NULL;
+    for (size_t i = 0; i < n; i++) {
+        long k = shape_index(areas[i].name);
+        if (k < 0)
+            return fface_error_set(err, FFACE_ENOTFOUND, NULL, 0, 0,
+                                   "area '%s' is not one the face diagram knows (brows, upper_eyelids, eyes, "
+                                   "lower_eyelids, nose, cheeks, upper_lip, lower_lip or F1..F8)",
+                                   areas[i].name ? areas[i].name : "(null)");
+        if (by_shape[k])
+            return fface_error_set(err, FFACE_EDUP, NULL, 0, 0, "area '%s' is given twice", shapes[k].name);
+        if ((unsigned)areas[i].source > FFACE_PLOT_SOURCE_FAKE)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "area '%s' has no valid source", shapes[k].name);
+        by_shape[k] = &areas[i];
+    }
+    return FFACE_OK;
+}
+
+static void put_ellipse(FILE *fp, int *obj, double x, double y, double w, double h, const fface_plot_area *a)
+{
+    fprintf(fp, "set object %d ellipse center " NUM "," NUM " size " NUM "," NUM " front ", (*obj)++, x, y, w, h);
+    if (a)
+        fprintf(fp, "fc rgb '%s' fs solid 0.9 border lc rgb '#333333' lw 1\n", source_colour[a->source]);
+    else
+        fputs("fs empty border lc rgb '#999999' dt 2 lw 1\n", fp);
+}
+
+static void put_degree(char *buf, size_t n, const char *what, double v)
+{
+    if (isnan(v))
+        snprintf(buf, n, "%s   -  ", what);
+    else
+        snprintf(buf, n, "%s %+.2f", what, v);
+}
+
+static void put_area_row(FILE *fp, size_t k, const fface_plot_area *a, double y)
+{
+    char f[32], g[32], line[160];
+    if (a) {
+        put_degree(f, sizeof f, "felt", a->felt);
+        put_degree(g, sizeof g, "fake", a->fake);
+        snprintf(line, sizeof line, "F%zu %-14s %-8s %s  %s", k + 1, shapes[k].label, source_name[a->source], f, g);
+    } else {
+        snprintf(line, sizeof line, "F%zu %-14s (not given)", k + 1, shapes[k].label);
+    }
+    fputs("set label ", fp);
+    put_quoted(fp, line);
+    fprintf(fp, " at 1.0," NUM " left font 'Monospace,9'\n", y);
+}
+
+static void put_legend_entry(FILE *fp, fface_plot_source s, const char *name, int first)
+{
+    char title[200];
+    if (name)
+        snprintf(title, sizeof title, "%s: %s", source_name[s], name);
+    else
+        snprintf(title, sizeof title, "%s", source_name[s]);
+    fprintf(fp, "%sNaN with boxes fs solid 0.9 border lc rgb '#333333' fc rgb '%s' title ", first ? "" : ", ",
+            source_colour[s]);
+    put_quoted(fp, title);
+}
+
+int fface_plot_areas(FILE *fp, const fface_plot_opts *opts, const fface_plot_area *areas, size_t n,
+                     const char *felt_name, const char *fake_name, fface_error *err)
+{
+    const fface_plot_area *by_shape[NSHAPES];
+    int rc = match_areas(areas, n, by_shape, err);
+    if (rc)
+        return rc;
+    put_header(fp, opts, "areas", 980, 560);
+    fputs("set title ", fp);
+    put_quoted(fp, opts && opts->title ? opts->title : "Facial areas by source");
+    fputs(" font ',12'\n", fp);
+    fputs("unset border\nunset tics\nset size ratio -1\nset xrange [-0.95:2.75]\nset yrange [-1.05:1.05]\n", fp);
+    int obj = 1;
+    /* The face outline, behind the areas. */
+    fprintf(fp, "set object %d ellipse center 0,0 size 1.5,1.9 back fs empty border lc rgb '#555555' lw 2\n", obj++);
+    for (size_t k = 0; k < NSHAPES; k++) {
+        const struct shape *s = &shapes[k];
+        put_ellipse(fp, &obj, s->x, s->y, s->w, s->h, by_shape[k]);
+        if (s->paired)
+            put_ellipse(fp, &obj, -s->x, s->y, s->w, s->h, by_shape[k]);
+        fprintf(fp, "set label 'F%zu' at " NUM "," NUM " center front font ',8'\n", k + 1,
+                s->paired ? s->x + s->w / 2 + 0.06 : s->w / 2 + 0.06, s->y);
+    }
+    fputs("set label 'area              source   degrees' at 1.0,0.62 left font 'Monospace,9'\n", fp);
+    for (size_t k = 0; k < NSHAPES; k++)
+        put_area_row(fp, k, by_shape[k], 0.52 - 0.1 * (double)k);
+    fputs("set key at graph 1, graph 0.12 right bottom box opaque samplen 2\nplot ", fp);
+    put_legend_entry(fp, FFACE_PLOT_SOURCE_FELT, felt_name, 1);
+    put_legend_entry(fp, FFACE_PLOT_SOURCE_FAKE, fake_name, 0);
+    put_legend_entry(fp, FFACE_PLOT_SOURCE_NEUTRAL, NULL, 0);
+    fputc('\n', fp);
+    return finish(fp, err);
+}

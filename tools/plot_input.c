@@ -1,0 +1,671 @@
+/* `fuzzyface plot`: loading the input of each plot kind (libraries, similarity CSV, .fap files,
+ * rule bases, complex-expression JSON) and handing it to the library's script writers.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "plot_input.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <jansson.h>
+
+#include "cli.h"
+#include "fuzzyface/similarity.h"
+
+void plot_args_default(plot_args *pa)
+{
+    memset(pa, 0, sizeof *pa);
+    pa->divisor = 15;
+    pa->lo = 0;
+    pa->hi = 1;
+}
+
+static char *dup(const char *s)
+{
+    char *d = malloc(strlen(s) + 1);
+    return d ? strcpy(d, s) : NULL;
+}
+
+static const char *const kinds[] = {"membership", "heatmap", "rules", "fap", "areas"};
+
+int plot_kind_known(const char *kind)
+{
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+        if (strcmp(kind, kinds[i]) == 0)
+            return 1;
+    return 0;
+}
+
+int plot_parse_faps(const char *text, int *faps, size_t *n)
+{
+    unsigned char mask[FFACE_NFAPS + 1];
+    fface_error err;
+    if (fface_fapset_parse(text, NULL, mask, &err) != FFACE_OK)
+        return 0;
+    *n = 0;
+    for (int k = 1; k <= FFACE_NFAPS; k++)
+        if (mask[k])
+            faps[(*n)++] = k;
+    return *n > 0;
+}
+
+static int nargs_ok(const plot_args *pa, int lo, int hi, const char *what)
+{
+    if (pa->nargs < lo || pa->nargs > hi)
+        return cli_usage_error("plot", "%s takes %s", pa->kind, what);
+    return CLI_OK;
+}
+
+static const char *base_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* ---- Libraries and fuzzification (membership, heatmap LIB) ---- */
+
+static int load_library(const plot_args *pa, const char *path, plot_input *in)
+{
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_library_load(path, &in->lib, &err) != FFACE_OK)
+        return cli_report(&err);
+    fface_ranges r;
+    int rc;
+    if (!pa->ranges || strcmp(pa->ranges, "library") == 0) {
+        const fface_library *libs[1] = {in->lib};
+        rc = fface_ranges_from_libraries(libs, 1, &r);
+        if (rc != FFACE_OK)
+            fface_error_set(&err, rc, path, 0, 0, "cannot take FAP ranges from the library");
+    } else {
+        rc = fface_ranges_load(pa->ranges, &r, &err);
+    }
+    if (rc != FFACE_OK)
+        return cli_report(&err);
+    fface_fuzzifier_init(&in->fz, &r, pa->divisor);
+    fface_library_fuzzify(in->lib, &in->fz);
+    return CLI_OK;
+}
+
+static const fface_expr *find_expr(const plot_input *in, const char *name, const char *path)
+{
+    const fface_expr *e = fface_library_find(in->lib, name);
+    if (!e)
+        cli_error("%s: no expression '%s' in the library", path, name);
+    return e;
+}
+
+static int load_membership(const plot_args *pa, plot_input *in)
+{
+    int rc = nargs_ok(pa, 2, 3, "LIB EXPR [EXPR2]");
+    if (rc || (rc = load_library(pa, pa->args[0], in)) != CLI_OK)
+        return rc;
+    in->a = find_expr(in, pa->args[1], pa->args[0]);
+    in->b = pa->nargs == 3 ? find_expr(in, pa->args[2], pa->args[0]) : NULL;
+    if (!in->a || (pa->nargs == 3 && !in->b))
+        return CLI_FAIL;
+    in->faps = pa->faps;
+    in->nfaps = pa->nfaps;
+    return CLI_OK;
+}
+
+/* ---- Heatmaps ---- */
+
+static int alloc_labels(plot_input *in, size_t nr, size_t nc)
+{
+    in->row_labels = calloc(nr ? nr : 1, sizeof *in->row_labels);
+    in->col_labels = calloc(nc ? nc : 1, sizeof *in->col_labels);
+    in->nrow_labels = nr;
+    in->ncol_labels = nc;
+    in->m = nr && nc ? gsl_matrix_alloc(nr, nc) : NULL;
+    if (!in->row_labels || !in->col_labels || !in->m) {
+        cli_error("out of memory for a %zu x %zu matrix", nr, nc);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+struct matrix_fill {
+    gsl_matrix *m;
+};
+
+static int fill_row(const fface_sim_row *row, void *user)
+{
+    struct matrix_fill *f = user;
+    for (size_t j = 0; j < row->ncols; j++)
+        gsl_matrix_set(f->m, row->row, j, row->sim[j]);
+    return 0;
+}
+
+static int library_matrix(const plot_args *pa, plot_input *in)
+{
+    fface_simopts so;
+    fface_simopts_default(&so);
+    so.fuzzifier = &in->fz;
+    fface_error err;
+    fface_error_clear(&err);
+    if (pa->measure && fface_simopts_set_measure(&so, pa->measure, &err) != FFACE_OK)
+        return cli_report(&err);
+    if (pa->owa && fface_owa_parse(pa->owa, &so.owa, &err) != FFACE_OK)
+        return cli_report(&err);
+    size_t n = in->lib->n;
+    if (n == 0) {
+        cli_error("%s: the library holds no expression", pa->args[0]);
+        return CLI_FAIL;
+    }
+    const fface_expr **list = malloc(n * sizeof *list);
+    if (!list || alloc_labels(in, n, n) != CLI_OK) {
+        free(list);
+        return CLI_FAIL;
+    }
+    for (size_t i = 0; i < n; i++) {
+        list[i] = &in->lib->expr[i];
+        in->row_labels[i] = dup(in->lib->expr[i].name);
+        in->col_labels[i] = dup(in->lib->expr[i].name);
+    }
+    struct matrix_fill fill = {in->m};
+    int rc = fface_similarity_matrix(list, n, list, n, &so, NULL, 0, fill_row, &fill, &err);
+    free(list);
+    if (rc != FFACE_OK)
+        return cli_report(&err);
+    snprintf(in->value_label, sizeof in->value_label, "similarity (%s, %s)", pa->measure ? pa->measure : "resemblance",
+             pa->owa ? pa->owa : "mean");
+    snprintf(in->title, sizeof in->title, "Similarity of the expressions of %s", base_name(pa->args[0]));
+    return CLI_OK;
+}
+
+/* One CSV record: fields split at ',' with RFC 4180 quotes. Returns the number of fields
+ * (at most cap), or -1 for an unterminated quote. The fields point into line, which is edited. */
+static long csv_split(char *line, char **fields, size_t cap)
+{
+    size_t n = 0;
+    char *p = line;
+    for (;;) {
+        char *out = p, *start = p;
+        if (*p == '"') {
+            p++;
+            for (;;) {
+                if (!*p)
+                    return -1;
+                if (*p == '"' && p[1] == '"') {
+                    *out++ = '"';
+                    p += 2;
+                } else if (*p == '"') {
+                    p++;
+                    break;
+                } else {
+                    *out++ = *p++;
+                }
+            }
+            if (*p && *p != ',')
+                return -1;
+        } else {
+            while (*p && *p != ',')
+                p++;
+            out = p;
+        }
+        char sep = *p;
+        *out = '\0';
+        if (n < cap)
+            fields[n] = start;
+        n++;
+        if (!sep)
+            return (long)n;
+        p++;
+    }
+}
+
+/* Read the next line into a growing buffer without its line end. 0 at end of file. */
+static int read_line(FILE *fp, char **buf, size_t *cap)
+{
+    size_t len = 0;
+    int c;
+    if ((c = fgetc(fp)) == EOF)
+        return 0;
+    do {
+        if (c == '\n')
+            break;
+        if (len + 2 > *cap) {
+            size_t ncap = *cap ? 2 * *cap : 256;
+            char *nb = realloc(*buf, ncap);
+            if (!nb)
+                return -1;
+            *buf = nb;
+            *cap = ncap;
+        }
+        (*buf)[len++] = (char)c;
+    } while ((c = fgetc(fp)) != EOF);
+    if (len > 0 && (*buf)[len - 1] == '\r')
+        len--;
+    if (!*buf && !(*buf = malloc(*cap = 1)))
+        return -1;
+    (*buf)[len] = '\0';
+    return 1;
+}
+
+#define MAX_MATRIX 2000
+
+struct csv_state {
+    const char *path;
+    FILE *fp;
+    char *line;
+    size_t cap;
+    long lineno;
+    char **fields;
+};
+
+static int csv_error(const struct csv_state *cs, const char *fmt, const char *detail)
+{
+    fprintf(stderr, "%s:%ld: ", cs->path, cs->lineno);
+    fprintf(stderr, fmt, detail);
+    fputc('\n', stderr);
+    return CLI_FAIL;
+}
+
+static int csv_next(struct csv_state *cs, long *nf)
+{
+    int got;
+    do {
+        got = read_line(cs->fp, &cs->line, &cs->cap);
+        cs->lineno++;
+    } while (got == 1 && cs->line[strspn(cs->line, " \t")] == '\0');
+    if (got <= 0)
+        return got;
+    *nf = csv_split(cs->line, cs->fields, MAX_MATRIX + 2);
+    return 1;
+}
+
+static int csv_header(struct csv_state *cs, plot_input *in, size_t *nc)
+{
+    long nf = 0;
+    int got = csv_next(cs, &nf);
+    if (got < 0)
+        return csv_error(cs, "%s", "out of memory");
+    if (got == 0)
+        return csv_error(cs, "%s", "empty file: expected a header row of column names");
+    if (nf < 0)
+        return csv_error(cs, "%s", "unterminated quoted field");
+    if (nf < 2 || nf > MAX_MATRIX + 1)
+        return csv_error(cs, "header has %s: expected an empty corner cell and 1..2000 column names",
+                         nf < 2 ? "no column name" : "too many columns");
+    *nc = (size_t)nf - 1;
+    in->col_labels = calloc(*nc, sizeof *in->col_labels);
+    if (!in->col_labels)
+        return csv_error(cs, "%s", "out of memory");
+    in->ncol_labels = *nc;
+    for (size_t j = 0; j < *nc; j++) {
+        if (!cs->fields[j + 1][0])
+            return csv_error(cs, "column %s has an empty name", "");
+        if (!(in->col_labels[j] = dup(cs->fields[j + 1])))
+            return csv_error(cs, "%s", "out of memory");
+    }
+    return CLI_OK;
+}
+
+/* Rows go into a growing array of values, then into the matrix once their number is known. */
+static int csv_rows(struct csv_state *cs, plot_input *in, size_t nc, double **vals, size_t *nr)
+{
+    size_t cap = 0;
+    long nf;
+    int got;
+    while ((got = csv_next(cs, &nf)) == 1) {
+        char want[64];
+        snprintf(want, sizeof want, "%zu", nc + 1);
+        if (nf < 0)
+            return csv_error(cs, "%s", "unterminated quoted field");
+        if (nf != (long)nc + 1)
+            return csv_error(cs, "row has the wrong number of fields: expected %s (name, then one value per column)", want);
+        if (*nr == MAX_MATRIX)
+            return csv_error(cs, "more than %s rows", "2000");
+        if (*nr == cap) {
+            cap = cap ? 2 * cap : 16;
+            double *nv = realloc(*vals, cap * nc * sizeof **vals);
+            char **nl = realloc(in->row_labels, cap * sizeof *nl);
+            if (nl)
+                in->row_labels = nl;
+            if (!nv || !nl) {
+                if (nv)
+                    *vals = nv;
+                return csv_error(cs, "%s", "out of memory");
+            }
+            *vals = nv;
+        }
+        in->row_labels[*nr] = dup(cs->fields[0]);
+        in->nrow_labels = *nr + 1;
+        if (!in->row_labels[*nr] || !cs->fields[0][0])
+            return csv_error(cs, "%s", !cs->fields[0][0] ? "row has an empty name" : "out of memory");
+        (*nr)++;
+        for (size_t j = 0; j < nc; j++) {
+            double v;
+            if (!cli_parse_double(cs->fields[j + 1], &v))
+                return csv_error(cs, "'%s' is not a finite number", cs->fields[j + 1]);
+            (*vals)[(*nr - 1) * nc + j] = v;
+        }
+    }
+    if (got < 0)
+        return csv_error(cs, "%s", "out of memory");
+    if (*nr == 0)
+        return csv_error(cs, "%s", "no data row after the header");
+    return CLI_OK;
+}
+
+static int csv_matrix(const char *path, plot_input *in)
+{
+    struct csv_state cs = {path, fopen(path, "r"), NULL, 0, 0, malloc((MAX_MATRIX + 2) * sizeof(char *))};
+    if (!cs.fp || !cs.fields) {
+        cli_error("%s: cannot open: %s", path, cs.fp ? "out of memory" : strerror(errno));
+        if (cs.fp)
+            fclose(cs.fp);
+        free(cs.fields);
+        return CLI_FAIL;
+    }
+    size_t nc = 0, nr = 0;
+    double *vals = NULL;
+    int rc = csv_header(&cs, in, &nc);
+    if (rc == CLI_OK)
+        rc = csv_rows(&cs, in, nc, &vals, &nr);
+    if (rc == CLI_OK && !(in->m = gsl_matrix_alloc(nr, nc)))
+        rc = csv_error(&cs, "%s", "out of memory");
+    if (rc == CLI_OK) {
+        for (size_t i = 0; i < nr; i++)
+            for (size_t j = 0; j < nc; j++)
+                gsl_matrix_set(in->m, i, j, vals[i * nc + j]);
+    }
+    free(vals);
+    free(cs.line);
+    free(cs.fields);
+    fclose(cs.fp);
+    snprintf(in->value_label, sizeof in->value_label, "value");
+    snprintf(in->title, sizeof in->title, "%s", base_name(path));
+    return rc;
+}
+
+static int labels_equal(char **a, char **b, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (strcmp(a[i], b[i]) != 0)
+            return 0;
+    return 1;
+}
+
+/* A library file starts with '<' (XML); anything else is read as a CSV matrix. */
+static int looks_like_xml(const char *path)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return 0;
+    int c;
+    while ((c = fgetc(fp)) != EOF && isspace(c))
+        ;
+    fclose(fp);
+    return c == '<';
+}
+
+static int load_heatmap(const plot_args *pa, plot_input *in)
+{
+    int rc = nargs_ok(pa, 1, 1, "one MATRIX.csv or one library");
+    if (rc)
+        return rc;
+    const char *path = pa->args[0];
+    if (looks_like_xml(path)) {
+        if ((rc = load_library(pa, path, in)) != CLI_OK || (rc = library_matrix(pa, in)) != CLI_OK)
+            return rc;
+    } else if ((rc = csv_matrix(path, in)) != CLI_OK) {
+        return rc;
+    }
+    in->lo = pa->lo;
+    in->hi = pa->hi;
+    if (pa->no_cluster)
+        return CLI_OK;
+    size_t nr = in->m->size1, nc = in->m->size2;
+    in->rows = gsl_permutation_alloc(nr);
+    in->cols = gsl_permutation_alloc(nc);
+    if (!in->rows || !in->cols) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    int symmetric = nr == nc && labels_equal(in->row_labels, in->col_labels, nr);
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_plot_heatmap_order(in->m, symmetric, in->rows, in->cols, &err) != FFACE_OK) {
+        fface_error_set(&err, err.code, path, 0, 0, "%.400s", err.message);
+        return cli_report(&err);
+    }
+    return CLI_OK;
+}
+
+/* ---- FAP curves ---- */
+
+static int fap_series(plot_input *in, const int *faps, size_t nfaps, const char *path)
+{
+    const fface_fap_anim *an = in->anim;
+    in->series = calloc(nfaps, sizeof *in->series);
+    in->series_labels = calloc(nfaps, sizeof *in->series_labels);
+    in->points = malloc(2 * nfaps * (size_t)(an->nframes ? an->nframes : 1) * sizeof *in->points);
+    if (!in->series || !in->series_labels || !in->points) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    double *p = in->points;
+    for (size_t i = 0; i < nfaps; i++) {
+        fface_plot_series *s = &in->series[in->nseries];
+        s->x = p;
+        s->y = p + an->nframes;
+        for (long f = 0; f < an->nframes; f++)
+            if (an->frames[f].active[faps[i]]) {
+                p[s->n] = (double)an->frames[f].number / an->header.fps;
+                p[an->nframes + (long)s->n] = an->frames[f].value[faps[i]];
+                s->n++;
+            }
+        p += 2 * an->nframes;
+        if (s->n == 0) {
+            cli_error("%s: FAP %d is not set in any frame", path, faps[i]);
+            return CLI_FAIL;
+        }
+        const fface_fap_info *info = fface_fap_by_number(faps[i]);
+        char label[160];
+        snprintf(label, sizeof label, "FAP %d %s (%s)", faps[i], info ? info->name : "",
+                 info ? fface_fapu_symbol(info->unit) : "");
+        if (!(in->series_labels[in->nseries] = dup(label))) {
+            cli_error("out of memory");
+            return CLI_FAIL;
+        }
+        s->label = in->series_labels[in->nseries++];
+    }
+    return CLI_OK;
+}
+
+static int load_fap(const plot_args *pa, plot_input *in)
+{
+    int rc = nargs_ok(pa, 1, 1, "one FILE.fap");
+    if (rc)
+        return rc;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_fap_anim_load(pa->args[0], &in->anim, &err) != FFACE_OK)
+        return cli_report(&err);
+    int faps[FFACE_NFAPS];
+    size_t n = pa->nfaps;
+    memcpy(faps, pa->faps, sizeof faps);
+    if (n == 0) {
+        /* Default: every low-level FAP the file sets at least once (FAP 1 and 2 are codes). */
+        long count[FFACE_NFAPS + 1];
+        double mn[FFACE_NFAPS + 1], mx[FFACE_NFAPS + 1];
+        fface_fap_anim_stats(in->anim, count, mn, mx);
+        for (int k = 3; k <= FFACE_NFAPS; k++)
+            if (count[k] > 0)
+                faps[n++] = k;
+        if (n == 0) {
+            cli_error("%s: no FAP is set in any frame", pa->args[0]);
+            return CLI_FAIL;
+        }
+    }
+    for (size_t i = 0; i < n; i++)
+        if (faps[i] < 3) {
+            cli_error("FAP %d holds viseme or expression codes, not a value over time", faps[i]);
+            return CLI_FAIL;
+        }
+    snprintf(in->title, sizeof in->title, "FAP curves of %s (%g fps)",
+             in->anim->header.name && in->anim->header.name[0] ? in->anim->header.name : base_name(pa->args[0]),
+             in->anim->header.fps);
+    return fap_series(in, faps, n, pa->args[0]);
+}
+
+/* ---- Areas of a complex expression (JSON of `fuzzyface complex --format json`) ---- */
+
+/* The first member of obj among the names given (the complex command's spelling, then a
+ * shorter one), or NULL. */
+static json_t *member(json_t *obj, const char *name, const char *alt)
+{
+    json_t *v = json_object_get(obj, name);
+    return v ? v : alt ? json_object_get(obj, alt) : NULL;
+}
+
+static double degree_of(json_t *area, const char *name, const char *alt)
+{
+    json_t *v = member(area, name, alt);
+    return json_is_number(v) ? json_number_value(v) : NAN;
+}
+
+static int json_area(const char *path, size_t i, json_t *o, plot_input *in)
+{
+    json_t *name = member(o, "area", "name"), *src = json_object_get(o, "source");
+    if (!json_is_object(o) || !json_is_string(name) || !json_is_string(src)) {
+        cli_error("%s: areas[%zu] needs the strings \"area\" and \"source\"", path, i);
+        return CLI_FAIL;
+    }
+    fface_plot_area *a = &in->areas[i];
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_plot_source_parse(json_string_value(src), &a->source, &err) != FFACE_OK) {
+        cli_error("%s: areas[%zu]: %s", path, i, err.message);
+        return CLI_FAIL;
+    }
+    if (!(in->area_names[i] = dup(json_string_value(name)))) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    a->name = in->area_names[i];
+    a->felt = degree_of(o, "felt_degree", "felt");
+    a->fake = degree_of(o, "fake_degree", "fake");
+    in->nareas = i + 1;
+    return CLI_OK;
+}
+
+static int json_names(json_t *root, plot_input *in)
+{
+    json_t *felt = member(root, "felt", NULL), *fake = member(root, "fake", NULL), *type = json_object_get(root, "type");
+    if (json_is_string(felt) && json_string_length(felt) > 0 && !(in->felt = dup(json_string_value(felt))))
+        return CLI_FAIL;
+    if (json_is_string(fake) && json_string_length(fake) > 0 && !(in->fake = dup(json_string_value(fake))))
+        return CLI_FAIL;
+    const char *t = json_is_string(type) ? json_string_value(type) : "complex";
+    if (in->felt && in->fake)
+        snprintf(in->title, sizeof in->title, "%s: felt %s, fake %s", t, in->felt, in->fake);
+    else
+        snprintf(in->title, sizeof in->title, "%s %s", t, in->felt ? in->felt : in->fake ? in->fake : "expression");
+    return CLI_OK;
+}
+
+static int load_areas(const plot_args *pa, plot_input *in)
+{
+    int rc = nargs_ok(pa, 1, 1, "one RESULT.json");
+    if (rc)
+        return rc;
+    const char *path = pa->args[0];
+    json_error_t je;
+    json_t *root = json_load_file(path, JSON_REJECT_DUPLICATES, &je);
+    if (!root) {
+        fprintf(stderr, "%s:%d:%d: %s\n", path, je.line, je.column, je.text);
+        return CLI_FAIL;
+    }
+    json_t *areas = json_object_get(root, "areas");
+    size_t n = json_array_size(areas);
+    if (!json_is_array(areas) || n == 0 || n > FFACE_MAX_AREAS) {
+        cli_error("%s: expected an object with a non-empty array \"areas\" (as `fuzzyface complex --format json` writes)", path);
+        json_decref(root);
+        return CLI_FAIL;
+    }
+    in->areas = calloc(n, sizeof *in->areas);
+    in->area_names = calloc(n, sizeof *in->area_names);
+    rc = in->areas && in->area_names ? json_names(root, in) : CLI_FAIL;
+    if (rc != CLI_OK)
+        cli_error("out of memory");
+    for (size_t i = 0; rc == CLI_OK && i < n; i++)
+        rc = json_area(path, i, json_array_get(areas, i), in);
+    json_decref(root);
+    return rc;
+}
+
+/* ---- Dispatch ---- */
+
+int plot_input_load(const plot_args *pa, plot_input *in)
+{
+    memset(in, 0, sizeof *in);
+    int rc;
+    if (strcmp(pa->kind, "membership") == 0) {
+        in->kind = PLOT_MEMBERSHIP;
+        rc = load_membership(pa, in);
+    } else if (strcmp(pa->kind, "heatmap") == 0) {
+        in->kind = PLOT_HEATMAP;
+        rc = load_heatmap(pa, in);
+    } else if (strcmp(pa->kind, "fap") == 0) {
+        in->kind = PLOT_FAP;
+        rc = load_fap(pa, in);
+    } else {
+        in->kind = PLOT_AREAS;
+        rc = load_areas(pa, in);
+    }
+    if (rc != CLI_OK)
+        plot_input_free(in);
+    return rc;
+}
+
+int plot_input_write(const plot_input *in, FILE *fp, const fface_plot_opts *opts, fface_error *err)
+{
+    fface_plot_opts o = *opts;
+    if (!o.title && in->title[0])
+        o.title = in->title;
+    switch (in->kind) {
+    case PLOT_MEMBERSHIP:
+        return fface_plot_membership(fp, &o, in->a, in->b, in->faps, in->nfaps, &in->fz, err);
+    case PLOT_HEATMAP:
+        return fface_plot_heatmap(fp, &o, in->m, (const char *const *)in->row_labels,
+                                  (const char *const *)in->col_labels, in->rows, in->cols, in->lo, in->hi,
+                                  in->value_label, err);
+    case PLOT_FAP:
+        return fface_plot_curves(fp, &o, in->series, in->nseries, "time (s)", "value (FAPU)", err);
+    case PLOT_RULES:
+        break;
+    case PLOT_AREAS:
+        return fface_plot_areas(fp, &o, in->areas, in->nareas, in->felt, in->fake, err);
+    }
+    return fface_error_set(err, FFACE_EUNSUPPORTED, NULL, 0, 0, "plot kind not available");
+}
+
+static void free_strings(char **v, size_t n)
+{
+    for (size_t i = 0; v && i < n; i++)
+        free(v[i]);
+    free(v);
+}
+
+void plot_input_free(plot_input *in)
+{
+    fface_library_free(in->lib);
+    gsl_matrix_free(in->m);
+    free_strings(in->row_labels, in->nrow_labels);
+    free_strings(in->col_labels, in->ncol_labels);
+    gsl_permutation_free(in->rows);
+    gsl_permutation_free(in->cols);
+    fface_fap_anim_free(in->anim);
+    free(in->series);
+    free(in->points);
+    free_strings(in->series_labels, in->nseries);
+    free(in->areas);
+    free_strings(in->area_names, in->nareas);
+    free(in->felt);
+    free(in->fake);
+    memset(in, 0, sizeof *in);
+}
