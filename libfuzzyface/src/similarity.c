@@ -311,6 +311,8 @@ static int aggregate(const double *values, size_t n, const fface_simopts *opts, 
     if (n > 0 && fface_owa_apply(&opts->owa, values, n, ws->owa, &r) != FFACE_OK)
         return ws_fail(ws, "the OWA cannot aggregate %zu values%s", n,
                        opts->owa.kind == FFACE_OWA_WEIGHTS ? " (its explicit weights are for another number)" : "");
+    /* A weighted sum with weights 1/n can land an ulp outside [0,1] (n * (1/n) != 1 in binary). */
+    r = r < 0 ? 0 : r > 1 ? 1 : r;
     *result = fface_similarity_truncate(r, opts->truncate_decimals);
     return FFACE_OK;
 }
