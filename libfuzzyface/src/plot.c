@@ -537,6 +537,23 @@ static void put_tics(FILE *fp, const char *axis, const char *const *labels, cons
     fputs(")\n", fp);
 }
 
+/* gsl_permutation_valid would report through GSL's error handler, which is the program's, not
+ * ours: check by hand that every index appears once. NULL (the given order) is fine. */
+static int is_permutation(const gsl_permutation *p)
+{
+    if (!p)
+        return 1;
+    unsigned char *seen = calloc(p->size ? p->size : 1, 1);
+    int ok = seen != NULL;
+    for (size_t i = 0; ok && i < p->size; i++) {
+        ok = p->data[i] < p->size && !seen[p->data[i]];
+        if (ok)
+            seen[p->data[i]] = 1;
+    }
+    free(seen);
+    return ok;
+}
+
 static int check_heatmap(const gsl_matrix *m, const char *const *rl, const char *const *cl,
                          const gsl_permutation *rows, const gsl_permutation *cols, double lo, double hi,
                          fface_error *err)
@@ -549,6 +566,8 @@ static int check_heatmap(const gsl_matrix *m, const char *const *rl, const char 
     if ((rows && rows->size != m->size1) || (cols && cols->size != m->size2))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "order sizes do not match the %zu x %zu matrix",
                                m->size1, m->size2);
+    if (!is_permutation(rows) || !is_permutation(cols))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "a display order is not a permutation");
     for (size_t i = 0; i < m->size1; i++)
         if (!rl || !rl[i])
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "row %zu has no label", i);

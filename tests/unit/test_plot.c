@@ -1,0 +1,715 @@
+/* Unit tests of the plot module: the exact polylines of membership plots (checked against the
+ * fuzzy module's analytic areas), average-linkage clustering (checked against a brute-force
+ * clustering written here from the definition), heatmap orders, and the content and error paths
+ * of every script writer. SPDX-License-Identifier: GPL-3.0-or-later */
+#include "testutil.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <gsl/gsl_rng.h>
+
+#include "fuzzyface/plot.h"
+
+/* ---- helpers ---- */
+
+/* Run a writer into memory and return the script (caller frees). */
+struct script {
+    char *text;
+    size_t len;
+    FILE *fp;
+};
+
+static FILE *script_open(struct script *s)
+{
+    s->text = NULL;
+    s->len = 0;
+    s->fp = open_memstream(&s->text, &s->len);
+    assert_non_null(s->fp);
+    return s->fp;
+}
+
+static char *script_close(struct script *s)
+{
+    fclose(s->fp);
+    return s->text;
+}
+
+static int count_of(const char *hay, const char *needle)
+{
+    int n = 0;
+    for (const char *p = strstr(hay, needle); p; p = strstr(p + 1, needle))
+        n++;
+    return n;
+}
+
+static fface_set trap(double a, double b, double c, double d)
+{
+    fface_set s;
+    assert_int_equal(fface_set_trapezoid(&s, a, b, c, d, 1, NULL), FFACE_OK);
+    return s;
+}
+
+/* Trapezoidal rule over a polyline: exact for piecewise-linear data. */
+static double polyline_area(const double *x, const double *y, size_t n)
+{
+    double a = 0;
+    for (size_t i = 1; i < n; i++)
+        a += 0.5 * (y[i] + y[i - 1]) * (x[i] - x[i - 1]);
+    return a;
+}
+
+/* ---- options ---- */
+
+static void test_opts_and_terminals(void **state)
+{
+    (void)state;
+    fface_plot_opts o;
+    memset(&o, 0x5a, sizeof o);
+    fface_plot_opts_default(&o);
+    assert_int_equal(o.terminal, FFACE_PLOT_TERM_NONE);
+    assert_int_equal(o.width, 0);
+    assert_null(o.output);
+    assert_null(o.title);
+
+    fface_plot_terminal t = FFACE_PLOT_TERM_NONE;
+    fface_error err;
+    assert_int_equal(fface_plot_terminal_from_path("a/b/fig.png", &t, &err), FFACE_OK);
+    assert_int_equal(t, FFACE_PLOT_TERM_PNG);
+    assert_int_equal(fface_plot_terminal_from_path("FIG.SVG", &t, &err), FFACE_OK);
+    assert_int_equal(t, FFACE_PLOT_TERM_SVG);
+    assert_int_equal(fface_plot_terminal_from_path("x.pdf", &t, &err), FFACE_OK);
+    assert_int_equal(t, FFACE_PLOT_TERM_PDF);
+    assert_int_equal(fface_plot_terminal_from_path("x.jpg", &t, &err), FFACE_EUNSUPPORTED);
+    assert_non_null(strstr(err.message, ".png, .svg or .pdf"));
+    assert_int_equal(fface_plot_terminal_from_path("png", &t, &err), FFACE_EUNSUPPORTED);
+    assert_int_equal(fface_plot_terminal_from_path(NULL, &t, &err), FFACE_EUNSUPPORTED);
+}
+
+static void test_header_lines(void **state)
+{
+    (void)state;
+    fface_plot_opts o;
+    fface_plot_opts_default(&o);
+    double x[2] = {0, 1}, y[2] = {2, 3};
+    fface_plot_series s = {"a", 2, x, y};
+    struct script sc;
+    static const struct {
+        fface_plot_terminal t;
+        const char *line;
+    } cases[] = {{FFACE_PLOT_TERM_PNG, "set terminal pngcairo size 640,300 "},
+                 {FFACE_PLOT_TERM_SVG, "set terminal svg size 640,300 "},
+                 {FFACE_PLOT_TERM_PDF, "set terminal pdfcairo size 6.4in,3in "}};
+    for (size_t i = 0; i < 3; i++) {
+        o.terminal = cases[i].t;
+        o.width = 640;
+        o.height = 300;
+        o.output = "it's.png";
+        assert_int_equal(fface_plot_curves(script_open(&sc), &o, &s, 1, NULL, NULL, NULL), FFACE_OK);
+        char *text = script_close(&sc);
+        assert_non_null(strstr(text, cases[i].line));
+        /* A quote in a name is doubled inside gnuplot's single quotes. */
+        assert_non_null(strstr(text, "set output 'it''s.png'\n"));
+        free(text);
+    }
+    fface_plot_opts_default(&o);
+    assert_int_equal(fface_plot_curves(script_open(&sc), &o, &s, 1, NULL, NULL, NULL), FFACE_OK);
+    char *text = script_close(&sc);
+    assert_null(strstr(text, "set terminal"));
+    assert_null(strstr(text, "set output"));
+    assert_non_null(strstr(text, "set termoption noenhanced\n"));
+    free(text);
+}
+
+/* ---- membership polylines ---- */
+
+static void test_set_rows_two_trapezoids(void **state)
+{
+    (void)state;
+    fface_set a = trap(0, 1, 2, 3), b = trap(2, 3, 4, 5);
+    double x[FFACE_PLOT_MAX_ROWS], ma[FFACE_PLOT_MAX_ROWS], mb[FFACE_PLOT_MAX_ROWS], mn[FFACE_PLOT_MAX_ROWS];
+    size_t n = fface_plot_set_rows(&a, &b, x, ma, mb, mn, FFACE_PLOT_MAX_ROWS);
+    /* Worked by hand: padding of 5% of the span 5 on each side, every corner, and the crossing
+     * of a's falling edge with b's rising edge at x = 2.5, height 0.5. */
+    const double ex[] = {-0.25, 0, 1, 2, 2.5, 3, 4, 5, 5.25};
+    const double ea[] = {0, 0, 1, 1, 0.5, 0, 0, 0, 0};
+    const double eb[] = {0, 0, 0, 0, 0.5, 1, 1, 0, 0};
+    assert_int_equal(n, 9);
+    for (size_t i = 0; i < n; i++) {
+        assert_close(x[i], ex[i], 1e-15);
+        assert_close(ma[i], ea[i], 1e-15);
+        assert_close(mb[i], eb[i], 1e-15);
+        assert_close(mn[i], fmin(ea[i], eb[i]), 1e-15);
+    }
+    /* The shaded region is M(A ∩ B) = 0.25 of the reference table. */
+    assert_close(polyline_area(x, mn, n), 0.25, 1e-15);
+    /* Sizing call. */
+    assert_int_equal(fface_plot_set_rows(&a, &b, NULL, NULL, NULL, NULL, 0), 9);
+}
+
+static void test_set_rows_edges_and_spikes(void **state)
+{
+    (void)state;
+    fface_set iv, sg;
+    assert_int_equal(fface_set_interval(&iv, 0, 1, NULL), FFACE_OK);
+    assert_int_equal(fface_set_singleton(&sg, 0.5, NULL), FFACE_OK);
+    double x[FFACE_PLOT_MAX_ROWS], ms[FFACE_PLOT_MAX_ROWS], mt[FFACE_PLOT_MAX_ROWS], mn[FFACE_PLOT_MAX_ROWS];
+    /* A crisp interval alone: vertical edges are two rows at the same x. */
+    size_t n = fface_plot_set_rows(&iv, NULL, x, ms, NULL, NULL, FFACE_PLOT_MAX_ROWS);
+    const double ex[] = {-0.05, 0, 0, 1, 1, 1.05}, es[] = {0, 0, 1, 1, 0, 0};
+    assert_int_equal(n, 6);
+    for (size_t i = 0; i < n; i++) {
+        assert_close(x[i], ex[i], 1e-15);
+        assert_close(ms[i], es[i], 1e-15);
+    }
+    /* Interval against a singleton inside it: the spike is its own row, the min is the spike. */
+    n = fface_plot_set_rows(&iv, &sg, x, ms, mt, mn, FFACE_PLOT_MAX_ROWS);
+    int spike = 0;
+    for (size_t i = 0; i < n; i++)
+        if (x[i] == 0.5 && mt[i] == 1) {
+            spike++;
+            assert_close(ms[i], 1, 0);
+            assert_close(mn[i], 1, 0);
+        } else {
+            assert_close(mt[i], 0, 0);
+        }
+    assert_int_equal(spike, 1);
+    assert_close(polyline_area(x, mn, n), 0, 0);
+    /* A lone singleton: padding of 1 on each side (zero span). */
+    n = fface_plot_set_rows(&sg, NULL, x, ms, NULL, NULL, FFACE_PLOT_MAX_ROWS);
+    assert_int_equal(n, 5);
+    assert_close(x[0], -0.5, 0);
+    assert_close(x[4], 1.5, 0);
+    assert_close(ms[2], 1, 0);
+}
+
+/* The polylines integrate to the fuzzy module's exact areas, for random trapezoids and polylines:
+ * an independent check of the crossings and vertical edges. */
+static void test_set_rows_match_exact_areas(void **state)
+{
+    (void)state;
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 20070101);
+    double x[FFACE_PLOT_MAX_ROWS], ma[FFACE_PLOT_MAX_ROWS], mb[FFACE_PLOT_MAX_ROWS], mn[FFACE_PLOT_MAX_ROWS];
+    for (int trial = 0; trial < 3000; trial++) {
+        fface_set s[2];
+        for (int k = 0; k < 2; k++) {
+            double v[4];
+            for (int i = 0; i < 4; i++)
+                v[i] = floor(gsl_rng_uniform(r) * 20) / 2;   /* shared corners and vertical edges */
+            for (int i = 1; i < 4; i++)
+                for (int j = i; j > 0 && v[j] < v[j - 1]; j--) {
+                    double t = v[j];
+                    v[j] = v[j - 1];
+                    v[j - 1] = t;
+                }
+            if (trial % 3 == 2) {
+                fface_point p[5] = {{v[0], 0}, {v[1], 0.3 + 0.7 * gsl_rng_uniform(r)},
+                                    {0.5 * (v[1] + v[2]), gsl_rng_uniform(r)}, {v[2], 1}, {v[3], 0}};
+                assert_int_equal(fface_set_polyline(&s[k], p, 5, NULL), FFACE_OK);
+            } else {
+                assert_int_equal(fface_set_trapezoid(&s[k], v[0], v[1], v[2], v[3], 0.2 + 0.8 * gsl_rng_uniform(r), NULL),
+                                 FFACE_OK);
+            }
+        }
+        size_t n = fface_plot_set_rows(&s[0], &s[1], x, ma, mb, mn, FFACE_PLOT_MAX_ROWS);
+        assert_true(n <= FFACE_PLOT_MAX_ROWS);
+        assert_close(polyline_area(x, ma, n), fface_set_area(&s[0]), 1e-12);
+        assert_close(polyline_area(x, mb, n), fface_set_area(&s[1]), 1e-12);
+        assert_close(polyline_area(x, mn, n), fface_set_area_min(&s[0], &s[1]), 1e-12);
+        for (size_t i = 1; i < n; i++)
+            assert_true(x[i] >= x[i - 1]);
+    }
+    gsl_rng_free(r);
+}
+
+/* ---- clustering ---- */
+
+static gsl_matrix *line_distances(const double *pos, size_t n)
+{
+    gsl_matrix *d = gsl_matrix_alloc(n, n);
+    for (size_t i = 0; i < n; i++)
+        for (size_t j = 0; j < n; j++)
+            gsl_matrix_set(d, i, j, fabs(pos[i] - pos[j]));
+    return d;
+}
+
+static void test_cluster_by_hand(void **state)
+{
+    (void)state;
+    /* Points 5, 0, 6, 1 on a line: {0,2} and {1,3} merge at 1, then the two pairs at the mean of
+     * |5-0| |5-1| |6-0| |6-1| = 5. The cluster holding leaf 0 comes first. */
+    const double pos[] = {5, 0, 6, 1};
+    gsl_matrix *d = line_distances(pos, 4);
+    gsl_permutation *p = gsl_permutation_alloc(4);
+    double h[3];
+    assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+    const size_t want[] = {0, 2, 1, 3};
+    for (size_t i = 0; i < 4; i++)
+        assert_int_equal(gsl_permutation_get(p, i), want[i]);
+    assert_close(h[0], 1, 0);
+    assert_close(h[1], 1, 0);
+    assert_close(h[2], 5, 1e-15);
+    gsl_matrix_free(d);
+    gsl_permutation_free(p);
+
+    /* Three points 0, 1, 10: {0,1} at 1 then 10 at (10 + 9) / 2 = 9.5, not the single-linkage 9
+     * nor the complete-linkage 10. */
+    const double pos3[] = {10, 0, 1};
+    d = line_distances(pos3, 3);
+    p = gsl_permutation_alloc(3);
+    assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+    assert_int_equal(gsl_permutation_get(p, 0), 0);
+    assert_int_equal(gsl_permutation_get(p, 1), 1);
+    assert_int_equal(gsl_permutation_get(p, 2), 2);
+    assert_close(h[0], 1, 0);
+    assert_close(h[1], 9.5, 1e-15);
+    gsl_matrix_free(d);
+    gsl_permutation_free(p);
+
+    /* One item. */
+    d = gsl_matrix_calloc(1, 1);
+    p = gsl_permutation_alloc(1);
+    assert_int_equal(fface_plot_cluster(d, p, NULL, NULL), FFACE_OK);
+    assert_int_equal(gsl_permutation_get(p, 0), 0);
+    gsl_matrix_free(d);
+    gsl_permutation_free(p);
+}
+
+/* Brute-force average linkage from the definition: the distance of two clusters is the mean of
+ * all their leaf-to-leaf distances in the original matrix. Returns the merge heights. */
+static void brute_upgma(const gsl_matrix *d, double *heights, int *cluster_of)
+{
+    size_t n = d->size1;
+    for (size_t i = 0; i < n; i++)
+        cluster_of[i] = (int)i;
+    for (size_t step = 0; step + 1 < n; step++) {
+        double best = INFINITY;
+        int bi = -1, bj = -1;
+        for (size_t ci = 0; ci < n; ci++)
+            for (size_t cj = ci + 1; cj < n; cj++) {
+                double sum = 0;
+                int cnt = 0;
+                for (size_t a = 0; a < n; a++)
+                    for (size_t b = 0; b < n; b++)
+                        if (cluster_of[a] == (int)ci && cluster_of[b] == (int)cj) {
+                            sum += gsl_matrix_get(d, a, b);
+                            cnt++;
+                        }
+                if (cnt && sum / cnt < best) {
+                    best = sum / cnt;
+                    bi = (int)ci;
+                    bj = (int)cj;
+                }
+            }
+        heights[step] = best;
+        for (size_t a = 0; a < n; a++)
+            if (cluster_of[a] == bj)
+                cluster_of[a] = bi;
+    }
+}
+
+static void test_cluster_matches_definition(void **state)
+{
+    (void)state;
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 7);
+    for (int trial = 0; trial < 40; trial++) {
+        size_t n = 2 + (size_t)gsl_rng_uniform_int(r, 11);
+        gsl_matrix *pts = gsl_matrix_alloc(n, 2);
+        for (size_t i = 0; i < n; i++) {
+            gsl_matrix_set(pts, i, 0, gsl_rng_uniform(r));
+            gsl_matrix_set(pts, i, 1, gsl_rng_uniform(r));
+        }
+        gsl_matrix *d = gsl_matrix_alloc(n, n);
+        for (size_t i = 0; i < n; i++)
+            for (size_t j = 0; j < n; j++)
+                gsl_matrix_set(d, i, j, hypot(gsl_matrix_get(pts, i, 0) - gsl_matrix_get(pts, j, 0),
+                                              gsl_matrix_get(pts, i, 1) - gsl_matrix_get(pts, j, 1)));
+        gsl_permutation *p = gsl_permutation_alloc(n);
+        double h[16], hb[16];
+        int cl[16];
+        assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+        assert_int_equal(gsl_permutation_valid(p), GSL_SUCCESS);
+        brute_upgma(d, hb, cl);
+        for (size_t s = 0; s + 1 < n; s++) {
+            assert_close(h[s], hb[s], 1e-12);
+            if (s > 0)
+                assert_true(h[s] >= h[s - 1] - 1e-12);   /* UPGMA is monotone */
+        }
+        gsl_matrix_free(pts);
+        gsl_matrix_free(d);
+        gsl_permutation_free(p);
+    }
+    gsl_rng_free(r);
+}
+
+static void test_cluster_errors(void **state)
+{
+    (void)state;
+    fface_error err;
+    gsl_matrix *rect = gsl_matrix_calloc(2, 3);
+    gsl_permutation *p2 = gsl_permutation_alloc(2), *p3 = gsl_permutation_alloc(3);
+    assert_int_equal(fface_plot_cluster(rect, p2, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "square"));
+    gsl_matrix *d = gsl_matrix_calloc(2, 2);
+    assert_int_equal(fface_plot_cluster(d, p3, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "size"));
+    assert_int_equal(fface_plot_cluster(d, NULL, NULL, &err), FFACE_EINVAL);
+    gsl_matrix_set(d, 0, 1, -1);
+    gsl_matrix_set(d, 1, 0, -1);
+    assert_int_equal(fface_plot_cluster(d, p2, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "negative"));
+    gsl_matrix_set(d, 0, 1, NAN);
+    gsl_matrix_set(d, 1, 0, NAN);
+    assert_int_equal(fface_plot_cluster(d, p2, NULL, &err), FFACE_EINVAL);
+    gsl_matrix_set(d, 0, 1, 1);
+    gsl_matrix_set(d, 1, 0, 2);
+    assert_int_equal(fface_plot_cluster(d, p2, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "symmetric"));
+    gsl_matrix_free(rect);
+    gsl_matrix_free(d);
+    gsl_permutation_free(p2);
+    gsl_permutation_free(p3);
+}
+
+static void test_heatmap_order(void **state)
+{
+    (void)state;
+    /* Similarities of 4 expressions: 0~2 (0.9) and 1~3 (0.8), the pairs far apart. */
+    const double s[4][4] = {{1, 0.1, 0.9, 0.2}, {0.1, 1, 0.15, 0.8}, {0.9, 0.15, 1, 0.1}, {0.2, 0.8, 0.1, 1}};
+    gsl_matrix *m = gsl_matrix_alloc(4, 4);
+    for (size_t i = 0; i < 4; i++)
+        for (size_t j = 0; j < 4; j++)
+            gsl_matrix_set(m, i, j, s[i][j]);
+    gsl_permutation *r = gsl_permutation_alloc(4), *c = gsl_permutation_alloc(4);
+    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, NULL), FFACE_OK);
+    const size_t want[] = {0, 2, 1, 3};
+    for (size_t i = 0; i < 4; i++) {
+        assert_int_equal(gsl_permutation_get(r, i), want[i]);
+        assert_int_equal(gsl_permutation_get(c, i), want[i]);
+    }
+    /* An asymmetric measure: the ordering uses the mean of s_ij and s_ji. */
+    gsl_matrix_set(m, 0, 2, 0.7);
+    gsl_matrix_set(m, 2, 0, 1.0);   /* the max becomes... still 1 on the diagonal */
+    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, NULL), FFACE_OK);
+    assert_int_equal(gsl_permutation_get(r, 1), 2);
+    gsl_matrix_free(m);
+
+    /* Rectangular: rows 0 and 2 have near-equal profiles, columns 0 and 2 likewise. */
+    const double v[3][3] = {{1, 5, 1.1}, {9, 0, 9.2}, {1.2, 5.1, 1.0}};
+    m = gsl_matrix_alloc(3, 3);
+    for (size_t i = 0; i < 3; i++)
+        for (size_t j = 0; j < 3; j++)
+            gsl_matrix_set(m, i, j, v[i][j]);
+    gsl_permutation *r3 = gsl_permutation_alloc(3), *c3 = gsl_permutation_alloc(3);
+    assert_int_equal(fface_plot_heatmap_order(m, 0, r3, c3, NULL), FFACE_OK);
+    assert_int_equal(gsl_permutation_get(r3, 0), 0);
+    assert_int_equal(gsl_permutation_get(r3, 1), 2);
+    assert_int_equal(gsl_permutation_get(r3, 2), 1);
+    assert_int_equal(gsl_permutation_get(c3, 1), 2);
+
+    fface_error err;
+    gsl_matrix *rect = gsl_matrix_calloc(3, 2);
+    gsl_permutation *c2 = gsl_permutation_alloc(2);
+    assert_int_equal(fface_plot_heatmap_order(rect, 1, r3, c2, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "square"));
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, c2, &err), FFACE_OK);
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r, c2, &err), FFACE_EINVAL);   /* rows size 4 != 3 */
+    gsl_matrix_set(rect, 1, 1, NAN);
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, c2, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "finite"));
+    gsl_matrix_free(m);
+    gsl_matrix_free(rect);
+    gsl_permutation_free(r);
+    gsl_permutation_free(c);
+    gsl_permutation_free(r3);
+    gsl_permutation_free(c3);
+    gsl_permutation_free(c2);
+}
+
+/* ---- heatmap script ---- */
+
+static void test_heatmap_script(void **state)
+{
+    (void)state;
+    gsl_matrix *m = gsl_matrix_alloc(2, 3);
+    const double v[2][3] = {{0.25, 0.5, 0.125}, {1, 0.75, 0}};
+    for (size_t i = 0; i < 2; i++)
+        for (size_t j = 0; j < 3; j++)
+            gsl_matrix_set(m, i, j, v[i][j]);
+    const char *rl[] = {"r0", "it's"}, *cl[] = {"c0", "c1", "c2"};
+    gsl_permutation *rows = gsl_permutation_alloc(2), *cols = gsl_permutation_alloc(3);
+    gsl_permutation_init(rows);
+    gsl_permutation_reverse(rows);   /* display row 1 first */
+    gsl_permutation_init(cols);
+    gsl_permutation_swap(cols, 0, 2);   /* c2 c1 c0 */
+    struct script sc;
+    fface_plot_opts o;
+    fface_plot_opts_default(&o);
+    assert_int_equal(fface_plot_heatmap(script_open(&sc), &o, m, rl, cl, rows, cols, 0, 1, "similarity", NULL), FFACE_OK);
+    char *text = script_close(&sc);
+    assert_non_null(strstr(text, "$map << EOD\n0 0.75 1\n0.125 0.5 0.25\nEOD\n"));
+    assert_non_null(strstr(text, "set xtics ('c2' 0, 'c1' 1, 'c0' 2)\n"));
+    assert_non_null(strstr(text, "set ytics ('it''s' 0, 'r0' 1)\n"));
+    assert_non_null(strstr(text, "set cbrange [0:1]\n"));
+    assert_non_null(strstr(text, "set cblabel 'similarity'\n"));
+    assert_non_null(strstr(text, "with labels"));
+    free(text);
+
+    /* No order: the given order. */
+    assert_int_equal(fface_plot_heatmap(script_open(&sc), &o, m, rl, cl, NULL, NULL, -1, 2, NULL, NULL), FFACE_OK);
+    text = script_close(&sc);
+    assert_non_null(strstr(text, "$map << EOD\n0.25 0.5 0.125\n1 0.75 0\nEOD\n"));
+    assert_non_null(strstr(text, "set cbrange [-1:2]\n"));
+    assert_null(strstr(text, "cblabel"));
+    free(text);
+
+    fface_error err;
+    FILE *fp = script_open(&sc);
+    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, NULL, NULL, 1, 1, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "colour range"));
+    const char *bad[] = {"r0", NULL};
+    assert_int_equal(fface_plot_heatmap(fp, &o, m, bad, cl, NULL, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "row 1 has no label"));
+    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, NULL, NULL, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, cols, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    rows->data[1] = rows->data[0];   /* not a permutation any more */
+    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, rows, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "not a permutation"));
+    gsl_matrix_set(m, 0, 0, INFINITY);
+    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, NULL, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    free(script_close(&sc));
+    gsl_matrix_free(m);
+
+    /* 21 columns: too many to print the values in the cells. */
+    m = gsl_matrix_calloc(1, 21);
+    const char *many[21];
+    for (int j = 0; j < 21; j++)
+        many[j] = "x";
+    assert_int_equal(fface_plot_heatmap(script_open(&sc), &o, m, many, many, NULL, NULL, 0, 1, NULL, NULL), FFACE_OK);
+    text = script_close(&sc);
+    assert_null(strstr(text, "with labels"));
+    free(text);
+    gsl_matrix_free(m);
+    gsl_permutation_free(rows);
+    gsl_permutation_free(cols);
+}
+
+/* ---- curves ---- */
+
+static void test_curves(void **state)
+{
+    (void)state;
+    double x[3] = {0, 0.04, 0.08}, y[3] = {-120, 35.5, 1e6};
+    double y2[2] = {1, 2};
+    fface_plot_series s[2] = {{"FAP 48 head_pitch (AU)", 3, x, y}, {"second", 2, x, y2}};
+    struct script sc;
+    assert_int_equal(fface_plot_curves(script_open(&sc), NULL, s, 2, "time (s)", "value", NULL), FFACE_OK);
+    char *text = script_close(&sc);
+    assert_non_null(strstr(text, "$s1 << EOD\n0 -120\n0.04 35.5\n0.08 1000000\nEOD\n"));
+    assert_non_null(strstr(text, "$s2 << EOD\n0 1\n0.04 2\nEOD\n"));
+    assert_non_null(strstr(text, "set xlabel 'time (s)'\n"));
+    assert_non_null(strstr(text, "title 'FAP 48 head_pitch (AU)'"));
+    assert_non_null(strstr(text, "set title 'Curves'"));
+    assert_int_equal(count_of(text, "with lines"), 2);
+    free(text);
+
+    fface_error err;
+    FILE *fp = script_open(&sc);
+    assert_int_equal(fface_plot_curves(fp, NULL, s, 0, NULL, NULL, &err), FFACE_EINVAL);
+    fface_plot_series bad = s[0];
+    bad.n = 0;
+    assert_int_equal(fface_plot_curves(fp, NULL, &bad, 1, NULL, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "no points"));
+    bad = s[0];
+    bad.label = NULL;
+    assert_int_equal(fface_plot_curves(fp, NULL, &bad, 1, NULL, NULL, &err), FFACE_EINVAL);
+    double xd[3] = {0, 1, 0.5}, yn[3] = {0, NAN, 0};
+    bad = (fface_plot_series){"d", 3, xd, y};
+    assert_int_equal(fface_plot_curves(fp, NULL, &bad, 1, NULL, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "decreases at point 3"));
+    bad = (fface_plot_series){"n", 3, x, yn};
+    assert_int_equal(fface_plot_curves(fp, NULL, &bad, 1, NULL, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "not finite"));
+    free(script_close(&sc));
+}
+
+static void test_write_error(void **state)
+{
+    (void)state;
+    FILE *fp = fopen("/dev/full", "w");
+    if (!fp)
+        skip();
+    double x[1] = {0}, y[1] = {0};
+    fface_plot_series s = {"a", 1, x, y};
+    fface_error err;
+    assert_int_equal(fface_plot_curves(fp, NULL, &s, 1, NULL, NULL, &err), FFACE_EIO);
+    fclose(fp);
+}
+
+/* ---- areas ---- */
+
+static void test_source_parse(void **state)
+{
+    (void)state;
+    fface_plot_source s = FFACE_PLOT_SOURCE_NEUTRAL;
+    assert_int_equal(fface_plot_source_parse("Felt", &s, NULL), FFACE_OK);
+    assert_int_equal(s, FFACE_PLOT_SOURCE_FELT);
+    assert_int_equal(fface_plot_source_parse("fake", &s, NULL), FFACE_OK);
+    assert_int_equal(s, FFACE_PLOT_SOURCE_FAKE);
+    assert_int_equal(fface_plot_source_parse("NEUTRAL", &s, NULL), FFACE_OK);
+    assert_int_equal(s, FFACE_PLOT_SOURCE_NEUTRAL);
+    fface_error err;
+    assert_int_equal(fface_plot_source_parse("fel", &s, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_source_parse("felted", &s, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_source_parse("undecided", &s, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "felt, fake or neutral"));
+    assert_int_equal(fface_plot_source_parse(NULL, &s, &err), FFACE_EINVAL);
+}
+
+static void test_areas(void **state)
+{
+    (void)state;
+    fface_plot_area a[3] = {{"brows", FFACE_PLOT_SOURCE_FELT, 0.8125, -0.5},
+                            {"F4", FFACE_PLOT_SOURCE_NEUTRAL, -0.25, -0.75},
+                            {"nose", FFACE_PLOT_SOURCE_FAKE, NAN, 0.5}};
+    struct script sc;
+    fface_plot_opts o;
+    fface_plot_opts_default(&o);
+    o.title = "masked";
+    assert_int_equal(fface_plot_areas(script_open(&sc), &o, a, 3, "disappointment", "joy", NULL), FFACE_OK);
+    char *text = script_close(&sc);
+    /* brows and lower eyelids are paired (two ellipses each), nose single; the 5 areas not given
+     * are drawn as dashed outlines: 1 face + 2 + 2 + 1 filled + (2+2+2+1+1) empty = 14 objects. */
+    assert_int_equal(count_of(text, " ellipse "), 14);
+    assert_int_equal(count_of(text, "fc rgb '#2166ac' fs solid"), 2);
+    assert_int_equal(count_of(text, "fc rgb '#bdbdbd' fs solid"), 2);
+    assert_int_equal(count_of(text, "fc rgb '#d6604d' fs solid"), 1);
+    assert_int_equal(count_of(text, "fs empty border lc rgb '#999999' dt 2"), 8);
+    assert_non_null(strstr(text, "'F1 brows          felt     felt +0.81  fake -0.50'"));
+    assert_non_null(strstr(text, "'F4 lower eyelids  neutral  felt -0.25  fake -0.75'"));
+    assert_non_null(strstr(text, "'F5 nose           fake     felt   -    fake +0.50'"));
+    assert_non_null(strstr(text, "'F2 upper eyelids  (not given)'"));
+    assert_non_null(strstr(text, "title 'felt: disappointment'"));
+    assert_non_null(strstr(text, "title 'fake: joy'"));
+    assert_non_null(strstr(text, "set title 'masked'"));
+    free(text);
+
+    /* Without names the legend names only the sources. */
+    assert_int_equal(fface_plot_areas(script_open(&sc), NULL, a, 1, NULL, NULL, NULL), FFACE_OK);
+    text = script_close(&sc);
+    assert_non_null(strstr(text, "title 'felt'"));
+    assert_non_null(strstr(text, "title 'fake'"));
+    free(text);
+
+    fface_error err;
+    FILE *fp = script_open(&sc);
+    fface_plot_area bad[2] = {{"brows", FFACE_PLOT_SOURCE_FELT, 0, 0}, {"chin", FFACE_PLOT_SOURCE_FELT, 0, 0}};
+    assert_int_equal(fface_plot_areas(fp, NULL, bad, 2, NULL, NULL, &err), FFACE_ENOTFOUND);
+    assert_non_null(strstr(err.message, "'chin'"));
+    bad[1].name = "F1";
+    assert_int_equal(fface_plot_areas(fp, NULL, bad, 2, NULL, NULL, &err), FFACE_EDUP);
+    assert_non_null(strstr(err.message, "'brows' is given twice"));
+    bad[1].name = NULL;
+    assert_int_equal(fface_plot_areas(fp, NULL, bad, 2, NULL, NULL, &err), FFACE_ENOTFOUND);
+    bad[1].name = "nose";
+    bad[1].source = (fface_plot_source)7;
+    assert_int_equal(fface_plot_areas(fp, NULL, bad, 2, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_areas(fp, NULL, bad, 0, NULL, NULL, &err), FFACE_EINVAL);
+    free(script_close(&sc));
+}
+
+/* ---- membership ---- */
+
+static void test_membership(void **state)
+{
+    (void)state;
+    fface_expr a, b;
+    assert_int_equal(fface_expr_init(&a, "alpha"), FFACE_OK);
+    assert_int_equal(fface_expr_init(&b, "beta"), FFACE_OK);
+    fface_set s1 = trap(0, 1, 2, 3), s2 = trap(2, 3, 4, 5);
+    assert_int_equal(fface_expr_set_set(&a, 31, &s1), FFACE_OK);
+    assert_int_equal(fface_expr_set_set(&b, 31, &s2), FFACE_OK);
+    assert_int_equal(fface_expr_set_set(&b, 33, &s1), FFACE_OK);
+    fface_ranges r;
+    fface_ranges_clear(&r);
+    r.lo[33] = -15;
+    r.hi[33] = 15;   /* width 30, divisor 15: the 0 of FAP 33 is core [-1, 1], support [-3, 3] */
+    fface_fuzzifier fz;
+    fface_fuzzifier_init(&fz, &r, 15);
+
+    struct script sc;
+    assert_int_equal(fface_plot_membership(script_open(&sc), NULL, &a, &b, NULL, 0, &fz, NULL), FFACE_OK);
+    char *text = script_close(&sc);
+    /* Panels: FAP 31 (both carry it) and FAP 33 (only beta: alpha shows its fuzzified 0). */
+    assert_non_null(strstr(text, "set multiplot layout 1,2 title 'Fuzzy sets per FAP: alpha vs beta'"));
+    assert_non_null(strstr(text, "S = 0.067"));   /* 1/15, the reference pair */
+    assert_non_null(strstr(text, "$fap31 << EOD\n-0.25 0 0 0\n0 0 0 0\n1 1 0 0\n2 1 0 0\n2.5 0.5 0.5 0.5\n"));
+    assert_non_null(strstr(text, "$fap33 << EOD\n-3.3 0 0 0\n-3 0 0 0\n-1 1 0 0\n0 1 0 0\n"));
+    /* alpha's 0 (-3,-1,1,3) against beta's (0,1,2,3), by hand: M(∩) = 0.5 on [0,1] + 0.75 on [1,2]
+     * + 0.25 on [2,3] = 1.5, M(∪) = 4 + 2 - 1.5 = 4.5, S = 1/3. */
+    assert_non_null(strstr(text, "S = 0.333"));
+    assert_int_equal(count_of(text, "filledcurves"), 2);
+    free(text);
+
+    /* One expression, chosen FAPs: no overlap, no S. */
+    const int faps[] = {31};
+    fface_plot_opts o;
+    fface_plot_opts_default(&o);
+    o.title = "just alpha";
+    assert_int_equal(fface_plot_membership(script_open(&sc), &o, &a, NULL, faps, 1, NULL, NULL), FFACE_OK);
+    text = script_close(&sc);
+    assert_non_null(strstr(text, "$fap31 << EOD\n-0.15 0\n0 0\n1 1\n2 1\n3 0\n3.15 0\nEOD\n"));
+    assert_null(strstr(text, "S = "));
+    assert_null(strstr(text, "filledcurves"));
+    assert_non_null(strstr(text, "title 'just alpha'"));
+    free(text);
+
+    fface_error err;
+    FILE *fp = script_open(&sc);
+    const int bad_fap[] = {69};
+    assert_int_equal(fface_plot_membership(fp, NULL, &a, &b, bad_fap, 1, &fz, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "69"));
+    assert_int_equal(fface_plot_membership(fp, NULL, &a, &b, NULL, 0, NULL, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "no FAP 33"));
+    fface_expr empty;
+    assert_int_equal(fface_expr_init(&empty, "neutral"), FFACE_OK);
+    assert_int_equal(fface_plot_membership(fp, NULL, &empty, NULL, NULL, 0, &fz, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "no FAP to draw"));
+    int many[65];
+    for (int i = 0; i < 65; i++)
+        many[i] = 3 + i % 60;
+    assert_int_equal(fface_plot_membership(fp, NULL, &a, &b, many, 65, &fz, &err), FFACE_EINVAL);
+    /* A crisp value without a fuzzifier has only its singleton: drawn as a spike, no error. */
+    assert_int_equal(fface_expr_set_crisp(&empty, 31, 1.5), FFACE_OK);
+    assert_int_equal(fface_plot_membership(fp, NULL, &empty, NULL, NULL, 0, NULL, &err), FFACE_OK);
+    free(script_close(&sc));
+    fface_expr_free(&empty);
+    fface_expr_free(&a);
+    fface_expr_free(&b);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_opts_and_terminals),
+        cmocka_unit_test(test_header_lines),
+        cmocka_unit_test(test_set_rows_two_trapezoids),
+        cmocka_unit_test(test_set_rows_edges_and_spikes),
+        cmocka_unit_test(test_set_rows_match_exact_areas),
+        cmocka_unit_test(test_cluster_by_hand),
+        cmocka_unit_test(test_cluster_matches_definition),
+        cmocka_unit_test(test_cluster_errors),
+        cmocka_unit_test(test_heatmap_order),
+        cmocka_unit_test(test_heatmap_script),
+        cmocka_unit_test(test_curves),
+        cmocka_unit_test(test_write_error),
+        cmocka_unit_test(test_source_parse),
+        cmocka_unit_test(test_areas),
+        cmocka_unit_test(test_membership),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
