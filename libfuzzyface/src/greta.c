@@ -1,0 +1,534 @@
+/* Import of Greta 2.0 face libraries: facelibrary.xml (expressions as lists of action units with
+ * intensity and side) with aulibrary.xml (each action unit as FAP values), turned into FAP vectors
+ * the way Greta itself does it (MODEL.md §8), with optional fallback (default) libraries.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "face_internal.h"
+#include "fuzzyface/face.h"
+#include "internal.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+/* ---- Action units ---- */
+
+typedef struct au_def {
+    char *name;
+    size_t n;
+    int fap[FFACE_NFAPS + 1];
+    double value[FFACE_NFAPS + 1];
+} au_def;
+
+typedef struct au_table {
+    const char *file;     /* for messages */
+    size_t n, cap;
+    au_def *au;
+} au_table;
+
+static void au_table_free(au_table *t)
+{
+    for (size_t i = 0; i < t->n; i++)
+        free(t->au[i].name);
+    free(t->au);
+    memset(t, 0, sizeof *t);
+}
+
+static au_def *au_find(const au_table *t, const char *name)
+{
+    for (size_t i = 0; t && i < t->n; i++)
+        if (strcmp(t->au[i].name, name) == 0)
+            return &t->au[i];
+    return NULL;
+}
+
+/* A slot for AU name: a fresh one, or the earlier declaration (emptied), which the later replaces. */
+static au_def *au_slot(au_table *t, const char *name, long line, fface_warnings *w, int *rc)
+{
+    au_def *d = au_find(t, name);
+    if (d) {
+        *rc = fface_warnings_add(w, FFACE_EDUP, t->file, line, "action unit %s declared again: this "
+                                 "declaration replaces the earlier one", name);
+        d->n = 0;
+        return d;
+    }
+    if (t->n == t->cap) {
+        size_t cap = t->cap ? 2 * t->cap : 32;
+        au_def *bigger = realloc(t->au, cap * sizeof *bigger);
+        if (!bigger) {
+            *rc = FFACE_ENOMEM;
+            return NULL;
+        }
+        t->au = bigger;
+        t->cap = cap;
+    }
+    d = &t->au[t->n];
+    memset(d, 0, sizeof *d);
+    if (!(d->name = fface_strdup(name))) {
+        *rc = FFACE_ENOMEM;
+        return NULL;
+    }
+    t->n++;
+    *rc = FFACE_OK;
+    return d;
+}
+
+/* Read a required numeric attribute; FFACE_ESCHEMA when absent, FFACE_EPARSE when not a number. */
+static int required_number(xmlNodePtr node, const char *file, const char *attr, double *x, fface_error *err)
+{
+    char *text = fface_xml_attr(node, attr);
+    int bad = fface_xml_number(text, x);
+    int rc = FFACE_OK;
+    if (!text)
+        rc = fface_error_set(err, FFACE_ESCHEMA, file, fface_xml_line(node), 0,
+                             "<%s> lacks the required attribute '%s'", (const char *)node->name, attr);
+    else if (bad)
+        rc = fface_error_set(err, FFACE_EPARSE, file, fface_xml_line(node), 0,
+                             "attribute %s='%.40s' is not a finite number", attr, text);
+    else if (fabs(*x) > FFACE_FAP_VALUE_MAX)
+        rc = fface_error_set(err, FFACE_ERANGE, file, fface_xml_line(node), 0,
+                             "attribute %s='%.40s' is out of range (|x| <= %g)", attr, text, FFACE_FAP_VALUE_MAX);
+    xmlFree(text);
+    return rc;
+}
+
+static char *required_string(xmlNodePtr node, const char *file, const char *attr, fface_error *err)
+{
+    char *text = fface_xml_attr(node, attr);
+    if (!text || !text[0])
+        fface_error_set(err, FFACE_ESCHEMA, file, fface_xml_line(node), 0,
+                        "<%s> lacks the required attribute '%s'", (const char *)node->name, attr);
+    if (text && !text[0]) {
+        xmlFree(text);
+        text = NULL;
+    }
+    return text;
+}
+
+/* One <fap num value/> of an AU; the same FAP twice in one AU: the later value. */
+static int read_au_fap(xmlNodePtr node, au_table *t, au_def *d, fface_warnings *w, fface_error *err)
+{
+    double num, value;
+    int rc;
+    if ((rc = required_number(node, t->file, "num", &num, err)) ||
+        (rc = required_number(node, t->file, "value", &value, err)))
+        return rc;
+    if (num != floor(num) || num < FFACE_FAP_FIRST || num > FFACE_NFAPS)
+        return fface_warnings_add(w, FFACE_ERANGE, t->file, fface_xml_line(node),
+                                  "action unit %s: FAP %g is not a FAP 3..68; ignored", d->name, num);
+    for (size_t i = 0; i < d->n; i++)
+        if (d->fap[i] == (int)num) {
+            d->value[i] = value;
+            return fface_warnings_add(w, FFACE_EDUP, t->file, fface_xml_line(node),
+                                      "action unit %s: FAP %d given twice; the later value is used", d->name, (int)num);
+        }
+    d->fap[d->n] = (int)num;
+    d->value[d->n++] = value;
+    return FFACE_OK;
+}
+
+static int read_actiondeclaration(xmlNodePtr node, au_table *t, fface_warnings *w, fface_error *err)
+{
+    char *name = required_string(node, t->file, "name", err);
+    if (!name)
+        return FFACE_ESCHEMA;
+    int rc;
+    au_def *d = au_slot(t, name, fface_xml_line(node), w, &rc);
+    xmlFree(name);
+    if (!d)
+        return fface_error_set(err, rc, t->file, fface_xml_line(node), 0, "out of memory");
+    for (xmlNodePtr c = fface_xml_element(node->children); rc == FFACE_OK && c; c = fface_xml_element(c->next)) {
+        if (fface_xml_is(c, "fap"))
+            rc = read_au_fap(c, t, d, w, err);
+        else
+            rc = fface_warnings_add(w, FFACE_EUNSUPPORTED, t->file, fface_xml_line(c),
+                                    "action unit %s: <%s> is not a FAP value; ignored", d->name, (const char *)c->name);
+    }
+    return rc;
+}
+
+/* Parse a Greta file and check its root is <facelibrary>. */
+static xmlDocPtr read_greta_doc(const char *path, fface_error *err)
+{
+    char *data;
+    size_t len;
+    if (fface_xml_slurp(path, &data, &len, err))
+        return NULL;
+    xmlDocPtr doc = fface_xml_parse(data, len, path, 1, NULL, err);
+    free(data);
+    xmlNodePtr root = doc ? xmlDocGetRootElement(doc) : NULL;
+    if (doc && !fface_xml_is(root, "facelibrary")) {
+        fface_error_set(err, FFACE_ESCHEMA, path, root ? fface_xml_line(root) : 0, 0,
+                        "the root element is <%s>, not <facelibrary>", root ? (const char *)root->name : "");
+        xmlFreeDoc(doc);
+        doc = NULL;
+    }
+    return doc;
+}
+
+/* Children of the root, and of <declaration>/<implementation> wrappers (the 2007 layout). */
+static xmlNodePtr next_entry(xmlNodePtr root, xmlNodePtr prev)
+{
+    xmlNodePtr c = prev ? prev->next : root->children;
+    for (;;) {
+        c = fface_xml_element(c);
+        if (!c) {
+            if (prev && prev->parent != root)
+                return next_entry(root, prev->parent);
+            return NULL;
+        }
+        if ((fface_xml_is(c, "declaration") || fface_xml_is(c, "implementation")) && c->parent == root) {
+            xmlNodePtr inner = fface_xml_element(c->children);
+            if (inner)
+                return inner;
+            c = c->next;
+            continue;
+        }
+        return c;
+    }
+}
+
+static int load_aus(const char *path, au_table *t, fface_warnings *w, fface_error *err)
+{
+    t->file = path;
+    xmlDocPtr doc = read_greta_doc(path, err);
+    if (!doc)
+        return err ? err->code : FFACE_EPARSE;
+    xmlNodePtr root = xmlDocGetRootElement(doc);
+    int rc = FFACE_OK;
+    for (xmlNodePtr c = next_entry(root, NULL); rc == FFACE_OK && c; c = next_entry(root, c))
+        if (fface_xml_is(c, "actiondeclaration"))
+            rc = read_actiondeclaration(c, t, w, err);
+    xmlFreeDoc(doc);
+    return rc;
+}
+
+/* ---- Expressions ---- */
+
+typedef enum { SIDE_BOTH, SIDE_LEFT, SIDE_RIGHT } side_t;
+
+/* MODEL.md §8: left FAPs 6 8 10 12, odd 19..41, odd 53..61, 65, 67; right 7 9 11 13, even 20..42,
+ * even 54..62, 66, 68; every other FAP is a centre FAP, which both sides move. */
+static side_t fap_side(int fap)
+{
+    if ((fap >= 6 && fap <= 13) || (fap >= 19 && fap <= 42) || (fap >= 53 && fap <= 62) || fap >= 65)
+        return (fap % 2 == 0) == (fap <= 13) ? SIDE_LEFT : SIDE_RIGHT;
+    return SIDE_BOTH;
+}
+
+static int side_moves(side_t side, int fap)
+{
+    side_t s = fap_side(fap);
+    return side == SIDE_BOTH || s == SIDE_BOTH || s == side;
+}
+
+typedef struct action {
+    char *name;
+    double intensity;
+    side_t side;
+    long line;
+} action;
+
+typedef struct importer {
+    const fface_greta_sources *src;
+    au_table aus, fallback_aus;
+    fface_error *err;
+} importer;
+
+static const char *side_name(side_t s)
+{
+    return s == SIDE_LEFT ? "LEFT" : s == SIDE_RIGHT ? "RIGHT" : "BOTH";
+}
+
+static int read_side(xmlNodePtr node, const char *file, side_t *side, fface_warnings *w)
+{
+    char *text = fface_xml_attr(node, "side");
+    int rc = FFACE_OK;
+    *side = SIDE_BOTH;
+    if (text && strcasecmp(text, "LEFT") == 0)
+        *side = SIDE_LEFT;
+    else if (text && strcasecmp(text, "RIGHT") == 0)
+        *side = SIDE_RIGHT;
+    else if (text && strcasecmp(text, "BOTH") != 0)
+        rc = fface_warnings_add(w, FFACE_EINVAL, file, fface_xml_line(node),
+                                "side='%.40s' is not LEFT, RIGHT or BOTH; taken as BOTH", text);
+    xmlFree(text);
+    return rc;
+}
+
+/* Read <action name intensity side/>; an earlier action of the same AU on the same side is replaced
+ * (the later wins). acts has room for every action of the expression. */
+static int read_action(xmlNodePtr node, const char *file, action *acts, size_t *n, fface_warnings *w,
+                       fface_error *err)
+{
+    action a = {.intensity = 1.0, .line = fface_xml_line(node)};
+    int rc;
+    if (xmlHasProp(node, (const xmlChar *)"intensity") &&
+        (rc = required_number(node, file, "intensity", &a.intensity, err)))
+        return rc;
+    if ((rc = read_side(node, file, &a.side, w)))
+        return rc;
+    char *name = required_string(node, file, "name", err);
+    if (!name)
+        return FFACE_ESCHEMA;
+    a.name = fface_strdup(name);
+    xmlFree(name);
+    if (!a.name)
+        return fface_error_set(err, FFACE_ENOMEM, file, a.line, 0, "out of memory");
+    for (size_t i = 0; i < *n; i++)
+        if (acts[i].side == a.side && strcmp(acts[i].name, a.name) == 0) {
+            free(acts[i].name);
+            acts[i] = a;
+            return FFACE_OK;
+        }
+    acts[(*n)++] = a;
+    return FFACE_OK;
+}
+
+/* An intensity times a FAP value, truncated toward zero. A product within 1e-9 (relative) of an
+ * integer counts as that integer, so 0.3 x 130 gives 39 as decimal arithmetic does, not 38 as the
+ * binary product 38.99999999999999 would. */
+static double scaled(double value, double intensity)
+{
+    double p = value * intensity;
+    double r = nearbyint(p);
+    if (fabs(p - r) <= 1e-9 * fmax(1.0, fabs(p)))
+        p = r;
+    return trunc(p);
+}
+
+/* Combine the actions into e: per FAP the largest positive plus the most negative contribution. */
+static int combine(const importer *im, const char *file, const char *expr_name, const action *acts, size_t n,
+                   fface_expr *e)
+{
+    double pos[FFACE_NFAPS + 1] = {0}, neg[FFACE_NFAPS + 1] = {0};
+    for (size_t i = 0; i < n; i++) {
+        const au_def *d = au_find(&im->aus, acts[i].name);
+        if (!d)
+            d = au_find(&im->fallback_aus, acts[i].name);
+        if (!d) {
+            int rc = fface_warnings_add(im->src->warnings, FFACE_ENOTFOUND, file, acts[i].line,
+                                        "expression '%s': action unit %s is not in the AU librar%s; it "
+                                        "contributes nothing", expr_name, acts[i].name,
+                                        im->fallback_aus.file ? "ies" : "y");
+            if (rc)
+                return fface_error_set(im->err, rc, file, acts[i].line, 0, "out of memory");
+            continue;
+        }
+        for (size_t j = 0; j < d->n; j++) {
+            if (!side_moves(acts[i].side, d->fap[j]))
+                continue;
+            double c = scaled(d->value[j], acts[i].intensity);
+            if (fabs(c) > FFACE_FAP_VALUE_MAX)
+                return fface_error_set(im->err, FFACE_ERANGE, file, acts[i].line, 0,
+                                       "expression '%s': %s moves FAP %d by %g, beyond %g", expr_name,
+                                       acts[i].name, d->fap[j], c, FFACE_FAP_VALUE_MAX);
+            pos[d->fap[j]] = fmax(pos[d->fap[j]], c);
+            neg[d->fap[j]] = fmin(neg[d->fap[j]], c);
+        }
+    }
+    for (int k = FFACE_FAP_FIRST; k <= FFACE_NFAPS; k++)
+        if (pos[k] + neg[k] != 0 && fface_expr_set_crisp(e, k, pos[k] + neg[k]))
+            return fface_error_set(im->err, FFACE_ENOMEM, file, 0, 0, "out of memory");
+    return FFACE_OK;
+}
+
+static const char *base_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    return slash ? slash + 1 : path;
+}
+
+/* Notes list the actions as read ("AU4*0.8 AU5*0.3 AU24:LEFT"), source the files. */
+static int describe(const importer *im, const char *file, xmlNodePtr node, const action *acts, size_t n,
+                    fface_expr *e)
+{
+    char notes[2048] = "", source[1024];
+    size_t used = 0;
+    char *cls = fface_xml_attr(node, "class");
+    used += (size_t)snprintf(notes, sizeof notes, "Greta class %s; actions:", cls ? cls : "unknown");
+    xmlFree(cls);
+    for (size_t i = 0; i < n && used < sizeof notes; i++) {
+        used += (size_t)snprintf(notes + used, sizeof notes - used, " %s", acts[i].name);
+        if (used < sizeof notes && acts[i].intensity != 1.0)
+            used += (size_t)snprintf(notes + used, sizeof notes - used, "*%.15g", acts[i].intensity);
+        if (used < sizeof notes && acts[i].side != SIDE_BOTH)
+            used += (size_t)snprintf(notes + used, sizeof notes - used, ":%s", side_name(acts[i].side));
+    }
+    if (n == 0)
+        snprintf(notes + strlen(notes), sizeof notes - strlen(notes), " none");
+    snprintf(source, sizeof source, "Greta 2.0 face library %s, action units from %s%s%s", base_name(file),
+             base_name(im->src->aus), im->fallback_aus.file ? " and " : "",
+             im->fallback_aus.file ? base_name(im->fallback_aus.file) : "");
+    if (fface_expr_set_notes(e, notes) || fface_expr_set_source(e, source))
+        return fface_error_set(im->err, FFACE_ENOMEM, file, 0, 0, "out of memory");
+    return FFACE_OK;
+}
+
+/* The expression's name: its instance, white space replaced by '_' (names are single words). */
+static char *expression_name(xmlNodePtr node, const char *file, fface_warnings *w, fface_error *err)
+{
+    char *instance = required_string(node, file, "instance", err);
+    if (!instance)
+        return NULL;
+    char *name = fface_strdup(instance);
+    xmlFree(instance);
+    if (!name) {
+        fface_error_set(err, FFACE_ENOMEM, file, 0, 0, "out of memory");
+        return NULL;
+    }
+    int changed = 0;
+    for (char *p = name; *p; p++)
+        if (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') {
+            *p = '_';
+            changed = 1;
+        }
+    if ((changed && fface_warnings_add(w, FFACE_EINVAL, file, fface_xml_line(node),
+                                       "expression name '%s': white space replaced by '_'", name)) ||
+        strlen(name) > 128) {
+        fface_error_set(err, strlen(name) > 128 ? FFACE_ERANGE : FFACE_ENOMEM, file, fface_xml_line(node), 0,
+                        "expression name longer than 128 bytes or out of memory");
+        free(name);
+        return NULL;
+    }
+    return name;
+}
+
+static size_t count_children(xmlNodePtr node)
+{
+    size_t n = 0;
+    for (xmlNodePtr c = fface_xml_element(node->children); c; c = fface_xml_element(c->next))
+        n++;
+    return n;
+}
+
+static int read_actions(const importer *im, const char *file, xmlNodePtr node, action *acts, size_t *n)
+{
+    int rc = FFACE_OK;
+    for (xmlNodePtr c = fface_xml_element(node->children); rc == FFACE_OK && c; c = fface_xml_element(c->next)) {
+        if (fface_xml_is(c, "action"))
+            rc = read_action(c, file, acts, n, im->src->warnings, im->err);
+        else
+            rc = fface_warnings_add(im->src->warnings, FFACE_EUNSUPPORTED, file, fface_xml_line(c),
+                                    "<%s> in an expression is not supported; ignored", (const char *)c->name);
+        if (rc == FFACE_ENOMEM)
+            fface_error_set(im->err, rc, file, 0, 0, "out of memory");
+    }
+    return rc;
+}
+
+/* Index of the expression called name in lib, or lib->n. */
+static size_t find_index(const fface_library *lib, const char *name)
+{
+    const fface_expr *e = fface_library_find(lib, name);
+    return e ? (size_t)(e - lib->expr) : lib->n;
+}
+
+/* Put e into lib: a name defined earlier in the same file is replaced (the later definition wins,
+ * with a warning); e is emptied when lib takes it over. */
+static int store(const importer *im, const char *file, xmlNodePtr node, fface_expr *e, fface_library *lib)
+{
+    size_t at = find_index(lib, e->name);
+    if (at == lib->n) {
+        int rc = fface_library_add(lib, e);
+        return rc ? fface_error_set(im->err, rc, file, 0, 0, "out of memory") : FFACE_OK;
+    }
+    fface_expr_free(&lib->expr[at]);
+    lib->expr[at] = *e;
+    memset(e, 0, sizeof *e);
+    return fface_warnings_add(im->src->warnings, FFACE_EDUP, file, fface_xml_line(node),
+                              "expression '%s' defined again: this definition replaces the earlier one",
+                              lib->expr[at].name);
+}
+
+/* One <expression> into lib. Expressions at indices below `protect` (the character's own, when this
+ * is the fallback library) are kept: the fallback only fills gaps. */
+static int read_expression(const importer *im, const char *file, xmlNodePtr node, size_t protect,
+                           fface_library *lib)
+{
+    char *name = expression_name(node, file, im->src->warnings, im->err);
+    if (!name)
+        return im->err ? im->err->code : FFACE_ESCHEMA;
+    if (find_index(lib, name) < protect) {
+        free(name);
+        return FFACE_OK;
+    }
+    size_t cap = count_children(node), n = 0;
+    action *acts = calloc(cap ? cap : 1, sizeof *acts);
+    fface_expr e = {0};
+    int rc = acts ? fface_expr_init(&e, name) : FFACE_ENOMEM;
+    if (rc)
+        rc = fface_error_set(im->err, rc, file, 0, 0, "out of memory");
+    if (rc == FFACE_OK)
+        rc = read_actions(im, file, node, acts, &n);
+    if (rc == FFACE_OK)
+        rc = combine(im, file, name, acts, n, &e);
+    if (rc == FFACE_OK)
+        rc = describe(im, file, node, acts, n, &e);
+    if (rc == FFACE_OK)
+        rc = store(im, file, node, &e, lib);
+    for (size_t i = 0; i < n; i++)
+        free(acts[i].name);
+    free(acts);
+    fface_expr_free(&e);
+    free(name);
+    return rc;
+}
+
+static int import_faces(const importer *im, const char *path, fface_library *lib)
+{
+    xmlDocPtr doc = read_greta_doc(path, im->err);
+    if (!doc)
+        return im->err ? im->err->code : FFACE_EPARSE;
+    xmlNodePtr root = xmlDocGetRootElement(doc);
+    size_t protect = lib->n;
+    int rc = FFACE_OK;
+    for (xmlNodePtr c = next_entry(root, NULL); rc == FFACE_OK && c; c = next_entry(root, c))
+        if (fface_xml_is(c, "expression"))
+            rc = read_expression(im, path, c, protect, lib);
+    xmlFreeDoc(doc);
+    return rc;
+}
+
+static int library_name(const fface_greta_sources *src, fface_library *lib)
+{
+    if (src->name)
+        return fface_library_set_name(lib, src->name);
+    char name[160];
+    const char *base = base_name(src->faces);
+    int len = (int)strcspn(base, ".");
+    snprintf(name, sizeof name, "greta:%.*s", len > 128 ? 128 : len, base);
+    for (char *p = name; *p; p++)
+        if (*p == ' ' || *p == '\t')
+            *p = '_';
+    return fface_library_set_name(lib, name);
+}
+
+int fface_greta_import(const fface_greta_sources *src, fface_library **lib, fface_error *err)
+{
+    *lib = NULL;
+    if (!src || !src->faces || !src->aus)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "both a face library and an AU library are needed");
+    importer im = {.src = src, .err = err};
+    fface_library *out = fface_library_alloc();
+    int rc = out ? library_name(src, out) : FFACE_ENOMEM;
+    if (rc)
+        rc = fface_error_set(err, rc, NULL, 0, 0, "out of memory");
+    if (rc == FFACE_OK)
+        rc = load_aus(src->aus, &im.aus, src->warnings, err);
+    if (rc == FFACE_OK && src->fallback_aus)
+        rc = load_aus(src->fallback_aus, &im.fallback_aus, src->warnings, err);
+    if (rc == FFACE_OK)
+        rc = import_faces(&im, src->faces, out);
+    if (rc == FFACE_OK && src->fallback_faces)
+        rc = import_faces(&im, src->fallback_faces, out);
+    au_table_free(&im.aus);
+    au_table_free(&im.fallback_aus);
+    if (rc) {
+        fface_library_free(out);
+        return rc;
+    }
+    *lib = out;
+    return FFACE_OK;
+}

@@ -1,0 +1,737 @@
+/* Expression libraries: the in-memory list, our XML format (read with libxml2, validated against
+ * datasets/library.rng, written back byte-stable), and the safe XML reading the area and Greta
+ * readers share. The format is documented in docs/library.md.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "face_internal.h"
+#include "fuzzyface/data.h"
+#include "fuzzyface/face.h"
+#include "internal.h"
+
+#include <errno.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include <libxml/parser.h>
+#include <libxml/relaxng.h>
+#include <libxml/xmlerror.h>
+
+/* ==== Safe XML reading ==== */
+
+int fface_xml_slurp(const char *path, char **data, size_t *len, fface_error *err)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+    size_t cap = 1 << 16, n = 0, got;
+    char *buf = malloc(cap + 1);
+    while (buf && (got = fread(buf + n, 1, cap - n, fp)) > 0) {
+        n += got;
+        if (n == cap) {
+            if (cap >= FFACE_XML_MAX_BYTES) {
+                free(buf);
+                fclose(fp);
+                return fface_error_set(err, FFACE_ERANGE, path, 0, 0, "file larger than %u bytes",
+                                       (unsigned)FFACE_XML_MAX_BYTES);
+            }
+            char *bigger = realloc(buf, 2 * cap + 1);
+            if (!bigger)
+                free(buf);
+            buf = bigger;
+            cap *= 2;
+        }
+    }
+    int failed = buf && ferror(fp);
+    fclose(fp);
+    if (!buf)
+        return fface_error_set(err, FFACE_ENOMEM, path, 0, 0, "out of memory reading the file");
+    if (failed) {
+        free(buf);
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "read error");
+    }
+    buf[n] = '\0';
+    *data = buf;
+    *len = n;
+    return FFACE_OK;
+}
+
+/* The first error libxml2 reports through a structured handler (later ones are consequences). */
+struct xml_report {
+    int seen;
+    long line;
+    char message[400];
+    xmlNodePtr node;
+};
+
+static void xml_collect(void *ctx, xmlErrorPtr e)
+{
+    struct xml_report *r = ctx;
+    if (r->seen || !e || e->level == XML_ERR_WARNING)
+        return;
+    r->seen = 1;
+    r->line = e->line;
+    r->node = e->node;
+    snprintf(r->message, sizeof r->message, "%s", e->message ? e->message : "XML error");
+    r->message[strcspn(r->message, "\n")] = '\0';
+}
+
+/* Line (1-based) of byte offset off in data. */
+static long line_of(const char *data, size_t off)
+{
+    long line = 1;
+    for (size_t i = 0; i < off; i++)
+        line += data[i] == '\n';
+    return line;
+}
+
+/* Find needle in the first len bytes of data (which may hold NUL bytes); SIZE_MAX when absent. */
+static size_t find_bytes(const char *data, size_t len, const char *needle)
+{
+    size_t m = strlen(needle);
+    for (size_t i = 0; i + m <= len; i++)
+        if (data[i] == needle[0] && memcmp(data + i, needle, m) == 0)
+            return i;
+    return (size_t)-1;
+}
+
+/* Entity declarations are how XML bombs and external-entity reads work; our formats never need them,
+ * so they are refused before libxml2 sees the document. */
+static int refuse_dtd(const char *data, size_t len, const char *name, int allow_doctype, fface_error *err)
+{
+    size_t at = find_bytes(data, len, "<!ENTITY");
+    if (at != (size_t)-1)
+        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "entity declarations are not allowed");
+    at = allow_doctype ? (size_t)-1 : find_bytes(data, len, "<!DOCTYPE");
+    if (at != (size_t)-1)
+        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "a DOCTYPE is not allowed");
+    return FFACE_OK;
+}
+
+/* A required attribute the schema would only call "failed to validate attributes": name it. */
+static const char *missing_required(xmlNodePtr node)
+{
+    static const char *const required[][5] = {
+        {"library", "name"},        {"expression", "name"},       {"fap", "num"},
+        {"trapezoid", "a", "b", "c"}, {"point", "x", "mu"},       {"map", "name"},
+        {"area", "name", "faps"},
+    };
+    if (!node || node->type != XML_ELEMENT_NODE)
+        return NULL;
+    for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
+        if (strcmp((const char *)node->name, required[i][0]) != 0)
+            continue;
+        for (size_t j = 1; j < 5 && required[i][j]; j++)
+            if (!xmlHasProp(node, (const xmlChar *)required[i][j]))
+                return required[i][j];
+        if (strcmp(required[i][0], "trapezoid") == 0 && !xmlHasProp(node, (const xmlChar *)"d"))
+            return "d";
+    }
+    return NULL;
+}
+
+static int validate(xmlDocPtr doc, const char *name, const char *schema_relative, fface_error *err)
+{
+    char path[4096];
+    if (fface_data_path(schema_relative, path, sizeof path))
+        return fface_error_set(err, FFACE_EIO, schema_relative, 0, 0, "data directory path too long");
+    struct xml_report report = {0};
+    xmlRelaxNGParserCtxtPtr pctx = xmlRelaxNGNewParserCtxt(path);
+    if (!pctx)
+        return fface_error_set(err, FFACE_ENOMEM, path, 0, 0, "out of memory");
+    xmlRelaxNGSetParserStructuredErrors(pctx, xml_collect, &report);
+    xmlRelaxNGPtr schema = xmlRelaxNGParse(pctx);
+    xmlRelaxNGFreeParserCtxt(pctx);
+    if (!schema)
+        return fface_error_set(err, FFACE_EIO, path, report.line, 0, "cannot read the schema: %s",
+                               report.seen ? report.message : "unknown error");
+    xmlRelaxNGValidCtxtPtr vctx = xmlRelaxNGNewValidCtxt(schema);
+    int rc = FFACE_ENOMEM;
+    if (vctx) {
+        xmlRelaxNGSetValidStructuredErrors(vctx, xml_collect, &report);
+        rc = xmlRelaxNGValidateDoc(vctx, doc) == 0 ? FFACE_OK : FFACE_ESCHEMA;
+        xmlRelaxNGFreeValidCtxt(vctx);
+    }
+    xmlRelaxNGFree(schema);
+    if (rc == FFACE_ESCHEMA) {
+        const char *attr = missing_required(report.node);
+        long line = report.node ? fface_xml_line(report.node) : report.line;
+        if (attr)
+            return fface_error_set(err, rc, name, line, 0, "<%s> lacks the required attribute '%s'",
+                                   (const char *)report.node->name, attr);
+        return fface_error_set(err, rc, name, line, 0, "schema %s: %s", schema_relative,
+                               report.seen ? report.message : "document does not match");
+    }
+    return rc == FFACE_OK ? FFACE_OK : fface_error_set(err, rc, name, 0, 0, "out of memory");
+}
+
+xmlDocPtr fface_xml_parse(const char *data, size_t len, const char *name, int allow_doctype,
+                          const char *schema_relative, fface_error *err)
+{
+    if (refuse_dtd(data, len, name, allow_doctype, err))
+        return NULL;
+    if (len > FFACE_XML_MAX_BYTES || len > (size_t)INT32_MAX) {
+        fface_error_set(err, FFACE_ERANGE, name, 0, 0, "document larger than %u bytes", (unsigned)FFACE_XML_MAX_BYTES);
+        return NULL;
+    }
+    xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
+    if (!ctxt) {
+        fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+        return NULL;
+    }
+    /* No NOENT (entities stay unexpanded), no DTDLOAD/DTDATTR, no network; NOERROR keeps libxml2
+     * from printing (the error is taken from the context instead). */
+    int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, data, (int)len, name, NULL, options);
+    if (!doc) {
+        xmlErrorPtr e = xmlCtxtGetLastError(ctxt);
+        char message[400];
+        snprintf(message, sizeof message, "%s", e && e->message ? e->message : "not well-formed XML");
+        message[strcspn(message, "\n")] = '\0';
+        fface_error_set(err, FFACE_EPARSE, name, e ? e->line : 0, e ? e->int2 : 0, "%s", message);
+    }
+    xmlFreeParserCtxt(ctxt);
+    if (doc && schema_relative && validate(doc, name, schema_relative, err)) {
+        xmlFreeDoc(doc);
+        doc = NULL;
+    }
+    return doc;
+}
+
+char *fface_xml_attr(xmlNodePtr node, const char *attr)
+{
+    return (char *)xmlGetProp(node, (const xmlChar *)attr);
+}
+
+int fface_xml_number(const char *text, double *value)
+{
+    if (!text)
+        return -1;
+    char *end;
+    errno = 0;
+    double x = strtod(text, &end);
+    if (end == text)
+        return -1;
+    end += strspn(end, " \t\r\n");
+    if (*end || !isfinite(x))
+        return -1;
+    *value = x;
+    return 0;
+}
+
+long fface_xml_line(xmlNodePtr node)
+{
+    long line = xmlGetLineNo(node);
+    return line > 0 ? line : 0;
+}
+
+xmlNodePtr fface_xml_element(xmlNodePtr node)
+{
+    while (node && node->type != XML_ELEMENT_NODE)
+        node = node->next;
+    return node;
+}
+
+int fface_xml_is(xmlNodePtr node, const char *name)
+{
+    return node && node->type == XML_ELEMENT_NODE && strcmp((const char *)node->name, name) == 0;
+}
+
+/* ==== The in-memory library ==== */
+
+fface_library *fface_library_alloc(void)
+{
+    return calloc(1, sizeof(fface_library));
+}
+
+void fface_library_free(fface_library *lib)
+{
+    if (!lib)
+        return;
+    for (size_t i = 0; i < lib->n; i++)
+        fface_expr_free(&lib->expr[i]);
+    free(lib->expr);
+    free(lib->name);
+    free(lib->path);
+    free(lib);
+}
+
+int fface_library_set_name(fface_library *lib, const char *name)
+{
+    char *copy = NULL;
+    if (name && !(copy = fface_strdup(name)))
+        return FFACE_ENOMEM;
+    free(lib->name);
+    lib->name = copy;
+    return FFACE_OK;
+}
+
+const fface_expr *fface_library_find(const fface_library *lib, const char *name)
+{
+    for (size_t i = 0; lib && name && i < lib->n; i++)
+        if (strcmp(lib->expr[i].name, name) == 0)
+            return &lib->expr[i];
+    return NULL;
+}
+
+int fface_library_add(fface_library *lib, const fface_expr *e)
+{
+    if (!e->name || !e->name[0])
+        return FFACE_EINVAL;
+    if (fface_library_find(lib, e->name))
+        return FFACE_EDUP;
+    if (lib->n == lib->cap) {
+        size_t cap = lib->cap ? 2 * lib->cap : 16;
+        fface_expr *bigger = realloc(lib->expr, cap * sizeof *bigger);
+        if (!bigger)
+            return FFACE_ENOMEM;
+        lib->expr = bigger;
+        lib->cap = cap;
+    }
+    int rc = fface_expr_copy(&lib->expr[lib->n], e);
+    if (rc == FFACE_OK)
+        lib->n++;
+    return rc;
+}
+
+/* ==== Reading our format ==== */
+
+/* What the reader needs to report errors: the document's name. */
+struct reader {
+    const char *file;
+    fface_error *err;
+};
+
+static int fail(const struct reader *rd, xmlNodePtr node, int code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static int fail(const struct reader *rd, xmlNodePtr node, int code, const char *fmt, ...)
+{
+    char message[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(message, sizeof message, fmt, ap);
+    va_end(ap);
+    return fface_error_set(rd->err, code, rd->file, node ? fface_xml_line(node) : 0, 0, "%s", message);
+}
+
+/* A numeric attribute the schema guarantees is present and lexically a double: finite and bounded. */
+static int number_attr(const struct reader *rd, xmlNodePtr node, const char *attr, double *x)
+{
+    char *text = fface_xml_attr(node, attr);
+    int bad = fface_xml_number(text, x);
+    xmlFree(text);
+    if (bad)
+        return fail(rd, node, FFACE_EINVAL, "attribute '%s' is not a finite number", attr);
+    if (fabs(*x) > FFACE_FAP_VALUE_MAX)
+        return fail(rd, node, FFACE_ERANGE, "attribute '%s' is out of range (|x| <= %g)", attr, FFACE_FAP_VALUE_MAX);
+    return FFACE_OK;
+}
+
+/* Collapse runs of XML white space to one space and trim; in place. */
+static void collapse_space(char *s)
+{
+    char *out = s;
+    int pending = 0;
+    for (const char *p = s; *p; p++) {
+        if (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') {
+            pending = out != s;
+            continue;
+        }
+        if (pending)
+            *out++ = ' ';
+        pending = 0;
+        *out++ = *p;
+    }
+    *out = '\0';
+}
+
+/* Text of <source>/<notes>, white space collapsed (so rewrapping on save reads back the same). */
+static int read_text(const struct reader *rd, xmlNodePtr node, int (*set)(fface_expr *, const char *), fface_expr *e)
+{
+    char *text = (char *)xmlNodeGetContent(node);
+    if (!text)
+        return fail(rd, node, FFACE_ENOMEM, "out of memory");
+    collapse_space(text);
+    int rc = set(e, text[0] ? text : NULL);
+    xmlFree(text);
+    return rc ? fail(rd, node, rc, "out of memory") : FFACE_OK;
+}
+
+static int read_trapezoid(const struct reader *rd, xmlNodePtr node, fface_set *s)
+{
+    double a, b, c, d, h = 1.0;
+    int rc;
+    if ((rc = number_attr(rd, node, "a", &a)) || (rc = number_attr(rd, node, "b", &b)) ||
+        (rc = number_attr(rd, node, "c", &c)) || (rc = number_attr(rd, node, "d", &d)))
+        return rc;
+    if (xmlHasProp(node, (const xmlChar *)"h") && (rc = number_attr(rd, node, "h", &h)))
+        return rc;
+    fface_error why;
+    if (fface_set_trapezoid(s, a, b, c, d, h, &why))
+        return fail(rd, node, FFACE_EINVAL, "bad trapezoid: %s", why.message);
+    return FFACE_OK;
+}
+
+static int read_polyline(const struct reader *rd, xmlNodePtr node, fface_set *s)
+{
+    fface_point pts[FFACE_SET_MAX_POINTS];
+    size_t n = 0;
+    int rc;
+    for (xmlNodePtr p = fface_xml_element(node->children); p; p = fface_xml_element(p->next)) {
+        if (n == FFACE_SET_MAX_POINTS)
+            return fail(rd, p, FFACE_ERANGE, "a polyline has at most %d points", FFACE_SET_MAX_POINTS);
+        if ((rc = number_attr(rd, p, "x", &pts[n].x)) || (rc = number_attr(rd, p, "mu", &pts[n].mu)))
+            return rc;
+        n++;
+    }
+    fface_error why;
+    if (fface_set_polyline(s, pts, n, &why))
+        return fail(rd, node, FFACE_EINVAL, "bad polyline: %s", why.message);
+    return FFACE_OK;
+}
+
+/* The optional name="..." of a <fap> must be the standard name of its number. */
+static int check_fap_name(const struct reader *rd, xmlNodePtr node, long num)
+{
+    char *name = fface_xml_attr(node, "name");
+    if (!name)
+        return FFACE_OK;
+    const fface_fap_info *info = fface_fap_by_name(name);
+    int rc = FFACE_OK;
+    if (!info)
+        rc = fail(rd, node, FFACE_ENOTFOUND, "unknown FAP name '%.200s'", name);
+    else if (info->number != num)
+        rc = fail(rd, node, FFACE_EINVAL, "FAP name '%.200s' is FAP %d, not %ld", name, info->number, num);
+    xmlFree(name);
+    return rc;
+}
+
+static int read_fap_number(const struct reader *rd, xmlNodePtr node, long *num)
+{
+    char *text = fface_xml_attr(node, "num");
+    char *end = NULL;
+    errno = 0;
+    *num = text ? strtol(text, &end, 10) : 0;
+    int bad = !text || end == text || errno;
+    if (!bad)
+        bad = end[strspn(end, " \t\r\n")] != '\0';
+    if (bad || *num < FFACE_FAP_FIRST || *num > FFACE_NFAPS) {
+        fail(rd, node, FFACE_ERANGE, "unknown FAP number '%.40s' (FAPs are %d..%d)", text ? text : "",
+             FFACE_FAP_FIRST, FFACE_NFAPS);
+        xmlFree(text);
+        return FFACE_ERANGE;
+    }
+    xmlFree(text);
+    return check_fap_name(rd, node, *num);
+}
+
+static int read_fap(const struct reader *rd, xmlNodePtr node, fface_expr *e)
+{
+    long num;
+    int rc = read_fap_number(rd, node, &num);
+    if (rc)
+        return rc;
+    if (fface_expr_get(e, (int)num))
+        return fail(rd, node, FFACE_EDUP, "FAP %ld given twice in the expression", num);
+    xmlNodePtr child = fface_xml_element(node->children);
+    if (!child) {
+        double x;
+        if ((rc = number_attr(rd, node, "value", &x)))
+            return rc;
+        rc = fface_expr_set_crisp(e, (int)num, x);
+    } else {
+        fface_set s;
+        rc = fface_xml_is(child, "trapezoid") ? read_trapezoid(rd, child, &s) : read_polyline(rd, child, &s);
+        if (rc)
+            return rc;
+        rc = fface_expr_set_set(e, (int)num, &s);
+    }
+    return rc ? fail(rd, node, rc, "cannot store FAP %ld: %s", num, fface_strerror(rc)) : FFACE_OK;
+}
+
+static int read_expression(const struct reader *rd, xmlNodePtr node, fface_library *lib)
+{
+    char *name = fface_xml_attr(node, "name");
+    fface_expr e;
+    int rc = fface_expr_init(&e, name);
+    if (rc == FFACE_OK && fface_library_find(lib, name))
+        rc = fail(rd, node, FFACE_EDUP, "expression '%.200s' defined twice", name);
+    else if (rc)
+        rc = fail(rd, node, rc, "expression without a usable name");
+    xmlFree(name);
+    for (xmlNodePtr c = fface_xml_element(node->children); rc == FFACE_OK && c; c = fface_xml_element(c->next)) {
+        if (fface_xml_is(c, "source"))
+            rc = read_text(rd, c, fface_expr_set_source, &e);
+        else if (fface_xml_is(c, "notes"))
+            rc = read_text(rd, c, fface_expr_set_notes, &e);
+        else if (fface_xml_is(c, "fap"))
+            rc = read_fap(rd, c, &e);
+    }
+    if (rc == FFACE_OK && (rc = fface_library_add(lib, &e)))
+        rc = fail(rd, node, rc, "cannot add the expression: %s", fface_strerror(rc));
+    fface_expr_free(&e);
+    return rc;
+}
+
+static int read_library(const struct reader *rd, xmlDocPtr doc, fface_library *lib)
+{
+    xmlNodePtr root = xmlDocGetRootElement(doc);
+    char *name = fface_xml_attr(root, "name");
+    int rc = fface_library_set_name(lib, name);
+    xmlFree(name);
+    for (xmlNodePtr c = fface_xml_element(root->children); rc == FFACE_OK && c; c = fface_xml_element(c->next))
+        if (fface_xml_is(c, "expression"))
+            rc = read_expression(rd, c, lib);
+    return rc;
+}
+
+int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,
+                              fface_error *err)
+{
+    *lib = NULL;
+    if (!name)
+        name = "<memory>";
+    xmlDocPtr doc = fface_xml_parse(data, len, name, 0, "datasets/library.rng", err);
+    if (!doc)
+        return err ? err->code : FFACE_EPARSE;
+    struct reader rd = {name, err};
+    fface_library *out = fface_library_alloc();
+    int rc = out ? read_library(&rd, doc, out) : fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+    if (rc == FFACE_OK && !(out->path = fface_strdup(name)))
+        rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+    xmlFreeDoc(doc);
+    if (rc) {
+        fface_library_free(out);
+        return rc;
+    }
+    *lib = out;
+    return FFACE_OK;
+}
+
+int fface_library_load(const char *path, fface_library **lib, fface_error *err)
+{
+    char *data;
+    size_t len;
+    *lib = NULL;
+    int rc = fface_xml_slurp(path, &data, &len, err);
+    if (rc)
+        return rc;
+    rc = fface_library_load_memory(data, len, path, lib, err);
+    free(data);
+    return rc;
+}
+
+int fface_library_load_default(fface_library **lib, fface_error *err)
+{
+    char path[4096];
+    *lib = NULL;
+    if (fface_data_path("datasets/expressions.xml", path, sizeof path))
+        return fface_error_set(err, FFACE_ERANGE, NULL, 0, 0, "data directory path too long");
+    return fface_library_load(path, lib, err);
+}
+
+/* ==== Writing our format ==== */
+
+#define WRAP_COLUMNS 100
+
+/* Text that XML 1.0 can carry: valid UTF-8 without C0 controls other than tab, newline, return. */
+static int writable_text(const char *s)
+{
+    if (!s)
+        return 1;
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        if (*p < 0x20 && *p != '\t' && *p != '\n' && *p != '\r')
+            return 0;
+    return xmlCheckUTF8((const unsigned char *)s) != 0;
+}
+
+static int writable_name(const char *s)
+{
+    if (!s || !s[0] || !writable_text(s))
+        return 0;
+    return strcspn(s, " \t\r\n") == strlen(s);
+}
+
+static int check_writable(const fface_library *lib, fface_error *err)
+{
+    if (lib->name && !writable_text(lib->name))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "library name is not valid UTF-8 text");
+    for (size_t i = 0; i < lib->n; i++) {
+        const fface_expr *e = &lib->expr[i];
+        if (!writable_name(e->name))
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "expression %zu: its name is empty, holds white "
+                                   "space or is not valid UTF-8", i + 1);
+        if (!writable_text(e->source) || !writable_text(e->notes))
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "expression '%s': source or notes hold control "
+                                   "characters or invalid UTF-8", e->name);
+    }
+    return FFACE_OK;
+}
+
+/* XML-escape s; in attributes white space characters become character references so they survive
+ * attribute-value normalisation. */
+static void put_escaped(FILE *fp, const char *s, int attribute)
+{
+    for (; *s; s++) {
+        switch (*s) {
+        case '&': fputs("&amp;", fp); break;
+        case '<': fputs("&lt;", fp); break;
+        case '>': fputs("&gt;", fp); break;
+        case '"': fputs(attribute ? "&quot;" : "\"", fp); break;
+        case '\t': fputs(attribute ? "&#9;" : " ", fp); break;
+        case '\n': fputs(attribute ? "&#10;" : " ", fp); break;
+        case '\r': fputs(attribute ? "&#13;" : " ", fp); break;
+        default: fputc(*s, fp);
+        }
+    }
+}
+
+/* The shortest %g form that reads back to exactly x (-0 written as 0). */
+static void format_number(double x, char *buf, size_t n)
+{
+    if (x == 0)
+        x = 0;
+    for (int digits = 1; digits <= 17; digits++) {
+        snprintf(buf, n, "%.*g", digits, x);
+        if (strtod(buf, NULL) == x)
+            return;
+    }
+}
+
+static void put_number_attr(FILE *fp, const char *name, double x)
+{
+    char buf[40];
+    format_number(x, buf, sizeof buf);
+    fprintf(fp, " %s=\"%s\"", name, buf);
+}
+
+/* Words of text (white space collapsed) on lines of at most WRAP_COLUMNS after indent. */
+static void put_wrapped(FILE *fp, const char *text, int indent)
+{
+    char *copy = fface_strdup(text);
+    if (!copy)
+        return;
+    collapse_space(copy);
+    int col = 0;
+    for (char *word = copy, *next; word && *word; word = next) {
+        next = strchr(word, ' ');
+        if (next)
+            *next++ = '\0';
+        int len = (int)strlen(word);
+        if (col > 0 && col + 1 + len > WRAP_COLUMNS) {
+            fputc('\n', fp);
+            col = 0;
+        }
+        if (col == 0)
+            col = fprintf(fp, "%*s", indent, "");
+        else
+            col += fprintf(fp, " ");
+        put_escaped(fp, word, 0);
+        col += len;
+    }
+    free(copy);
+}
+
+/* <source>/<notes>: on one line when it fits, else wrapped between lines of their own. */
+static void put_text_element(FILE *fp, const char *tag, const char *text)
+{
+    if (!text)
+        return;
+    char *copy = fface_strdup(text);
+    if (!copy)
+        return;
+    collapse_space(copy);
+    if (!copy[0]) {
+        free(copy);
+        return;
+    }
+    if (4 + 2 * (strlen(tag) + 2) + 1 + strlen(copy) <= WRAP_COLUMNS) {
+        fprintf(fp, "    <%s>", tag);
+        put_escaped(fp, copy, 0);
+        fprintf(fp, "</%s>\n", tag);
+    } else {
+        fprintf(fp, "    <%s>\n", tag);
+        put_wrapped(fp, copy, 6);
+        fprintf(fp, "\n    </%s>\n", tag);
+    }
+    free(copy);
+}
+
+static void put_set(FILE *fp, const fface_set *s)
+{
+    double a, b, c, d, h;
+    if (fface_set_as_trapezoid(s, &a, &b, &c, &d, &h)) {
+        fputs("<trapezoid", fp);
+        put_number_attr(fp, "a", a);
+        put_number_attr(fp, "b", b);
+        put_number_attr(fp, "c", c);
+        put_number_attr(fp, "d", d);
+        if (h != 1.0)
+            put_number_attr(fp, "h", h);
+        fputs("/></fap>\n", fp);
+        return;
+    }
+    fputs("\n      <polyline>\n", fp);
+    for (unsigned i = 0; i < s->n; i++) {
+        fputs("        <point", fp);
+        put_number_attr(fp, "x", s->p[i].x);
+        put_number_attr(fp, "mu", s->p[i].mu);
+        fputs("/>\n", fp);
+    }
+    fputs("      </polyline>\n    </fap>\n", fp);
+}
+
+static void put_fap(FILE *fp, const fface_fapvalue *v)
+{
+    const fface_fap_info *info = fface_fap_by_number(v->fap);
+    fprintf(fp, "    <fap num=\"%d\"", v->fap);
+    if (info)
+        fprintf(fp, " name=\"%s\"", info->name);
+    if (v->kind == FFACE_VALUE_CRISP) {
+        put_number_attr(fp, "value", v->value);
+        fputs("/>\n", fp);
+        return;
+    }
+    fputc('>', fp);
+    put_set(fp, &v->set);
+}
+
+static void put_expression(FILE *fp, const fface_expr *e)
+{
+    fputs("  <expression name=\"", fp);
+    put_escaped(fp, e->name, 1);
+    if (!e->source && !e->notes && e->n == 0) {
+        fputs("\"/>\n", fp);
+        return;
+    }
+    fputs("\">\n", fp);
+    put_text_element(fp, "source", e->source);
+    put_text_element(fp, "notes", e->notes);
+    for (size_t j = 0; j < e->n; j++)
+        put_fap(fp, &e->v[j]);
+    fputs("  </expression>\n", fp);
+}
+
+int fface_library_save(const fface_library *lib, FILE *fp, fface_error *err)
+{
+    int rc = check_writable(lib, err);
+    if (rc)
+        return rc;
+    fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<library name=\"", fp);
+    put_escaped(fp, lib->name ? lib->name : "unnamed", 1);
+    fputs(lib->n ? "\">\n" : "\"/>\n", fp);
+    for (size_t i = 0; i < lib->n; i++)
+        put_expression(fp, &lib->expr[i]);
+    if (lib->n)
+        fputs("</library>\n", fp);
+    if (fflush(fp) || ferror(fp))
+        return fface_error_set(err, FFACE_EIO, NULL, 0, 0, "write error");
+    return FFACE_OK;
+}
