@@ -162,6 +162,11 @@ int fface_parse_integer(const char *s, size_t len, long *out)
 
 void fface_format_double(double v, char *buf, size_t n)
 {
+    /* Whole numbers in plain digits: %g alone would print 1000 as 1e+03. */
+    if (v == floor(v) && fabs(v) < 1e15) {
+        snprintf(buf, n, "%.0f", v);
+        return;
+    }
     for (int digits = 1; digits <= 17; digits++) {
         snprintf(buf, n, "%.*g", digits, v);
         if (strtod(buf, NULL) == v)
