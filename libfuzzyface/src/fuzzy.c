@@ -601,7 +601,8 @@ static void sweep(const fface_set *a, const fface_set *b, double *inter, double 
         double d0 = a0 - b0, d1 = a1 - b1;
         if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) {
             /* The edges cross at fraction t of the interval, at height c. */
-            double t = d0 / (d0 - d1), c = a0 + t * (a1 - a0);
+            double t = d0 / (d0 - d1);
+            double c = fmin(a0 + t * (a1 - a0), fmin(fmax(a0, a1), fmax(b0, b1)));   /* no rounding above */
             lo += w * (t * (fmin(a0, b0) + c) + (1 - t) * (c + fmin(a1, b1)));
             hi += w * (t * (fmax(a0, b0) + c) + (1 - t) * (c + fmax(a1, b1)));
             top = fmax(top, c);

@@ -3,9 +3,10 @@
  * SPDX-License-Identifier: GPL-3.0-or-later
  *
  * Zero-area convention: a ratio whose denominator is 0 (both sets, or the reference set, of zero
- * area: singletons and spikes) is replaced by the consistency sup min(muA, muB), divided by the height
- * of the reference set for the asymmetric measures. It is the limit of the ratio when the spikes are
- * replaced by narrow triangles, and it keeps every measure in [0, 1] and S(A, A) = 1. */
+ * area: singletons and spikes) is replaced by its limit when each spike is replaced by a narrow
+ * triangle of the same height and width: with c = sup min(muA, muB), resemblance c / max(hA, hB),
+ * hamming 2c / (hA + hB), satisfiability c / hB, inclusion c / hA. This keeps every measure in
+ * [0, 1] and S(A, A) = 1, and gives 0 for spikes at different places. */
 #include "fuzzyface/fuzzy.h"
 
 #include <ctype.h>
@@ -28,7 +29,7 @@ double fface_resemblance(const fface_set *a, const fface_set *b)
     fface_set_areas(a, b, &inter, &uni);
     if (uni > 0)
         return clamp_unit(inter / uni);
-    return fface_consistency(a, b);
+    return clamp_unit(fface_consistency(a, b) / fmax(fface_set_height(a), fface_set_height(b)));
 }
 
 /* M(A∩B)/M(R), R the reference set (B for satisfiability, A for inclusion). */
@@ -56,7 +57,7 @@ double fface_hamming(const fface_set *a, const fface_set *b)
     double total = fface_set_area(a) + fface_set_area(b);
     if (total > 0)
         return clamp_unit(2 * fface_set_area_min(a, b) / total);
-    return fface_consistency(a, b);
+    return clamp_unit(2 * fface_consistency(a, b) / (fface_set_height(a) + fface_set_height(b)));
 }
 
 /* ---- Alpha-cut (slice) similarity ----

@@ -90,9 +90,10 @@ void fface_set_areas(const fface_set *a, const fface_set *b, double *inter, doub
 /* Height of A ∩ B: sup_x min(muA(x), muB(x)) (Zadeh's consistency), exact. */
 double fface_set_height_min(const fface_set *a, const fface_set *b);
 
-/* Measures of comparison, each in [0, 1]. When a denominator is 0 (sets of zero area: singletons,
- * spikes) the measure falls back to the consistency (divided by the height of the reference set for
- * the asymmetric ones): see docs/fuzzy.md. */
+/* Measures of comparison, each in [0, 1], 1 for S(A, A). When a denominator is 0 (sets of zero area:
+ * singletons, spikes) the ratio is replaced by its limit for narrow triangles, a function of the
+ * consistency c and the heights: c / max(hA, hB) for resemblance, c / hB for satisfiability,
+ * c / hA for inclusion, 2c / (hA + hB) for hamming (docs/fuzzy.md). */
 double fface_resemblance(const fface_set *a, const fface_set *b);    /* M(A∩B)/M(A∪B) */
 double fface_satisfiability(const fface_set *a, const fface_set *b); /* M(A∩B)/M(B) */
 double fface_inclusion(const fface_set *a, const fface_set *b);      /* M(A∩B)/M(A) */
