@@ -1,0 +1,495 @@
+/* The FLL rule engine: loading, accessors, workspaces and inference. Inference follows fuzzylite
+ * 6.0's Engine::process step by step (rule blocks in order, each rule's antecedent, its activation
+ * method, the conclusions, then every output defuzzified in order) so that both give the same
+ * numbers; the quirks kept on purpose are listed in rules/README.md. No allocation per evaluation.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rules_internal.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+int fface_engine_load(const char *path, fface_engine **engine, fface_error *err)
+{
+    fface_error_clear(err);
+    if (!path || !engine)
+        return fface_error_set(err, FFACE_EINVAL, path, 0, 0, "no path or no engine to fill");
+    *engine = NULL;
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+    size_t cap = 8192, len = 0, got;
+    char *buf = malloc(cap);
+    while (buf && (got = fread(buf + len, 1, cap - len, fp)) > 0) {
+        len += got;
+        if (len == cap) {
+            char *bigger = cap < ((size_t)1 << 30) ? realloc(buf, cap * 2) : NULL;
+            if (!bigger) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = bigger;
+            cap *= 2;
+        }
+    }
+    bool bad = ferror(fp) != 0;
+    fclose(fp);
+    if (!buf)
+        return fface_error_set(err, FFACE_ENOMEM, path, 0, 0, "out of memory (or file larger than 1 GiB)");
+    if (bad) {
+        free(buf);
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "read error");
+    }
+    int rc = fface_engine_parse(buf, len, path, engine, err);
+    free(buf);
+    return rc;
+}
+
+void fface_engine_free(fface_engine *engine)
+{
+    rules_engine_destroy(engine);
+}
+
+const char *fface_engine_name(const fface_engine *e) { return e->name; }
+const char *fface_engine_description(const fface_engine *e) { return e->description ? e->description : ""; }
+size_t fface_engine_input_count(const fface_engine *e) { return e->ninputs; }
+size_t fface_engine_output_count(const fface_engine *e) { return e->noutputs; }
+
+const char *fface_engine_input_name(const fface_engine *e, size_t i)
+{
+    return i < e->ninputs ? e->inputs[i].name : NULL;
+}
+
+const char *fface_engine_output_name(const fface_engine *e, size_t i)
+{
+    return i < e->noutputs ? e->outputs[i].name : NULL;
+}
+
+static long index_of(const rules_var *v, size_t n, const char *name)
+{
+    for (size_t i = 0; name && i < n; i++)
+        if (strcmp(v[i].name, name) == 0)
+            return (long)i;
+    return -1;
+}
+
+long fface_engine_input_index(const fface_engine *e, const char *name)
+{
+    return index_of(e->inputs, e->ninputs, name);
+}
+
+long fface_engine_output_index(const fface_engine *e, const char *name)
+{
+    return index_of(e->outputs, e->noutputs, name);
+}
+
+static const rules_var *var_of(const fface_engine *e, bool output, size_t i)
+{
+    if (output)
+        return i < e->noutputs ? &e->outputs[i] : NULL;
+    return i < e->ninputs ? &e->inputs[i] : NULL;
+}
+
+int fface_engine_range(const fface_engine *e, bool output, size_t i, double *min, double *max)
+{
+    const rules_var *v = var_of(e, output, i);
+    if (!v)
+        return FFACE_EINVAL;
+    *min = v->min;
+    *max = v->max;
+    return FFACE_OK;
+}
+
+size_t fface_engine_term_count(const fface_engine *e, bool output, size_t i)
+{
+    const rules_var *v = var_of(e, output, i);
+    return v ? v->nterms : 0;
+}
+
+const char *fface_engine_term_name(const fface_engine *e, bool output, size_t i, size_t t)
+{
+    const rules_var *v = var_of(e, output, i);
+    return v && t < v->nterms ? v->terms[t].name : NULL;
+}
+
+double fface_engine_term_membership(const fface_engine *e, bool output, size_t i, size_t t, double x)
+{
+    const rules_var *v = var_of(e, output, i);
+    if (!v || t >= v->nterms || v->terms[t].kind == TERM_LINEAR)
+        return NAN;
+    return rules_term_membership(&v->terms[t], x, NULL, 0);
+}
+
+size_t fface_engine_rule_count(const fface_engine *e) { return e->nrules; }
+
+const char *fface_engine_rule_text(const fface_engine *e, size_t r)
+{
+    return r < e->nrules ? e->rules[r].text : NULL;
+}
+
+long fface_engine_rule_line(const fface_engine *e, size_t r)
+{
+    return r < e->nrules ? e->rules[r].line : 0;
+}
+
+size_t fface_engine_rule_block(const fface_engine *e, size_t r)
+{
+    return r < e->nrules ? e->rules[r].block : 0;
+}
+
+size_t fface_engine_block_count(const fface_engine *e) { return e->nblocks; }
+
+const char *fface_engine_block_name(const fface_engine *e, size_t b)
+{
+    return b < e->nblocks ? e->blocks[b].name : NULL;
+}
+
+bool fface_engine_rule_concludes(const fface_engine *e, size_t r, size_t output)
+{
+    if (r >= e->nrules)
+        return false;
+    for (size_t c = 0; c < e->rules[r].nconcl; c++)
+        if (e->rules[r].concl[c].var == output)
+            return true;
+    return false;
+}
+
+/* ---- workspace ---------------------------------------------------------------------------- */
+
+void fface_engine_workspace_free(fface_engine_workspace *ws)
+{
+    if (!ws)
+        return;
+    if (ws->act)
+        for (size_t j = 0; j < ws->engine->noutputs; j++)
+            free(ws->act[j]);
+    free(ws->act);
+    free(ws->nact);
+    free(ws->in);
+    free(ws->value);
+    free(ws->previous);
+    free(ws->rule_degree);
+    free(ws->rule_fired);
+    free(ws->stack);
+    free(ws->heap);
+    free(ws->scratch);
+    free(ws);
+}
+
+static void *alloc0(size_t n, size_t el)
+{
+    return calloc(n ? n : 1, el);
+}
+
+fface_engine_workspace *fface_engine_workspace_alloc(const fface_engine *e)
+{
+    fface_engine_workspace *ws = calloc(1, sizeof *ws);
+    if (!ws)
+        return NULL;
+    ws->engine = e;
+    size_t no = e->noutputs, scratch = 0;
+    ws->act = alloc0(no, sizeof *ws->act);
+    ws->nact = alloc0(no, sizeof *ws->nact);
+    ws->in = alloc0(e->ninputs, sizeof *ws->in);
+    ws->value = alloc0(no, sizeof *ws->value);
+    ws->previous = alloc0(no, sizeof *ws->previous);
+    ws->rule_degree = alloc0(e->nrules, sizeof *ws->rule_degree);
+    ws->rule_fired = alloc0(e->nrules, sizeof *ws->rule_fired);
+    ws->stack = alloc0(e->max_depth, sizeof *ws->stack);
+    ws->heap = alloc0(e->max_block_rules, sizeof *ws->heap);
+    bool ok = ws->act && ws->nact && ws->in && ws->value && ws->previous && ws->rule_degree && ws->rule_fired &&
+              ws->stack && ws->heap;
+    for (size_t j = 0; ok && j < no; j++) {
+        ok = (ws->act[j] = alloc0(e->outputs[j].max_activated, sizeof **ws->act)) != NULL;
+        size_t s = rules_exact_scratch_size(&e->outputs[j]);
+        if (s > scratch)
+            scratch = s;
+    }
+    if (ok && scratch) {
+        ws->nscratch = scratch;
+        ok = (ws->scratch = malloc(scratch * sizeof *ws->scratch)) != NULL;
+    }
+    if (!ok) {
+        fface_engine_workspace_free(ws);
+        return NULL;
+    }
+    fface_engine_workspace_reset(ws);
+    return ws;
+}
+
+void fface_engine_workspace_reset(fface_engine_workspace *ws)
+{
+    const fface_engine *e = ws->engine;
+    for (size_t j = 0; j < e->noutputs; j++) {
+        ws->value[j] = NAN;
+        ws->previous[j] = NAN;
+        ws->nact[j] = 0;
+    }
+    for (size_t i = 0; i < e->ninputs; i++)
+        ws->in[i] = NAN;
+    for (size_t r = 0; r < e->nrules; r++) {
+        ws->rule_degree[r] = 0.0;
+        ws->rule_fired[r] = false;
+    }
+}
+
+/* ---- inference ---------------------------------------------------------------------------- */
+
+/* Activation degree of term t in output j's aggregate so far (fuzzylite: Aggregated::activationDegree). */
+static double output_degree(const fface_engine *e, const fface_engine_workspace *ws, size_t j, size_t t)
+{
+    const rules_var *v = &e->outputs[j];
+    double result = 0.0;
+    for (size_t k = 0; k < ws->nact[j]; k++)
+        if (ws->act[j][k].term == t)
+            result = v->aggregation != NORM_NONE ? rules_norm(v->aggregation, result, ws->act[j][k].degree)
+                                                 : result + ws->act[j][k].degree;
+    return result;
+}
+
+static double proposition(const fface_engine *e, const fface_engine_workspace *ws, const rules_prop *pr)
+{
+    const rules_var *v = pr->output ? &e->outputs[pr->var] : &e->inputs[pr->var];
+    if (!v->enabled)
+        return 0.0;
+    size_t h = pr->nhedges;
+    double result;
+    if (h > 0 && pr->hedges[h - 1] == HEDGE_ANY) {
+        result = rules_hedge(HEDGE_ANY, NAN);
+        h--;
+    } else if (pr->output) {
+        result = output_degree(e, ws, pr->var, (size_t)pr->term);
+    } else {
+        result = rules_term_membership(&v->terms[pr->term], ws->in[pr->var], ws->in, e->ninputs);
+    }
+    while (h > 0)
+        result = rules_hedge(pr->hedges[--h], result);
+    return result;
+}
+
+static double antecedent(const fface_engine *e, fface_engine_workspace *ws, const rules_rule *r,
+                         const rules_block *b)
+{
+    double *st = ws->stack;
+    size_t sp = 0;
+    for (size_t i = 0; i < r->nnodes; i++) {
+        const rules_node *n = &r->nodes[i];
+        if (n->kind == NODE_PROP) {
+            st[sp++] = proposition(e, ws, &n->prop);
+            continue;
+        }
+        double right = st[--sp], left = st[--sp];
+        st[sp++] = rules_norm(n->kind == NODE_AND ? b->conjunction : b->disjunction, left, right);
+    }
+    return st[0];
+}
+
+static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+{
+    const rules_rule *r = &e->rules[ri];
+    double degree = ws->rule_degree[ri];
+    if (!rules_is_gt(degree, 0.0))
+        return;
+    /* As fuzzylite's Consequent::modify, a conclusion's hedges change the degree passed on to the
+     * conclusions after it. */
+    for (size_t c = 0; c < r->nconcl; c++) {
+        const rules_prop *pr = &r->concl[c];
+        if (!e->outputs[pr->var].enabled)
+            continue;
+        for (size_t h = pr->nhedges; h > 0; h--)
+            degree = rules_hedge(pr->hedges[h - 1], degree);
+        rules_activated *a = &ws->act[pr->var][ws->nact[pr->var]++];
+        a->term = (size_t)pr->term;
+        a->degree = degree;
+        a->implication = b->implication;
+    }
+    ws->rule_fired[ri] = true;
+}
+
+static double activate_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+{
+    const rules_rule *r = &e->rules[ri];
+    return ws->rule_degree[ri] = r->weight * antecedent(e, ws, r, b);
+}
+
+/* std::priority_queue as libstdc++ implements it, so that ties between equal degrees resolve in
+ * the order fuzzylite's Highest and Lowest see them. before(a, b) is the queue's comparator. */
+static bool before(const fface_engine_workspace *ws, bool highest, size_t a, size_t b)
+{
+    return highest ? ws->rule_degree[a] < ws->rule_degree[b] : ws->rule_degree[a] > ws->rule_degree[b];
+}
+
+static void heap_sift_up(const fface_engine_workspace *ws, bool hi, size_t *h, size_t hole, size_t top, size_t v)
+{
+    while (hole > top && before(ws, hi, h[(hole - 1) / 2], v)) {
+        h[hole] = h[(hole - 1) / 2];
+        hole = (hole - 1) / 2;
+    }
+    h[hole] = v;
+}
+
+static size_t heap_pop(const fface_engine_workspace *ws, bool hi, size_t *h, size_t len)
+{
+    size_t top = h[0];
+    if (len < 2)
+        return top;
+    size_t n = len - 1, v = h[n], hole = 0, second = 0;
+    h[n] = top;
+    while (n > 0 && second < (n - 1) / 2) {
+        second = 2 * (second + 1);
+        if (before(ws, hi, h[second], h[second - 1]))
+            second--;
+        h[hole] = h[second];
+        hole = second;
+    }
+    if ((n & 1) == 0 && n >= 2 && second == (n - 2) / 2) {
+        second = 2 * (second + 1);
+        h[hole] = h[second - 1];
+        hole = second - 1;
+    }
+    heap_sift_up(ws, hi, h, hole, 0, v);
+    return top;
+}
+
+static void activate_ranked(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
+{
+    bool hi = b->activation == ACT_HIGHEST;
+    size_t len = 0;
+    for (size_t i = 0; i < b->nrules; i++) {
+        size_t ri = b->first_rule + i;
+        if (rules_is_gt(activate_rule(e, ws, ri, b), 0.0)) {
+            ws->heap[len] = ri;
+            heap_sift_up(ws, hi, ws->heap, len, 0, ri);
+            len++;
+        }
+    }
+    for (int k = 0; len > 0 && k < b->act_count; k++) {
+        trigger(e, ws, ws->heap[0], b);
+        heap_pop(ws, hi, ws->heap, len--);
+    }
+}
+
+static bool threshold_passes(const rules_block *b, double d)
+{
+    double t = b->act_threshold;
+    switch (b->act_cmp) {
+    case CMP_LT: return rules_is_lt(d, t);
+    case CMP_LE: return rules_is_le(d, t);
+    case CMP_EQ: return rules_is_eq(d, t);
+    case CMP_NE: return !rules_is_eq(d, t);
+    case CMP_GE: return rules_is_ge(d, t);
+    default: return rules_is_gt(d, t);
+    }
+}
+
+static void activate_block(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
+{
+    if (b->activation == ACT_HIGHEST || b->activation == ACT_LOWEST) {
+        activate_ranked(e, ws, b);
+        return;
+    }
+    int activated = 0;
+    for (size_t i = 0; i < b->nrules; i++) {
+        size_t ri = b->activation == ACT_LAST ? b->first_rule + b->nrules - 1 - i : b->first_rule + i;
+        double d = activate_rule(e, ws, ri, b);
+        if (b->activation == ACT_GENERAL || (b->activation == ACT_THRESHOLD && threshold_passes(b, d))) {
+            trigger(e, ws, ri, b);
+        } else if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && activated < b->act_count &&
+                   rules_is_gt(d, 0.0) && rules_is_ge(d, b->act_threshold)) {
+            trigger(e, ws, ri, b);
+            activated++;
+        }
+    }
+}
+
+static double bound(double x, double min, double max)
+{
+    if (x > max)
+        return max;
+    if (x < min)
+        return min;
+    return x;
+}
+
+static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, size_t j)
+{
+    const rules_var *v = &e->outputs[j];
+    if (!v->enabled)
+        return;
+    if (isfinite(ws->value[j]))
+        ws->previous[j] = ws->value[j];
+    double result;
+    if (ws->nact[j] > 0)
+        result = rules_defuzzify(v, ws->act[j], ws->nact[j], ws->in, e->ninputs, ws->scratch, ws->nscratch);
+    else if (v->lock_previous && !isnan(ws->previous[j]))
+        result = ws->previous[j];
+    else
+        result = v->default_value;
+    ws->value[j] = v->lock_range ? bound(result, v->min, v->max) : result;
+}
+
+int fface_engine_eval(const fface_engine *e, const double *inputs, double *outputs, fface_engine_workspace *ws,
+                      fface_error *err)
+{
+    if (!e || !inputs || !outputs || !ws || ws->engine != e)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "engine, inputs, outputs and a workspace of this engine are needed");
+    for (size_t i = 0; i < e->ninputs; i++)
+        if (!isfinite(inputs[i]))
+            return fface_error_set(err, FFACE_EINVAL, e->file, 0, 0, "input '%s' is %g: expected a finite number",
+                                   e->inputs[i].name, inputs[i]);
+    for (size_t i = 0; i < e->ninputs; i++) {
+        const rules_var *v = &e->inputs[i];
+        ws->in[i] = v->lock_range ? bound(inputs[i], v->min, v->max) : inputs[i];
+    }
+    for (size_t j = 0; j < e->noutputs; j++)
+        ws->nact[j] = 0;
+    for (size_t r = 0; r < e->nrules; r++) {
+        ws->rule_degree[r] = 0.0;
+        ws->rule_fired[r] = false;
+    }
+    for (size_t b = 0; b < e->nblocks; b++)
+        if (e->blocks[b].enabled)
+            activate_block(e, ws, &e->blocks[b]);
+    for (size_t j = 0; j < e->noutputs; j++) {
+        defuzzify_output(e, ws, j);
+        outputs[j] = ws->value[j];
+    }
+    return FFACE_OK;
+}
+
+/* ---- what the last evaluation did --------------------------------------------------------- */
+
+double fface_engine_rule_activation(const fface_engine_workspace *ws, size_t r)
+{
+    return r < ws->engine->nrules ? ws->rule_degree[r] : NAN;
+}
+
+bool fface_engine_rule_fired(const fface_engine_workspace *ws, size_t r)
+{
+    return r < ws->engine->nrules && ws->rule_fired[r];
+}
+
+double fface_engine_input_value(const fface_engine_workspace *ws, size_t i)
+{
+    return i < ws->engine->ninputs ? ws->in[i] : NAN;
+}
+
+double fface_engine_output_term_degree(const fface_engine_workspace *ws, size_t j, size_t t)
+{
+    const fface_engine *e = ws->engine;
+    if (j >= e->noutputs || t >= e->outputs[j].nterms)
+        return NAN;
+    return output_degree(e, ws, j, t);
+}
+
+double fface_engine_output_membership(const fface_engine_workspace *ws, size_t j, double x)
+{
+    const fface_engine *e = ws->engine;
+    if (j >= e->noutputs || e->outputs[j].aggregation == NORM_NONE)
+        return NAN;
+    return rules_aggregate_membership(&e->outputs[j], ws->act[j], ws->nact[j], x, ws->in, e->ninputs);
+}

@@ -1,0 +1,411 @@
+/* Membership functions, norms and hedges of the FLL rule engine, written to give fuzzylite 6.0's
+ * results bit for bit: the same tolerant comparisons (macheps 1e-6), the same operation order
+ * (the height multiplies first, as in fuzzylite), the same special cases. Each function's formula is
+ * documented in rules/README.md.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "rules_internal.h"
+
+#include <math.h>
+
+/* fuzzylite's Op::isEq and friends: equal when within macheps; NaN equals NaN. */
+bool rules_is_eq(double a, double b)
+{
+    return a == b || fabs(a - b) < RULES_MACHEPS || (isnan(a) && isnan(b));
+}
+bool rules_is_lt(double a, double b) { return !rules_is_eq(a, b) && a < b; }
+bool rules_is_le(double a, double b) { return rules_is_eq(a, b) || a < b; }
+bool rules_is_gt(double a, double b) { return !rules_is_eq(a, b) && a > b; }
+bool rules_is_ge(double a, double b) { return rules_is_eq(a, b) || a > b; }
+
+/* Op::min / Op::max ignore a NaN operand. */
+double rules_op_min(double a, double b)
+{
+    if (isnan(a))
+        return b;
+    if (isnan(b))
+        return a;
+    return a < b ? a : b;
+}
+
+double rules_op_max(double a, double b)
+{
+    if (isnan(a))
+        return b;
+    if (isnan(b))
+        return a;
+    return a > b ? a : b;
+}
+
+/* Op::scale: the linear map of [fromMin, fromMax] onto [toMin, toMax]. */
+static double scale(double x, double from_min, double from_max, double to_min, double to_max)
+{
+    return (to_max - to_min) / (from_max - from_min) * (x - from_min) + to_min;
+}
+
+static double triangle(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
+    if (rules_is_lt(x, a) || rules_is_gt(x, c))
+        return h * 0.0;
+    if (rules_is_eq(x, b))
+        return h * 1.0;
+    if (rules_is_lt(x, b)) {
+        if (a == -INFINITY)
+            return h * 1.0;
+        return h * (x - a) / (b - a);
+    }
+    if (c == INFINITY)
+        return h * 1.0;
+    return h * (c - x) / (c - b);
+}
+
+static double trapezoid(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], d = t->p[3], h = t->height;
+    if (rules_is_lt(x, a) || rules_is_gt(x, d))
+        return h * 0.0;
+    if (rules_is_lt(x, b)) {
+        if (a == -INFINITY)
+            return h * 1.0;
+        return h * rules_op_min(1.0, (x - a) / (b - a));
+    }
+    if (rules_is_le(x, c))
+        return h * 1.0;
+    if (rules_is_lt(x, d)) {
+        if (d == INFINITY)
+            return h * 1.0;
+        return h * (d - x) / (d - c);
+    }
+    if (d == INFINITY)
+        return h * 1.0;
+    return h * 0.0;
+}
+
+static double ramp(const rules_term *t, double x)
+{
+    double s = t->p[0], e = t->p[1], h = t->height;
+    if (rules_is_eq(s, e))
+        return h * 0.0;
+    if (rules_is_lt(s, e)) {
+        if (rules_is_le(x, s))
+            return h * 0.0;
+        if (rules_is_ge(x, e))
+            return h * 1.0;
+        return h * (x - s) / (e - s);
+    }
+    if (rules_is_ge(x, s))
+        return h * 0.0;
+    if (rules_is_le(x, e))
+        return h * 1.0;
+    return h * (s - x) / (s - e);
+}
+
+static double discrete(const rules_term *t, double x)
+{
+    const double *xy = t->xy;
+    size_t n = t->nxy / 2;
+    double h = t->height;
+    if (rules_is_le(x, xy[0]))
+        return h * xy[1];
+    if (rules_is_ge(x, xy[2 * (n - 1)]))
+        return h * xy[2 * (n - 1) + 1];
+    /* First point with x_i >= x (std::lower_bound); the points are strictly increasing. */
+    size_t lo = 0, hi = n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        if (xy[2 * mid] < x)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (rules_is_eq(x, xy[2 * lo]))
+        return h * xy[2 * lo + 1];
+    return h * scale(x, xy[2 * (lo - 1)], xy[2 * lo], xy[2 * (lo - 1) + 1], xy[2 * lo + 1]);
+}
+
+static double linear(const rules_term *t, const double *inputs, size_t ninputs)
+{
+    double r = 0.0;
+    for (size_t i = 0; i < ninputs && i < t->nxy; i++)
+        r += t->xy[i] * inputs[i];
+    if (t->nxy > ninputs)
+        r += t->xy[t->nxy - 1];
+    return r;
+}
+
+static double s_shape(double s, double e, double h, double x)
+{
+    if (rules_is_le(x, s))
+        return h * 0.0;
+    if (rules_is_le(x, 0.5 * (s + e)))
+        return h * (2.0 * pow((x - s) / (e - s), 2));
+    if (rules_is_lt(x, e))
+        return h * (1.0 - 2.0 * pow((x - e) / (e - s), 2));
+    return h * 1.0;
+}
+
+static double z_shape(double s, double e, double h, double x)
+{
+    if (rules_is_le(x, s))
+        return h * 1.0;
+    if (rules_is_le(x, 0.5 * (s + e)))
+        return h * (1.0 - 2.0 * pow((x - s) / (e - s), 2));
+    if (rules_is_lt(x, e))
+        return h * (2.0 * pow((x - e) / (e - s), 2));
+    return h * 0.0;
+}
+
+static double pi_shape(const rules_term *t, double x)
+{
+    double bl = t->p[0], tl = t->p[1], tr = t->p[2], br = t->p[3];
+    double sshape, zshape;
+    if (rules_is_le(x, bl))
+        sshape = 0.0;
+    else if (rules_is_le(x, 0.5 * (bl + tl)))
+        sshape = 2.0 * pow((x - bl) / (tl - bl), 2);
+    else if (rules_is_lt(x, tl))
+        sshape = 1.0 - 2.0 * pow((x - tl) / (tl - bl), 2);
+    else
+        sshape = 1.0;
+    if (rules_is_le(x, tr))
+        zshape = 1.0;
+    else if (rules_is_le(x, 0.5 * (tr + br)))
+        zshape = 1.0 - 2.0 * pow((x - tr) / (br - tr), 2);
+    else if (rules_is_lt(x, br))
+        zshape = 2.0 * pow((x - br) / (br - tr), 2);
+    else
+        zshape = 0.0;
+    return t->height * sshape * zshape;
+}
+
+static double concave(const rules_term *t, double x)
+{
+    double i = t->p[0], e = t->p[1], h = t->height;
+    if (rules_is_le(i, e)) {
+        if (rules_is_lt(x, e))
+            return h * (e - i) / (2.0 * e - i - x);
+    } else if (rules_is_gt(x, e)) {
+        return h * (i - e) / (i - 2.0 * e + x);
+    }
+    return h * 1.0;
+}
+
+static double cosine(const rules_term *t, double x)
+{
+    double c = t->p[0], w = t->p[1];
+    if (rules_is_lt(x, c - 0.5 * w) || rules_is_gt(x, c + 0.5 * w))
+        return t->height * 0.0;
+    const double pi = 4.0 * atan(1.0);
+    return t->height * (0.5 * (1.0 + cos(2.0 / w * pi * (x - c))));
+}
+
+static double gaussian_product(const rules_term *t, double x)
+{
+    double a = 1.0, b = 1.0;
+    if (rules_is_lt(x, t->p[0]))
+        a = exp((-(x - t->p[0]) * (x - t->p[0])) / (2.0 * t->p[1] * t->p[1]));
+    if (rules_is_gt(x, t->p[2]))
+        b = exp((-(x - t->p[2]) * (x - t->p[2])) / (2.0 * t->p[3] * t->p[3]));
+    return t->height * a * b;
+}
+
+static double smooth(const rules_term *t, double x)
+{
+    const double *p = t->p;
+    double h = t->height;
+    switch (t->kind) {
+    case TERM_GAUSSIAN:
+        return h * exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
+    case TERM_BELL:
+        return h * (1.0 / (1.0 + pow(fabs((x - p[0]) / p[1]), 2.0 * p[2])));
+    case TERM_SIGMOID:
+        return h * 1.0 / (1.0 + exp(-p[1] * (x - p[0])));
+    case TERM_SPIKE:
+        return h * exp(-fabs(10.0 / p[1] * (x - p[0])));
+    case TERM_SIGMOIDDIFFERENCE: {
+        const double a = 1.0 / (1.0 + exp(-p[1] * (x - p[0])));
+        const double b = 1.0 / (1.0 + exp(-p[2] * (x - p[3])));
+        return h * fabs(a - b);
+    }
+    case TERM_SIGMOIDPRODUCT: {
+        const double a = 1.0 + exp(-p[1] * (x - p[0]));
+        const double b = 1.0 + exp(-p[2] * (x - p[3]));
+        return h * 1.0 / (a * b);
+    }
+    default:
+        return gaussian_product(t, x);
+    }
+}
+
+double rules_term_membership(const rules_term *t, double x, const double *inputs, size_t ninputs)
+{
+    /* Constant and Linear ignore x (fuzzylite does not even test it for NaN). */
+    if (t->kind == TERM_CONSTANT)
+        return t->p[0];
+    if (t->kind == TERM_LINEAR)
+        return linear(t, inputs, ninputs);
+    if (isnan(x))
+        return NAN;
+    switch (t->kind) {
+    case TERM_TRIANGLE: return triangle(t, x);
+    case TERM_TRAPEZOID: return trapezoid(t, x);
+    case TERM_RECTANGLE:
+        return rules_is_ge(x, t->p[0]) && rules_is_le(x, t->p[1]) ? t->height * 1.0 : t->height * 0.0;
+    case TERM_RAMP: return ramp(t, x);
+    case TERM_DISCRETE: return discrete(t, x);
+    case TERM_SSHAPE: return s_shape(t->p[0], t->p[1], t->height, x);
+    case TERM_ZSHAPE: return z_shape(t->p[0], t->p[1], t->height, x);
+    case TERM_PISHAPE: return pi_shape(t, x);
+    case TERM_CONCAVE: return concave(t, x);
+    case TERM_COSINE: return cosine(t, x);
+    default: return smooth(t, x);
+    }
+}
+
+/* The value z whose membership is w, for Tsukamoto inference (fuzzylite's Term::tsukamoto). */
+double rules_term_tsukamoto(const rules_term *t, double w, double min, double max, const double *inputs,
+                            size_t ninputs)
+{
+    const double *p = t->p;
+    switch (t->kind) {
+    case TERM_RAMP:
+        return scale(w, 0, 1, p[0], p[1]);
+    case TERM_SIGMOID:
+        if (rules_is_eq(w, 1.0))
+            return rules_is_ge(p[1], 0.0) ? max : min;
+        if (rules_is_eq(w, 0.0))
+            return rules_is_ge(p[1], 0.0) ? min : max;
+        return p[0] + (log(1.0 / w - 1.0) / -p[1]);
+    case TERM_SSHAPE:
+    case TERM_ZSHAPE: {
+        double d = p[1] - p[0];
+        double a, b;
+        if (t->kind == TERM_SSHAPE) {
+            a = p[0] + sqrt(0.5 * w * d * d);
+            b = p[1] + sqrt(-0.5 * (w - 1.0) * d * d);
+        } else {
+            a = p[0] + sqrt(-0.5 * (w - 1.0) * d * d);
+            b = p[1] + sqrt(0.5 * w * d * d);
+        }
+        double ma = rules_term_membership(t, a, inputs, ninputs);
+        double mb = rules_term_membership(t, b, inputs, ninputs);
+        return fabs(w - ma) < fabs(w - mb) ? a : b;
+    }
+    case TERM_CONCAVE:
+        /* fuzzylite 6.0 divides by the membership of the degree itself: reproduced as is. */
+        return (p[0] - p[1]) / rules_term_membership(t, w, inputs, ninputs) + 2 * p[1] - p[0];
+    default:
+        return rules_term_membership(t, w, inputs, ninputs);
+    }
+}
+
+double rules_norm(norm_kind k, double a, double b)
+{
+    switch (k) {
+    case TNORM_MINIMUM: return rules_op_min(a, b);
+    case TNORM_ALGEBRAIC_PRODUCT: return a * b;
+    case TNORM_BOUNDED_DIFFERENCE: return rules_op_max(0.0, a + b - 1.0);
+    case TNORM_DRASTIC_PRODUCT:
+        return rules_is_eq(rules_op_max(a, b), 1.0) ? rules_op_min(a, b) : 0.0;
+    case TNORM_EINSTEIN_PRODUCT: return (a * b) / (2.0 - (a + b - a * b));
+    case TNORM_HAMACHER_PRODUCT:
+        return rules_is_eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b);
+    case TNORM_NILPOTENT_MINIMUM:
+        return rules_is_gt(a + b, 1.0) ? rules_op_min(a, b) : 0.0;
+    case SNORM_MAXIMUM: return rules_op_max(a, b);
+    case SNORM_ALGEBRAIC_SUM: return a + b - (a * b);
+    case SNORM_BOUNDED_SUM: return rules_op_min(1.0, a + b);
+    case SNORM_DRASTIC_SUM:
+        return rules_is_eq(rules_op_min(a, b), 0.0) ? rules_op_max(a, b) : 1.0;
+    case SNORM_EINSTEIN_SUM: return (a + b) / (1.0 + a * b);
+    case SNORM_HAMACHER_SUM:
+        return rules_is_eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
+    case SNORM_NILPOTENT_MAXIMUM:
+        return rules_is_lt(a + b, 1.0) ? rules_op_max(a, b) : 1.0;
+    case SNORM_NORMALIZED_SUM: return (a + b) / rules_op_max(1.0, a + b);
+    case SNORM_UNBOUNDED_SUM: return a + b;
+    default: return NAN;
+    }
+}
+
+double rules_hedge(hedge_kind h, double x)
+{
+    switch (h) {
+    case HEDGE_NOT: return 1.0 - x;
+    case HEDGE_VERY: return x * x;
+    case HEDGE_SOMEWHAT: return sqrt(x);
+    case HEDGE_EXTREMELY: return rules_is_le(x, 0.5) ? 2.0 * x * x : (1.0 - 2.0 * (1.0 - x) * (1.0 - x));
+    case HEDGE_SELDOM: return rules_is_le(x, 0.5) ? sqrt(0.5 * x) : (1.0 - sqrt(0.5 * (1.0 - x)));
+    default: return 1.0; /* any */
+    }
+}
+
+bool rules_term_piecewise_linear(const rules_term *t)
+{
+    switch (t->kind) {
+    case TERM_TRIANGLE: case TERM_TRAPEZOID: case TERM_RECTANGLE: case TERM_RAMP: case TERM_DISCRETE:
+        return true;
+    default:
+        return false;
+    }
+}
+
+size_t rules_term_vertex_count(const rules_term *t)
+{
+    switch (t->kind) {
+    case TERM_TRIANGLE: return 3;
+    case TERM_TRAPEZOID: return 4;
+    case TERM_RECTANGLE: case TERM_RAMP: return 2;
+    case TERM_DISCRETE: return t->nxy / 2;
+    default: return 0;
+    }
+}
+
+/* The abscissas where a piecewise-linear term may bend or jump; returns how many were written. */
+size_t rules_term_vertices(const rules_term *t, double *out)
+{
+    size_t n = rules_term_vertex_count(t);
+    for (size_t i = 0; i < n; i++)
+        out[i] = t->kind == TERM_DISCRETE ? t->xy[2 * i] : t->p[i];
+    return n;
+}
+
+static const char *const term_names[TERM_NKINDS] = {
+    "Triangle", "Trapezoid", "Rectangle", "Ramp", "Constant", "Linear", "Gaussian", "Bell", "Sigmoid",
+    "Discrete", "SShape", "ZShape", "PiShape", "Concave", "Cosine", "Spike", "GaussianProduct",
+    "SigmoidDifference", "SigmoidProduct"};
+
+const char *rules_term_class(term_kind k) { return term_names[k]; }
+
+static const char *const norm_names[NORM_NKINDS] = {
+    "none", "Minimum", "AlgebraicProduct", "BoundedDifference", "DrasticProduct", "EinsteinProduct",
+    "HamacherProduct", "NilpotentMinimum", "Maximum", "AlgebraicSum", "BoundedSum", "DrasticSum",
+    "EinsteinSum", "HamacherSum", "NilpotentMaximum", "NormalizedSum", "UnboundedSum"};
+
+const char *rules_norm_name(norm_kind k) { return norm_names[k]; }
+
+const char *rules_hedge_name(hedge_kind h)
+{
+    static const char *const names[] = {"not", "very", "somewhat", "extremely", "seldom", "any"};
+    return names[h];
+}
+
+const char *rules_defuzz_name(defuzz_kind k)
+{
+    static const char *const names[] = {"none", "Centroid", "Centroid", "Bisector", "MeanOfMaximum",
+                                        "SmallestOfMaximum", "LargestOfMaximum", "WeightedAverage",
+                                        "WeightedSum"};
+    return names[k];
+}
+
+const char *rules_activation_name(activation_kind k)
+{
+    static const char *const names[] = {"General", "First", "Last", "Highest", "Lowest", "Threshold"};
+    return names[k];
+}
+
+const char *rules_comparison_name(comparison_kind k)
+{
+    static const char *const names[] = {"<", "<=", "==", "!=", ">=", ">"};
+    return names[k];
+}
