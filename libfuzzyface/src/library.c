@@ -593,16 +593,19 @@ static void put_escaped(FILE *fp, const char *s, int attribute)
     }
 }
 
-/* The shortest %g form that reads back to exactly x (-0 written as 0). */
+/* The shortest form that reads back to exactly x: plain decimals for the magnitudes FAP values have
+ * (so 100 is "100", not "1e+02"), %g otherwise; -0 is written as 0. */
 static void format_number(double x, char *buf, size_t n)
 {
     if (x == 0)
         x = 0;
-    for (int digits = 1; digits <= 17; digits++) {
-        snprintf(buf, n, "%.*g", digits, x);
+    int fixed = fabs(x) >= 1e-4 && fabs(x) < 1e15;
+    for (int digits = fixed ? 0 : 1; digits <= (fixed ? 20 : 17); digits++) {
+        snprintf(buf, n, fixed ? "%.*f" : "%.*g", digits, x);
         if (strtod(buf, NULL) == x)
             return;
     }
+    snprintf(buf, n, "%.17g", x);
 }
 
 static void put_number_attr(FILE *fp, const char *name, double x)

@@ -1,0 +1,445 @@
+/* `fuzzyface library check|list|show|format|import-greta`: validate expression libraries, list and
+ * show their expressions (per-FAP sets and facial areas), rewrite one in canonical form, and import
+ * Greta's facelibrary.xml + aulibrary.xml.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <getopt.h>
+#include <jansson.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "fuzzyface/face.h"
+
+static const char usage_text[] =
+    "Usage: fuzzyface library COMMAND [OPTIONS] [ARGS]\n"
+    "Expression libraries (format: docs/library.md). LIB defaults to the bundled library.\n\n"
+    "Commands:\n"
+    "  check FILE...          validate each library (schema and contents); prints one line per file\n"
+    "  list [LIB]             the expressions: name, number of FAPs, source\n"
+    "  show [LIB] NAME        one expression: per FAP its set (or crisp value and the set it\n"
+    "                         fuzzifies to) and the facial area it belongs to\n"
+    "  format LIB             rewrite LIB in canonical form (what the library writer produces)\n"
+    "  import-greta --faces F --aus A [--fallback-faces F2 --fallback-aus A2] [--name N]\n"
+    "                         convert Greta 2.0 facelibrary.xml + aulibrary.xml into a library;\n"
+    "                         warnings (missing action units...) go to stderr\n\n"
+    "Options:\n"
+    "  -f, --format FMT       list: text (default), csv or json; show: text (default) or json\n"
+    "      --area-map NAME    show: area map of datasets/areas.xml (masking (default), superposition)\n"
+    "      --ranges SPEC      show: ranges for fuzzifying crisp values: library (default), greta2007\n"
+    "                         or a ranges FILE\n"
+    "      --divisor D        show: width divisor of the fuzzification (default 15)\n"
+    "  -o, --output FILE      write to FILE (complete or not at all; default stdout)\n"
+    "  -q, --quiet            check: print nothing, only the exit status; import-greta: no warnings\n"
+    "  -h, --help             this help\n\n"
+    "Exit status: 0 success, 1 bad input or failure, 2 usage error.\n";
+
+enum { OPT_FACES = 256, OPT_AUS, OPT_FB_FACES, OPT_FB_AUS, OPT_NAME, OPT_AREA_MAP, OPT_RANGES, OPT_DIVISOR };
+enum format { FMT_TEXT, FMT_CSV, FMT_JSON };
+
+typedef struct lib_args {
+    const char *verb, *out, *area_map, *ranges, *name;
+    fface_greta_sources greta;
+    enum format format;
+    double divisor;
+    int quiet;
+    int nargs;
+    char **args;
+} lib_args;
+
+static int usage(const char *fmt, const char *what)
+{
+    return cli_usage_error("library", fmt, what);
+}
+
+static int parse_format(const char *s, enum format *f)
+{
+    if (strcmp(s, "text") == 0)
+        *f = FMT_TEXT;
+    else if (strcmp(s, "csv") == 0)
+        *f = FMT_CSV;
+    else if (strcmp(s, "json") == 0)
+        *f = FMT_JSON;
+    else
+        return usage("unknown format '%s' (text, csv, json)", s);
+    return CLI_OK;
+}
+
+static int parse_option(int c, const char *arg, lib_args *a)
+{
+    switch (c) {
+    case 'f': return parse_format(arg, &a->format);
+    case 'o': a->out = arg; return CLI_OK;
+    case 'q': a->quiet = 1; return CLI_OK;
+    case OPT_FACES: a->greta.faces = arg; return CLI_OK;
+    case OPT_AUS: a->greta.aus = arg; return CLI_OK;
+    case OPT_FB_FACES: a->greta.fallback_faces = arg; return CLI_OK;
+    case OPT_FB_AUS: a->greta.fallback_aus = arg; return CLI_OK;
+    case OPT_NAME: a->greta.name = arg; return CLI_OK;
+    case OPT_AREA_MAP: a->area_map = arg; return CLI_OK;
+    case OPT_RANGES: a->ranges = arg; return CLI_OK;
+    case OPT_DIVISOR:
+        if (!cli_parse_double(arg, &a->divisor) || a->divisor <= 0)
+            return usage("--divisor wants a number > 0, not '%s'", arg);
+        return CLI_OK;
+    default: return usage("%s", "unknown option");
+    }
+}
+
+static int parse_args(int argc, char **argv, lib_args *a)
+{
+    static const struct option longopts[] = {
+        {"format", required_argument, NULL, 'f'},         {"output", required_argument, NULL, 'o'},
+        {"quiet", no_argument, NULL, 'q'},                {"faces", required_argument, NULL, OPT_FACES},
+        {"aus", required_argument, NULL, OPT_AUS},        {"fallback-faces", required_argument, NULL, OPT_FB_FACES},
+        {"fallback-aus", required_argument, NULL, OPT_FB_AUS}, {"name", required_argument, NULL, OPT_NAME},
+        {"area-map", required_argument, NULL, OPT_AREA_MAP}, {"ranges", required_argument, NULL, OPT_RANGES},
+        {"divisor", required_argument, NULL, OPT_DIVISOR}, {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    a->area_map = "masking";
+    a->ranges = "library";
+    a->divisor = FFACE_FUZZIFY_DIVISOR;
+    if (argc < 2)
+        return usage("%s", "a command is needed (check, list, show, format, import-greta)");
+    a->verb = argv[1];
+    if (a->verb[0] == '-')
+        return usage("the command comes first, not '%s'", a->verb);
+    optind = 1;
+    opterr = 0;
+    int c, status = CLI_OK;
+    while (status == CLI_OK && (c = getopt_long(argc - 1, argv + 1, "f:o:q", longopts, NULL)) != -1) {
+        if (c == '?' || c == ':')
+            return usage("bad option '%s'", argv[optind] ? argv[optind] : "?");
+        status = parse_option(c, optarg, a);
+    }
+    a->nargs = argc - 1 - optind;
+    a->args = argv + 1 + optind;
+    return status;
+}
+
+/* ---- check ---- */
+
+static int cmd_check(const lib_args *a)
+{
+    if (a->nargs < 1)
+        return usage("%s", "check wants at least one FILE");
+    int status = CLI_OK;
+    for (int i = 0; i < a->nargs; i++) {
+        fface_library *lib;
+        fface_error err;
+        if (fface_library_load(a->args[i], &lib, &err)) {
+            if (!a->quiet)
+                cli_report(&err);
+            status = CLI_FAIL;
+            continue;
+        }
+        if (!a->quiet)
+            printf("%s: ok, %zu expressions\n", a->args[i], lib->n);
+        fface_library_free(lib);
+    }
+    return status;
+}
+
+/* ---- list / show helpers ---- */
+
+static int load(const char *path, fface_library **lib)
+{
+    fface_error err;
+    int rc = path ? fface_library_load(path, lib, &err) : fface_library_load_default(lib, &err);
+    return rc ? cli_report(&err) : CLI_OK;
+}
+
+/* A CSV field: quoted when it holds a comma, quote or line break. */
+static void put_csv_field(FILE *fp, const char *s)
+{
+    if (!s)
+        return;
+    if (!strpbrk(s, ",\"\r\n")) {
+        fputs(s, fp);
+        return;
+    }
+    fputc('"', fp);
+    for (; *s; s++) {
+        if (*s == '"')
+            fputc('"', fp);
+        fputc(*s, fp);
+    }
+    fputc('"', fp);
+}
+
+static int list_json(const fface_library *lib, FILE *fp)
+{
+    json_t *arr = json_array();
+    for (size_t i = 0; arr && i < lib->n; i++) {
+        const fface_expr *e = &lib->expr[i];
+        json_array_append_new(arr, json_pack("{s:s, s:I, s:s?}", "name", e->name, "faps", (json_int_t)e->n,
+                                             "source", e->source));
+    }
+    json_t *doc = json_pack("{s:s?, s:o}", "library", lib->name, "expressions", arr);
+    int rc = doc && json_dumpf(doc, fp, JSON_INDENT(2)) == 0 ? CLI_OK : CLI_FAIL;
+    fputc('\n', fp);
+    json_decref(doc);
+    return rc;
+}
+
+static int write_list(const fface_library *lib, enum format format, FILE *fp)
+{
+    if (format == FMT_JSON)
+        return list_json(lib, fp);
+    if (format == FMT_CSV)
+        fputs("name,faps,source\n", fp);
+    for (size_t i = 0; i < lib->n; i++) {
+        const fface_expr *e = &lib->expr[i];
+        if (format == FMT_CSV) {
+            put_csv_field(fp, e->name);
+            fprintf(fp, ",%zu,", e->n);
+            put_csv_field(fp, e->source);
+            fputc('\n', fp);
+        } else {
+            fprintf(fp, "%-24s %3zu FAPs  %.60s%s\n", e->name, e->n, e->source ? e->source : "",
+                    e->source && strlen(e->source) > 60 ? "..." : "");
+        }
+    }
+    return CLI_OK;
+}
+
+/* Run writer on the -o output: committed on success, removed on failure. */
+static int with_output(const lib_args *a, int (*writer)(const lib_args *, const void *, FILE *), const void *data)
+{
+    cli_out out;
+    if (cli_out_open(&out, a->out))
+        return CLI_FAIL;
+    int status = writer(a, data, out.fp);
+    if (status != CLI_OK) {
+        cli_out_abort(&out);
+        return status;
+    }
+    return cli_out_commit(&out);
+}
+
+static int list_writer(const lib_args *a, const void *lib, FILE *fp)
+{
+    return write_list(lib, a->format, fp);
+}
+
+static int cmd_list(const lib_args *a)
+{
+    if (a->nargs > 1)
+        return usage("%s", "list wants at most one LIB");
+    fface_library *lib;
+    if (load(a->nargs ? a->args[0] : NULL, &lib))
+        return CLI_FAIL;
+    int status = with_output(a, list_writer, lib);
+    fface_library_free(lib);
+    return status;
+}
+
+/* ---- show ---- */
+
+/* The shortest plain decimal that reads back to exactly x (so 20 is "20", not "2e+01"). */
+static void put_number(char *buf, size_t n, double x)
+{
+    for (int digits = 0; digits <= 20; digits++) {
+        snprintf(buf, n, "%.*f", digits, x == 0 ? 0.0 : x);
+        if (strtod(buf, NULL) == x)
+            return;
+    }
+    snprintf(buf, n, "%.17g", x);
+}
+
+/* "Trapezoid a b c d [h]" or "Polyline x1 mu1 x2 mu2 ..." (FLL-like, plain decimals). */
+static void format_set(const fface_set *s, char *buf, size_t n)
+{
+    double p[5];
+    char num[64];
+    size_t used;
+    if (fface_set_as_trapezoid(s, &p[0], &p[1], &p[2], &p[3], &p[4])) {
+        used = (size_t)snprintf(buf, n, "Trapezoid");
+        for (int i = 0; i < (p[4] != 1.0 ? 5 : 4) && used < n; i++) {
+            put_number(num, sizeof num, p[i]);
+            used += (size_t)snprintf(buf + used, n - used, " %s", num);
+        }
+        return;
+    }
+    used = (size_t)snprintf(buf, n, "Polyline");
+    for (unsigned i = 0; i < s->n && used < n; i++) {
+        put_number(num, sizeof num, s->p[i].x);
+        used += (size_t)snprintf(buf + used, n - used, " %s", num);
+        put_number(num, sizeof num, s->p[i].mu);
+        if (used < n)
+            used += (size_t)snprintf(buf + used, n - used, " %s", num);
+    }
+}
+
+typedef struct show_data {
+    const fface_expr *e;
+    fface_areamap map;
+    fface_fuzzifier fz;
+} show_data;
+
+/* The set an entry stands for: its own, or the trapezoid its crisp value fuzzifies to. */
+static void entry_set(const show_data *d, const fface_fapvalue *v, fface_set *s)
+{
+    if (v->kind == FFACE_VALUE_SET)
+        *s = v->set;
+    else
+        fface_fuzzify(&d->fz, v->fap, v->value, s);
+}
+
+static const char *area_label(const fface_areamap *m, int fap, char *buf, size_t n)
+{
+    int area = fface_areamap_area_of(m, fap);
+    if (area < 0)
+        snprintf(buf, n, "-");
+    else
+        snprintf(buf, n, "F%d %s", area + 1, m->area_name[area]);
+    return buf;
+}
+
+static int show_json(const show_data *d, FILE *fp)
+{
+    json_t *faps = json_array();
+    for (size_t i = 0; faps && i < d->e->n; i++) {
+        const fface_fapvalue *v = &d->e->v[i];
+        const fface_fap_info *info = fface_fap_by_number(v->fap);
+        int area = fface_areamap_area_of(&d->map, v->fap);
+        fface_set s;
+        char set[512];
+        entry_set(d, v, &s);
+        format_set(&s, set, sizeof set);
+        json_array_append_new(faps, json_pack("{s:i, s:s, s:s?, s:s, s:f, s:s}", "fap", v->fap, "name",
+                                              info ? info->name : "?", "area",
+                                              area >= 0 ? d->map.area_name[area] : NULL, "kind",
+                                              v->kind == FFACE_VALUE_CRISP ? "crisp" : "set", "value", v->value,
+                                              "set", set));
+    }
+    json_t *doc = json_pack("{s:s, s:s?, s:s?, s:s, s:o}", "name", d->e->name, "source", d->e->source, "notes",
+                            d->e->notes, "area_map", d->map.name, "faps", faps);
+    int rc = doc && json_dumpf(doc, fp, JSON_INDENT(2)) == 0 ? CLI_OK : CLI_FAIL;
+    fputc('\n', fp);
+    json_decref(doc);
+    return rc;
+}
+
+static int show_writer(const lib_args *a, const void *data, FILE *fp)
+{
+    const show_data *d = data;
+    if (a->format == FMT_JSON)
+        return show_json(d, fp);
+    fprintf(fp, "expression: %s\nsource: %s\nnotes: %s\nFAPs: %zu (areas: map %s)\n", d->e->name,
+            d->e->source ? d->e->source : "-", d->e->notes ? d->e->notes : "-", d->e->n, d->map.name);
+    if (d->e->n)
+        fprintf(fp, "%-4s %-22s %-18s %-6s %s\n", "fap", "name", "area", "kind", "set");
+    for (size_t i = 0; i < d->e->n; i++) {
+        const fface_fapvalue *v = &d->e->v[i];
+        const fface_fap_info *info = fface_fap_by_number(v->fap);
+        char area[64], set[512];
+        fface_set s;
+        entry_set(d, v, &s);
+        format_set(&s, set, sizeof set);
+        fprintf(fp, "%-4d %-22s %-18s %-6s %s\n", v->fap, info ? info->name : "?",
+                area_label(&d->map, v->fap, area, sizeof area), v->kind == FFACE_VALUE_CRISP ? "crisp" : "set", set);
+    }
+    return CLI_OK;
+}
+
+static int setup_show(const lib_args *a, const fface_library *lib, show_data *d)
+{
+    fface_error err;
+    fface_ranges ranges;
+    if (fface_areamap_default(a->area_map, &d->map, &err))
+        return cli_report(&err);
+    int rc = strcmp(a->ranges, "library") == 0 ? fface_ranges_from_libraries(&lib, 1, &ranges)
+                                               : fface_ranges_load(a->ranges, &ranges, &err);
+    if (rc)
+        return cli_report(&err);
+    fface_fuzzifier_init(&d->fz, &ranges, a->divisor);
+    return CLI_OK;
+}
+
+static int cmd_show(const lib_args *a)
+{
+    if (a->nargs < 1 || a->nargs > 2)
+        return usage("%s", "show wants [LIB] NAME");
+    if (a->format == FMT_CSV)
+        return usage("%s", "show writes text or json");
+    fface_library *lib;
+    if (load(a->nargs == 2 ? a->args[0] : NULL, &lib))
+        return CLI_FAIL;
+    const char *name = a->args[a->nargs - 1];
+    show_data d = {.e = fface_library_find(lib, name)};
+    int status = CLI_FAIL;
+    if (!d.e)
+        cli_error("%s: no expression named '%s'", lib->path ? lib->path : "library", name);
+    else if ((status = setup_show(a, lib, &d)) == CLI_OK)
+        status = with_output(a, show_writer, &d);
+    fface_library_free(lib);
+    return status;
+}
+
+/* ---- format / import-greta ---- */
+
+static int save_writer(const lib_args *a, const void *lib, FILE *fp)
+{
+    fface_error err;
+    return fface_library_save(lib, fp, &err) ? cli_report(&err) : CLI_OK;
+}
+
+static int cmd_format(const lib_args *a)
+{
+    if (a->nargs != 1)
+        return usage("%s", "format wants one LIB");
+    fface_library *lib;
+    if (load(a->args[0], &lib))
+        return CLI_FAIL;
+    int status = with_output(a, save_writer, lib);
+    fface_library_free(lib);
+    return status;
+}
+
+static int cmd_import_greta(const lib_args *a)
+{
+    if (a->nargs)
+        return usage("unexpected argument '%s'", a->args[0]);
+    if (!a->greta.faces || !a->greta.aus)
+        return usage("%s", "import-greta wants --faces FILE and --aus FILE");
+    fface_greta_sources src = a->greta;
+    fface_warnings warnings;
+    fface_warnings_init(&warnings);
+    src.warnings = &warnings;
+    fface_library *lib;
+    fface_error err;
+    int status = fface_greta_import(&src, &lib, &err) ? cli_report(&err) : CLI_OK;
+    for (size_t i = 0; !a->quiet && i < warnings.n; i++) {
+        char buf[1200];
+        cli_warn("%s", fface_error_format(&warnings.item[i], buf, sizeof buf));
+    }
+    fface_warnings_free(&warnings);
+    if (status == CLI_OK) {
+        status = with_output(a, save_writer, lib);
+        fface_library_free(lib);
+    }
+    return status;
+}
+
+int fface_cmd_library(int argc, char **argv)
+{
+    if (cli_wants_help(argc, argv)) {
+        fputs(usage_text, stdout);
+        return CLI_OK;
+    }
+    lib_args a;
+    int status = parse_args(argc, argv, &a);
+    if (status != CLI_OK)
+        return status;
+    if (strcmp(a.verb, "check") == 0)
+        return cmd_check(&a);
+    if (strcmp(a.verb, "list") == 0)
+        return cmd_list(&a);
+    if (strcmp(a.verb, "show") == 0)
+        return cmd_show(&a);
+    if (strcmp(a.verb, "format") == 0)
+        return cmd_format(&a);
+    if (strcmp(a.verb, "import-greta") == 0)
+        return cmd_import_greta(&a);
+    return usage("unknown command '%s' (check, list, show, format, import-greta)", a.verb);
+}
