@@ -132,7 +132,7 @@ static int parse_options(int argc, char **argv, plot_args *pa)
     int c;
     optind = 1;
     opterr = 0;
-    while ((c = getopt_long(argc, argv, "+o:h", longopts, NULL)) != -1) {
+    while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
         if (c == '?' || c == ':')
             return cli_usage_error("plot", "%s: unknown option or missing argument '%s'", kind, argv[optind - 1]);
         if (!option_allowed(kind, c))

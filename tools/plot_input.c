@@ -476,6 +476,42 @@ static int fap_series(plot_input *in, const int *faps, size_t nfaps, const char 
     return CLI_OK;
 }
 
+#define DEFAULT_CURVES 8
+
+/* Without --faps: the low-level FAPs that move (value not constant over the frames that set
+ * them), the DEFAULT_CURVES of widest range when there are more, in FAP order. Files often set
+ * every FAP in every frame, most of them at 0: those are left out. */
+static int default_curves(const fface_fap_anim *an, const char *path, int *faps, size_t *n)
+{
+    long count[FFACE_NFAPS + 1];
+    double mn[FFACE_NFAPS + 1], mx[FFACE_NFAPS + 1];
+    fface_fap_anim_stats(an, count, mn, mx);
+    size_t moving = 0;
+    *n = 0;
+    for (int k = 3; k <= FFACE_NFAPS; k++)
+        if (count[k] > 0 && mx[k] > mn[k])
+            moving++;
+    if (moving == 0) {
+        cli_error("%s: no FAP changes over time; choose FAPs with --faps", path);
+        return CLI_FAIL;
+    }
+    unsigned char take[FFACE_NFAPS + 1] = {0};
+    for (size_t i = 0; i < moving && i < DEFAULT_CURVES; i++) {
+        int best = 0;
+        for (int k = 3; k <= FFACE_NFAPS; k++)
+            if (!take[k] && count[k] > 0 && mx[k] > mn[k] && (best == 0 || mx[k] - mn[k] > mx[best] - mn[best]))
+                best = k;
+        take[best] = 1;
+    }
+    for (int k = 3; k <= FFACE_NFAPS; k++)
+        if (take[k])
+            faps[(*n)++] = k;
+    if (moving > DEFAULT_CURVES)
+        cli_warn("%s: %zu FAPs move; showing the %d of widest range (choose others with --faps)", path, moving,
+                 DEFAULT_CURVES);
+    return CLI_OK;
+}
+
 static int load_fap(const plot_args *pa, plot_input *in)
 {
     int rc = nargs_ok(pa, 1, 1, "one FILE.fap");
@@ -488,27 +524,15 @@ static int load_fap(const plot_args *pa, plot_input *in)
     int faps[FFACE_NFAPS];
     size_t n = pa->nfaps;
     memcpy(faps, pa->faps, sizeof faps);
-    if (n == 0) {
-        /* Default: every low-level FAP the file sets at least once (FAP 1 and 2 are codes). */
-        long count[FFACE_NFAPS + 1];
-        double mn[FFACE_NFAPS + 1], mx[FFACE_NFAPS + 1];
-        fface_fap_anim_stats(in->anim, count, mn, mx);
-        for (int k = 3; k <= FFACE_NFAPS; k++)
-            if (count[k] > 0)
-                faps[n++] = k;
-        if (n == 0) {
-            cli_error("%s: no FAP is set in any frame", pa->args[0]);
-            return CLI_FAIL;
-        }
-    }
+    if (n == 0 && (rc = default_curves(in->anim, pa->args[0], faps, &n)) != CLI_OK)
+        return rc;
     for (size_t i = 0; i < n; i++)
         if (faps[i] < 3) {
             cli_error("FAP %d holds viseme or expression codes, not a value over time", faps[i]);
             return CLI_FAIL;
         }
-    snprintf(in->title, sizeof in->title, "FAP curves of %s (%g fps)",
-             in->anim->header.name && in->anim->header.name[0] ? in->anim->header.name : base_name(pa->args[0]),
-             in->anim->header.fps);
+    /* The file's name, not the header's NAME: players often write a temporary Windows path there. */
+    snprintf(in->title, sizeof in->title, "FAP curves of %s (%g fps)", base_name(pa->args[0]), in->anim->header.fps);
     return fap_series(in, faps, n, pa->args[0]);
 }
 

@@ -72,10 +72,17 @@ static void put_quoted(FILE *fp, const char *s)
     fputc('\'', fp);
 }
 
+/* The image size: the caller's, else the plot kind's default. */
+static void plot_size(const fface_plot_opts *opts, int defw, int defh, int *w, int *h)
+{
+    *w = opts && opts->width > 0 ? opts->width : defw;
+    *h = opts && opts->height > 0 ? opts->height : defh;
+}
+
 static void put_header(FILE *fp, const fface_plot_opts *opts, const char *kind, int defw, int defh)
 {
-    int w = opts && opts->width > 0 ? opts->width : defw;
-    int h = opts && opts->height > 0 ? opts->height : defh;
+    int w, h;
+    plot_size(opts, defw, defh, &w, &h);
     fprintf(fp, "# fuzzyface plot %s: a gnuplot (>= 5.0) script, data inline.\n", kind);
     fputs("reset\n", fp);
     switch (opts ? opts->terminal : FFACE_PLOT_TERM_NONE) {
@@ -275,8 +282,36 @@ static void put_set_block(FILE *fp, int fap, const fface_set *sa, const fface_se
     fputs("EOD\n", fp);
 }
 
+/* One legend for the whole figure, drawn in screen coordinates in the band under the main title
+ * that the multiplot margins keep free (gnuplot's own key belongs to one panel and wraps there).
+ * Text widths are estimated at 7 px per character. */
+static void put_membership_legend(FILE *fp, const fface_expr *a, const fface_expr *b, int w, int h)
+{
+    const char *names[3] = {b ? "overlap (min)" : NULL, a->name, b ? b->name : NULL};
+    double item[3], total = 0;
+    for (int i = 0; i < 3; i++) {
+        item[i] = names[i] ? (36 + 7.0 * (double)strlen(names[i]) + 24) / w : 0;
+        total += item[i];
+    }
+    double x = 0.5 - total / 2, y = 1 - 38.0 / h, dy = 5.0 / h, sx = 28.0 / w;
+    for (int i = 0; i < 3; i++) {
+        if (!names[i])
+            continue;
+        if (i == 0)
+            fprintf(fp, "set object 1 rect from screen " NUM "," NUM " to screen " NUM "," NUM
+                        " fc rgb '#9e9e9e' fs transparent solid 0.45 noborder\n", x, y - dy, x + sx, y + dy);
+        else
+            fprintf(fp, "set arrow %d from screen " NUM "," NUM " to screen " NUM "," NUM " nohead lw 2 lc rgb '%s'%s\n",
+                    i, x, y, x + sx, y, palette[i - 1], i == 2 ? " dt 2" : "");
+        fprintf(fp, "set label %d ", i + 1);
+        put_quoted(fp, names[i]);
+        fprintf(fp, " at screen " NUM "," NUM " left\n", x + sx + 8.0 / w, y);
+        x += item[i];
+    }
+}
+
 static void put_membership_panel(FILE *fp, int fap, const fface_expr *a, const fface_expr *b,
-                                 const fface_set *sa, const fface_set *sb, int first)
+                                 const fface_set *sa, const fface_set *sb)
 {
     const fface_fap_info *info = fface_fap_by_number(fap);
     char title[160];
@@ -285,18 +320,14 @@ static void put_membership_panel(FILE *fp, int fap, const fface_expr *a, const f
         snprintf(title + len, sizeof title - (size_t)len, "   S = %.3f", fface_resemblance(sa, sb));
     fputs("set title ", fp);
     put_quoted(fp, title);
-    fprintf(fp, "\nset xlabel '%s'\n", info ? unit_name(info->unit) : "value");
-    fprintf(fp, first ? "set key top left box opaque font ',8'\n" : "unset key\n");
+    fprintf(fp, "\nset xlabel 'value (%s)'\n", info ? unit_name(info->unit) : "FAPU");
     fprintf(fp, "plot ");
     if (sb)
         fprintf(fp, "$fap%d using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder "
-                    "lc rgb '#9e9e9e' title 'overlap (min)', \\\n     ", fap);
-    fprintf(fp, "$fap%d using 1:2 with lines lw 2 lc rgb '%s' title ", fap, palette[0]);
-    put_quoted(fp, a->name);
-    if (sb) {
-        fprintf(fp, ", \\\n     $fap%d using 1:3 with lines lw 2 dt 2 lc rgb '%s' title ", fap, palette[1]);
-        put_quoted(fp, b->name);
-    }
+                    "lc rgb '#9e9e9e' notitle, \\\n     ", fap);
+    fprintf(fp, "$fap%d using 1:2 with lines lw 2 lc rgb '%s' notitle", fap, palette[0]);
+    if (sb)
+        fprintf(fp, ", \\\n     $fap%d using 1:3 with lines lw 2 dt 2 lc rgb '%s' notitle", fap, palette[1]);
     fputc('\n', fp);
 }
 
@@ -318,7 +349,9 @@ int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_exp
     }
     int cols = (int)ceil(sqrt((double)n));
     int rows = (int)((n + (size_t)cols - 1) / (size_t)cols);
-    put_header(fp, opts, "membership", 330 * cols, 250 * rows + 40);
+    int w, h;
+    plot_size(opts, 330 * cols, 250 * rows + 60, &w, &h);
+    put_header(fp, opts, "membership", w, h);
     for (size_t i = 0; i < n; i++)
         put_set_block(fp, list[i], &sa[i], b ? &sb[i] : NULL);
 
@@ -332,9 +365,17 @@ int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_exp
     fputs("set yrange [0:1.15]\nset ytics 0,0.25,1\nset ylabel 'membership'\nset grid ytics lc rgb '#dddddd'\n", fp);
     fprintf(fp, "set multiplot layout %d,%d title ", rows, cols);
     put_quoted(fp, title);
-    fputs(" font ',12'\n", fp);
-    for (size_t i = 0; i < n; i++)
-        put_membership_panel(fp, list[i], a, b, &sa[i], b ? &sb[i] : NULL, i == 0);
+    /* Fixed margins in pixels (as fractions of the image): the title and the legend above, room
+     * for each panel's title and axis labels between the panels. */
+    fprintf(fp, " font ',12' margins " NUM "," NUM "," NUM "," NUM " spacing " NUM "," NUM "\n", 78.0 / w,
+            1 - 16.0 / w, 48.0 / h, 1 - 88.0 / h, 96.0 / w, 88.0 / h);
+    fputs("unset key\n", fp);
+    put_membership_legend(fp, a, b, w, h);
+    for (size_t i = 0; i < n; i++) {
+        put_membership_panel(fp, list[i], a, b, &sa[i], b ? &sb[i] : NULL);
+        if (i == 0)   /* drawn once: later panels would draw the legend again on top */
+            fputs("unset object\nunset arrow\nunset label\n", fp);
+    }
     fputs("unset multiplot\n", fp);
     return finish(fp, err);
 }
@@ -679,7 +720,7 @@ int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_se
         put_quoted(fp, ylabel);
         fputc('\n', fp);
     }
-    fputs("set grid lc rgb '#dddddd'\nset key outside right top Left reverse\nset offsets 0, 0, graph 0.05, graph 0.05\n", fp);
+    fputs("set grid xtics ytics lc rgb '#dddddd'\nset key outside right top Left reverse\nset offsets 0, 0, graph 0.05, graph 0.05\n", fp);
     fputs("plot ", fp);
     for (size_t i = 0; i < n; i++) {
         fprintf(fp, "%s$s%zu using 1:2 with lines lw 2 lc rgb '%s' title ", i ? ", \\\n     " : "", i + 1,
