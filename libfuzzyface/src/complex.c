@@ -523,21 +523,10 @@ void fface_complex_result_free(fface_complex_result *res)
 
 /* ---- profiles ---- */
 
-static int check_fuzzified(const fface_expr *e, fface_error *err)
+static int check_expr(const fface_expr *e, fface_error *err)
 {
     if (!e)
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "NULL expression");
-    /* An unfuzzified crisp entry still has its singleton set; a fuzzified one never has a zero-width
-     * support (MODEL.md §2 widens even FAPs of range 0). */
-    for (size_t i = 0; i < e->n; i++) {
-        double lo, hi;
-        fface_set_support(&e->v[i].set, &lo, &hi);
-        if (e->v[i].kind == FFACE_VALUE_CRISP && !(hi > lo))
-            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
-                                   "expression '%s' is not fuzzified (FAP %d has no fuzzy set): call "
-                                   "fface_library_fuzzify with the context's fuzzifier",
-                                   e->name ? e->name : "?", e->v[i].fap);
-    }
     return FFACE_OK;
 }
 
@@ -592,7 +581,7 @@ static int profile_roles(const fface_complex *ctx, const fface_expr *e, const ff
                          fface_complex_workspace *ws, fface_complex_profile *prof, unsigned mask,
                          fface_error *err)
 {
-    int rc = check_fuzzified(e, err);
+    int rc = check_expr(e, err);
     if (rc)
         return rc;
     memset(prof, 0, sizeof *prof);
@@ -855,5 +844,63 @@ int fface_complex_modulated(const fface_complex *ctx, const fface_expr *e, doubl
     if (rc)
         return fface_error_set(err, rc, NULL, 0, 0, "cannot scale '%s' by %g", e->name ? e->name : "?", factor);
     result_name(res);
+    return FFACE_OK;
+}
+
+/* ---- envelope ---- */
+
+void fface_envelope_default(fface_envelope *env)
+{
+    env->attack = 0.5;
+    env->sustain = 1.0;
+    env->release = 0.5;
+    env->fps = 25;
+}
+
+double fface_envelope_at(const fface_envelope *env, double t)
+{
+    if (t < 0)
+        return 0;
+    if (t < env->attack)
+        return t / env->attack;
+    t -= env->attack;
+    if (t <= env->sustain)
+        return 1;
+    t -= env->sustain;
+    return t < env->release ? 1 - t / env->release : 0;
+}
+
+static int envelope_ok(const fface_envelope *env)
+{
+    double total = env->attack + env->sustain + env->release;
+    return env->attack >= 0 && env->sustain >= 0 && env->release >= 0 && isfinite(total) && total <= 3600 &&
+           env->fps > 0 && env->fps <= 1000;
+}
+
+int fface_complex_animate(const fface_expr *e, const fface_envelope *env, fface_fap_anim **out, fface_error *err)
+{
+    if (!e || !env || !out)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "fface_complex_animate: NULL argument");
+    *out = NULL;
+    if (!envelope_ok(env))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
+                               "bad envelope (attack %g, sustain %g, release %g s at %g fps): durations must be "
+                               ">= 0 with a total of at most 3600 s, fps in (0, 1000]",
+                               env->attack, env->sustain, env->release, env->fps);
+    long n = lround((env->attack + env->sustain + env->release) * env->fps) + 1;
+    fface_fap_anim *anim = fface_fap_anim_alloc(e->name, env->fps, n);
+    if (!anim)
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory (%ld frames)", n);
+    for (long f = 0; f < n; f++) {
+        double k = fface_envelope_at(env, (double)f / env->fps);
+        for (size_t i = 0; i < e->n; i++) {
+            int fap = e->v[i].fap;
+            if (fap <= FFACE_FAP_EXPRESSION || fap > FFACE_NFAPS)
+                continue;   /* FAP 1 and 2 are codes, not displacements: they cannot be enveloped */
+            anim->frames[f].active[fap] = 1;
+            anim->frames[f].value[fap] = e->v[i].value * k;
+        }
+    }
+    *out = anim;
     return FFACE_OK;
 }

@@ -138,8 +138,8 @@ typedef struct fface_complex_profile {
     double activation[2][FFACE_COMPLEX_MAX_RULES];/* [role][rule] */
 } fface_complex_profile;
 
-/* Compute the profile of e (which must be fuzzified with fface_complex_fuzzifier(ctx), as
- * fface_library_fuzzify does; FFACE_EINVAL otherwise). No allocation. */
+/* Compute the profile of e. Its crisp values are fuzzified by the context's fuzzifier inside the
+ * similarity, its given sets are used as is. No allocation. */
 int fface_complex_profile_compute(const fface_complex *ctx, const fface_expr *e,
                                   const fface_complex_opts *opts, fface_complex_workspace *ws,
                                   fface_complex_profile *prof, fface_error *err);
@@ -174,10 +174,10 @@ typedef struct fface_complex_result {
 fface_complex_result *fface_complex_result_alloc(void);
 void fface_complex_result_free(fface_complex_result *res);
 
-/* Masked expression: felt hidden behind fake. felt and fake must be fuzzified (see the profile). The
+/* Masked expression: felt hidden behind fake (see the profile for how they are compared). The
  * same expression as felt and fake is allowed: the result is what of E survives when E is both felt
  * and posed (res->same_expression is set). FAPs in no area (head, jaw thrust, ears...) follow the fake
- * expression, the one the face displays. Errors: FFACE_EINVAL (NULL, unfuzzified, bad options),
+ * expression, the one the face displays. Errors: FFACE_EINVAL (NULL, bad options),
  * whatever the rule engine reports. */
 int fface_complex_masked(const fface_complex *ctx, const fface_expr *felt, const fface_expr *fake,
                          const fface_complex_opts *opts, fface_complex_workspace *ws,
@@ -222,6 +222,26 @@ int fface_complex_explain(const fface_complex *ctx, const fface_complex_result *
 
 /* One line per area "area source" (the short form of the explanation). */
 int fface_complex_summary(const fface_complex *ctx, const fface_complex_result *res, FILE *fp);
+
+/* ---- Showing an expression over time ---- */
+
+/* An attack-sustain-release envelope, durations in seconds. */
+typedef struct fface_envelope {
+    double attack, sustain, release;   /* >= 0, finite, total <= 3600 s */
+    double fps;                        /* > 0, <= 1000 */
+} fface_envelope;
+
+/* 0.5 s attack, 1 s sustain, 0.5 s release at 25 fps. */
+void fface_envelope_default(fface_envelope *env);
+
+/* The envelope's value at time t: t/attack while rising, 1 during the sustain, falling linearly to 0
+ * over the release, 0 after (a phase of length 0 is skipped). */
+double fface_envelope_at(const fface_envelope *env, double t);
+
+/* An animation of e: frames 0..N-1, N = round((attack + sustain + release) * fps) + 1, frame n at time
+ * n / fps; every FAP e carries is active in every frame with value (crisp apex) * envelope. Named
+ * after e. *out is the caller's (fface_fap_anim_free). FFACE_EINVAL for a bad envelope, FFACE_ENOMEM. */
+int fface_complex_animate(const fface_expr *e, const fface_envelope *env, fface_fap_anim **out, fface_error *err);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,1 @@
+<stimuli seed="18446744073709551616"><options threshold="0"/><stimulus id="q" type="masked" felt="a" fake="b"/></stimuli>

@@ -1,0 +1,1 @@
+<!DOCTYPE s [<!ENTITY x "y">]><stimuli/>

@@ -1,0 +1,277 @@
+/* Shared by `fuzzyface complex` and `fuzzyface stimuli`: option parsing, session set-up, writers.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "complex_cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "fuzzyface/fap.h"
+
+void cx_setup_init(cx_setup *s)
+{
+    memset(s, 0, sizeof *s);
+    fface_complex_opts_default(&s->opts);
+    fface_envelope_default(&s->envelope);
+}
+
+static int number(const char *cmd, const char *opt, const char *arg, double lo, double hi, double *v)
+{
+    if (!cli_parse_double(arg, v) || !(*v >= lo && *v <= hi))
+        return cli_usage_error(cmd, "%s: '%s' is not a number in [%g, %g]", opt, arg, lo, hi);
+    return CLI_OK;
+}
+
+int cx_parse_common(const char *cmd, int code, const char *arg, cx_setup *s)
+{
+    long seed;
+    switch (code) {
+    case CX_OPT_LIBRARY: s->library = arg; return CLI_OK;
+    case CX_OPT_RULES: s->rules = arg; return CLI_OK;
+    case CX_OPT_AREAMAP: s->area_map = arg; return CLI_OK;
+    case CX_OPT_WTA: s->opts.winner_take_all = 1; return CLI_OK;
+    case CX_OPT_UNDECIDED:
+        if (strcmp(arg, "fake") == 0)
+            s->opts.undecided = FFACE_UNDECIDED_FAKE;
+        else if (strcmp(arg, "random") == 0)
+            s->opts.undecided = FFACE_UNDECIDED_RANDOM;
+        else
+            return cli_usage_error(cmd, "--undecided: '%s' is neither fake nor random", arg);
+        return CLI_OK;
+    case CX_OPT_SEED:
+        if (!cli_parse_long(arg, &seed) || seed < 0)
+            return cli_usage_error(cmd, "--seed: '%s' is not a non-negative integer", arg);
+        s->opts.seed = (unsigned long)seed;
+        return CLI_OK;
+    case CX_OPT_THRESHOLD:
+        if (number(cmd, "--threshold", arg, 0, 1, &s->opts.threshold) != CLI_OK)
+            return CLI_USAGE;
+        if (!(s->opts.threshold > 0 && s->opts.threshold < 1))
+            return cli_usage_error(cmd, "--threshold must lie strictly between 0 and 1");
+        return CLI_OK;
+    case CX_OPT_ATTACK: return number(cmd, "--attack", arg, 0, 3600, &s->envelope.attack);
+    case CX_OPT_SUSTAIN: return number(cmd, "--sustain", arg, 0, 3600, &s->envelope.sustain);
+    case CX_OPT_RELEASE: return number(cmd, "--release", arg, 0, 3600, &s->envelope.release);
+    case CX_OPT_FPS:
+        if (number(cmd, "--fps", arg, 0, 1000, &s->envelope.fps) != CLI_OK || !(s->envelope.fps > 0))
+            return cli_usage_error(cmd, "--fps must be in (0, 1000]");
+        return CLI_OK;
+    default: return cli_usage_error(cmd, "unexpected option");
+    }
+}
+
+int cx_session_open(cx_session *s, const cx_setup *setup)
+{
+    memset(s, 0, sizeof *s);
+    s->setup = *setup;
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = setup->library ? fface_library_load(setup->library, &s->lib, &err)
+                            : fface_library_load_default(&s->lib, &err);
+    fface_complex_config cfg;
+    fface_complex_config_default(&cfg);
+    cfg.rules_dir = setup->rules;
+    cfg.area_map = setup->area_map;
+    if (!rc)
+        rc = fface_complex_load(s->lib, &cfg, &s->ctx, &err);
+    if (rc) {
+        cli_report(&err);
+        cx_session_close(s);
+        return CLI_FAIL;
+    }
+    /* The result's sets are the fuzzified values the rules were computed with. */
+    fface_library_fuzzify(s->lib, fface_complex_fuzzifier(s->ctx));
+    s->ws = fface_complex_workspace_alloc(s->ctx);
+    if (!s->ws) {
+        cli_error("out of memory");
+        cx_session_close(s);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+void cx_session_close(cx_session *s)
+{
+    fface_complex_workspace_free(s->ws);
+    fface_complex_free(s->ctx);
+    fface_library_free(s->lib);
+    memset(s, 0, sizeof *s);
+}
+
+const fface_expr *cx_find(const cx_session *s, const char *name)
+{
+    const fface_expr *e = fface_library_find(s->lib, name);
+    if (e)
+        return e;
+    char list[2048];
+    size_t used = 0;
+    list[0] = '\0';
+    for (size_t i = 0; i < s->lib->n && used + 4 < sizeof list; i++) {
+        int n = snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", s->lib->expr[i].name);
+        used = n < 0 ? used : used + (size_t)n;
+    }
+    cli_error("%s: unknown expression '%s' (the library has: %s)", s->lib->path ? s->lib->path : "library",
+              name, list);
+    return NULL;
+}
+
+int cx_compute(const cx_session *s, fface_complex_workspace *ws, fface_complex_type t, const fface_expr *e1,
+               const fface_expr *e2, double factor, fface_complex_result *res, fface_error *err)
+{
+    const fface_complex_opts *o = &s->setup.opts;
+    switch (t) {
+    case FFACE_COMPLEX_MASKED: return fface_complex_masked(s->ctx, e1, e2, o, ws, res, err);
+    case FFACE_COMPLEX_FAKE: return fface_complex_fake(s->ctx, e1, o, ws, res, err);
+    case FFACE_COMPLEX_INHIBITED: return fface_complex_inhibited(s->ctx, e1, o, ws, res, err);
+    case FFACE_COMPLEX_QUALIFIED: return fface_complex_qualified(s->ctx, e1, e2, o, ws, res, err);
+    case FFACE_COMPLEX_MODULATED: return fface_complex_modulated(s->ctx, e1, factor, o, ws, res, err);
+    }
+    return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "unknown type %d", (int)t);
+}
+
+static const char *area_of(const cx_session *s, int fap)
+{
+    const fface_areamap *m = fface_complex_areamap(s->ctx);
+    int a = fface_areamap_area_of(m, fap);
+    return a < 0 ? "-" : m->area_name[a];
+}
+
+static int source_of(const cx_session *s, const fface_complex_result *res, int fap)
+{
+    int a = fface_areamap_area_of(fface_complex_areamap(s->ctx), fap);
+    if (a >= 0)
+        return res->area[a].source;
+    return res->type == FFACE_COMPLEX_QUALIFIED || res->type == FFACE_COMPLEX_MODULATED ? FFACE_SOURCE_FELT
+                                                                                        : FFACE_SOURCE_FAKE;
+}
+
+void cx_write_faps(FILE *fp, const cx_session *s, const fface_complex_result *res)
+{
+    fprintf(fp, "FAPs (%zu):\n", res->expr.n);
+    for (size_t i = 0; i < res->expr.n; i++) {
+        const fface_fapvalue *v = &res->expr.v[i];
+        const fface_fap_info *info = fface_fap_by_number(v->fap);
+        fprintf(fp, "  %2d %-24s %-14s %-5s %.17g\n", v->fap, info ? info->name : "?", area_of(s, v->fap),
+                fface_source_name(source_of(s, res, v->fap)), v->value);
+    }
+}
+
+/* A number, or null for NaN (JSON has no NaN). */
+static json_t *jnum(double x)
+{
+    return isfinite(x) ? json_real(x) : json_null();
+}
+
+static json_t *vector_json(const double *v, size_t n)
+{
+    json_t *a = json_array();
+    for (size_t k = 0; k < n; k++)
+        json_array_append_new(a, jnum(v[k]));
+    return a;
+}
+
+static json_t *similarity_json(const cx_session *s, const fface_complex_result *res)
+{
+    size_t nb = fface_complex_basic_count(s->ctx);
+    json_t *names = json_array();
+    for (size_t k = 0; k < nb; k++)
+        json_array_append_new(names, json_string(fface_complex_basic(s->ctx, k)->name));
+    return json_pack("{s:o, s:o, s:o, s:o, s:o}", "basic", names, "felt", vector_json(res->felt.sim, nb), "fake",
+                     vector_json(res->fake.sim, nb), "felt_input", vector_json(res->felt.input, nb), "fake_input",
+                     vector_json(res->fake.input, nb));
+}
+
+static json_t *rules_json(const cx_session *s, const fface_complex_result *res, size_t a)
+{
+    json_t *list = json_array();
+    const fface_complex_profile *p[2] = {&res->felt, &res->fake};
+    const char *base[2] = {"SFRfelt", "SFRfake"};
+    for (int role = 0; role < 2; role++)
+        for (size_t r = 0; r < fface_complex_rule_count(s->ctx, role); r++)
+            if (p[role]->activation[role][r] > 0 && fface_complex_rule_concludes(s->ctx, role, r, a))
+                json_array_append_new(list, json_pack("{s:s, s:s, s:f}", "base", base[role], "rule",
+                                                      fface_complex_rule_text(s->ctx, role, r), "activation",
+                                                      p[role]->activation[role][r]));
+    return list;
+}
+
+static json_t *areas_json(const cx_session *s, const fface_complex_result *res)
+{
+    const fface_areamap *m = fface_complex_areamap(s->ctx);
+    json_t *list = json_array();
+    for (size_t a = 0; a < res->n_areas; a++) {
+        const fface_complex_area *ar = &res->area[a];
+        json_t *o = json_pack("{s:I, s:s, s:s, s:s, s:o, s:o}", "index", (json_int_t)(a + 1), "area",
+                              m->area_name[a], "source", fface_source_name(ar->source), "rule_source",
+                              fface_source_name(ar->rule_source), "felt_degree", jnum(ar->felt_degree),
+                              "fake_degree", jnum(ar->fake_degree));
+        if (res->uses_rules)
+            json_object_set_new(o, "rules", rules_json(s, res, a));
+        json_array_append_new(list, o);
+    }
+    return list;
+}
+
+static json_t *faps_json(const cx_session *s, const fface_complex_result *res)
+{
+    json_t *list = json_array();
+    for (size_t i = 0; i < res->expr.n; i++) {
+        const fface_fapvalue *v = &res->expr.v[i];
+        const fface_fap_info *info = fface_fap_by_number(v->fap);
+        json_array_append_new(list, json_pack("{s:i, s:s, s:s, s:s, s:f}", "fap", v->fap, "name",
+                                              info ? info->name : "?", "area", area_of(s, v->fap), "source",
+                                              fface_source_name(source_of(s, res, v->fap)), "value", v->value));
+    }
+    return list;
+}
+
+json_t *cx_result_json(const cx_session *s, const fface_complex_result *res)
+{
+    const fface_complex_opts *o = &res->opts;
+    double t = o->threshold > 0 ? o->threshold : fface_complex_compose_threshold(s->ctx);
+    json_t *opts = json_pack("{s:b, s:s, s:o, s:f}", "winner_take_all", o->winner_take_all, "undecided",
+                             o->undecided == FFACE_UNDECIDED_RANDOM ? "random" : "fake", "seed",
+                             o->undecided == FFACE_UNDECIDED_RANDOM ? json_integer((json_int_t)o->seed) : json_null(),
+                             "threshold", t);
+    json_t *j = json_pack("{s:s, s:s, s:s, s:s, s:s, s:b, s:o}", "type", fface_complex_type_name(res->type), "name",
+                          res->expr.name, "provenance", res->expr.source, "felt", res->felt_name, "fake",
+                          res->fake_name, "same_expression", res->same_expression, "options", opts);
+    if (!j)
+        return NULL;
+    if (res->type == FFACE_COMPLEX_QUALIFIED)
+        json_object_set_new(j, "with", json_string(res->fake_name));
+    if (res->type == FFACE_COMPLEX_MODULATED)
+        json_object_set_new(j, "factor", json_real(res->factor));
+    if (res->uses_rules)
+        json_object_set_new(j, "similarity", similarity_json(s, res));
+    json_object_set_new(j, "areas", areas_json(s, res));
+    json_object_set_new(j, "faps", faps_json(s, res));
+    return j;
+}
+
+int cx_write_xml(FILE *fp, const fface_expr *e, fface_error *err)
+{
+    fface_library *lib = fface_library_alloc();
+    if (!lib)
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    int rc = fface_library_set_name(lib, e->name);
+    if (!rc)
+        rc = fface_library_add(lib, e);
+    if (!rc)
+        rc = fface_library_save(lib, fp, err);
+    else
+        fface_error_set(err, rc, NULL, 0, 0, "cannot build the library entry of '%s'", e->name);
+    fface_library_free(lib);
+    return rc;
+}
+
+int cx_write_fap(FILE *fp, const fface_expr *e, const fface_envelope *env, fface_error *err)
+{
+    fface_fap_anim *anim = NULL;
+    int rc = fface_complex_animate(e, env, &anim, err);
+    if (!rc)
+        rc = fface_fap_anim_write(anim, fp, err);
+    fface_fap_anim_free(anim);
+    return rc;
+}

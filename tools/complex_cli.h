@@ -1,0 +1,65 @@
+/* What `fuzzyface complex` and `fuzzyface stimuli` share: the options that set up a complex-expression
+ * context, loading it, and writing results (text FAP lists, JSON, library XML, .fap).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef FFACE_TOOLS_COMPLEX_CLI_H
+#define FFACE_TOOLS_COMPLEX_CLI_H
+
+#include <getopt.h>
+#include <jansson.h>
+#include <stdio.h>
+
+#include "fuzzyface/complex.h"
+
+/* getopt_long codes of the shared options; CX_LONGOPTS lists their entries. */
+enum { CX_OPT_LIBRARY = 300, CX_OPT_RULES, CX_OPT_AREAMAP, CX_OPT_WTA, CX_OPT_UNDECIDED, CX_OPT_SEED,
+       CX_OPT_THRESHOLD, CX_OPT_ATTACK, CX_OPT_SUSTAIN, CX_OPT_RELEASE, CX_OPT_FPS, CX_OPT_LAST };
+
+#define CX_LONGOPTS                                                                                   \
+    {"library", required_argument, NULL, CX_OPT_LIBRARY}, {"rules", required_argument, NULL, CX_OPT_RULES}, \
+    {"area-map", required_argument, NULL, CX_OPT_AREAMAP}, {"winner-take-all", no_argument, NULL, CX_OPT_WTA}, \
+    {"undecided", required_argument, NULL, CX_OPT_UNDECIDED}, {"seed", required_argument, NULL, CX_OPT_SEED}, \
+    {"threshold", required_argument, NULL, CX_OPT_THRESHOLD},                                         \
+    {"attack", required_argument, NULL, CX_OPT_ATTACK}, {"sustain", required_argument, NULL, CX_OPT_SUSTAIN}, \
+    {"release", required_argument, NULL, CX_OPT_RELEASE}, {"fps", required_argument, NULL, CX_OPT_FPS}
+
+typedef struct cx_setup {
+    const char *library;        /* NULL = bundled */
+    const char *rules;          /* NULL = bundled rules/ */
+    const char *area_map;       /* NULL = masking */
+    fface_complex_opts opts;
+    fface_envelope envelope;
+} cx_setup;
+
+void cx_setup_init(cx_setup *s);
+/* Apply one shared option (code CX_OPT_*); CLI_OK or CLI_USAGE (message printed). */
+int cx_parse_common(const char *cmd, int code, const char *arg, cx_setup *s);
+
+typedef struct cx_session {
+    cx_setup setup;
+    fface_library *lib;          /* fuzzified with the context's fuzzifier */
+    fface_complex *ctx;
+    fface_complex_workspace *ws; /* for single-threaded use */
+} cx_session;
+
+/* Load the library, the context and a workspace; CLI_OK or CLI_FAIL (error printed). */
+int cx_session_open(cx_session *s, const cx_setup *setup);
+void cx_session_close(cx_session *s);
+
+/* The expression of that name, or NULL after printing an error listing the library's names. */
+const fface_expr *cx_find(const cx_session *s, const char *name);
+
+/* Dispatch by type: masked (e1 felt, e2 fake), fake (e1), inhibited (e1), qualified (e1, with e2),
+ * modulated (e1, factor). */
+int cx_compute(const cx_session *s, fface_complex_workspace *ws, fface_complex_type t, const fface_expr *e1,
+               const fface_expr *e2, double factor, fface_complex_result *res, fface_error *err);
+
+/* Text: the FAPs of the result, one line each (FAP, name, area, source, apex value). */
+void cx_write_faps(FILE *fp, const cx_session *s, const fface_complex_result *res);
+/* Everything about a result as a JSON object (new reference; NULL when out of memory). */
+json_t *cx_result_json(const cx_session *s, const fface_complex_result *res);
+/* A one-expression library holding e (loads again with fface_library_load). */
+int cx_write_xml(FILE *fp, const fface_expr *e, fface_error *err);
+/* e under the envelope as a .fap animation. */
+int cx_write_fap(FILE *fp, const fface_expr *e, const fface_envelope *env, fface_error *err);
+
+#endif

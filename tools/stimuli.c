@@ -1,0 +1,373 @@
+/* `fuzzyface stimuli`: generate a batch of complex facial expressions from a spec (one .fap and one
+ * library entry per stimulus, and manifest.csv), in parallel, into a folder that appears only when
+ * the whole batch succeeded.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <dirent.h>
+#include <errno.h>
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#ifdef FFACE_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+#include "cli.h"
+#include "complex_cli.h"
+#include "fuzzyface/stimuli.h"
+
+static const char usage_text[] =
+    "Usage: fuzzyface stimuli SPEC.xml -o DIR [--force] [--library LIB] [--rules DIR] [--threads N]\n"
+    "                         [--quiet]\n"
+    "Generate the complex facial expressions a spec lists (format: datasets/stimuli.rng,\n"
+    "example: datasets/examples/stimuli-paper.xml). DIR receives, per stimulus ID, ID.fap (the\n"
+    "expression under the spec's attack-sustain-release envelope) and ID.xml (a library entry),\n"
+    "and manifest.csv: id, type, felt, fake, factor, the source of each facial area, the two file\n"
+    "names. DIR is built under a temporary name and renamed when every stimulus is done: a failing\n"
+    "batch leaves nothing behind.\n\n"
+    "Options:\n"
+    "  -o, --output DIR   the folder to create (required; must not exist unless --force)\n"
+    "  --force            replace an existing DIR (only files directly in it are removed)\n"
+    "  --library LIB      expression library (default: the spec's, else the bundled one)\n"
+    "  --rules DIR        rule folder (default: the spec's, else the bundled rules/)\n"
+    "  --threads N        worker threads (default: all cores)\n"
+    "  --quiet            no progress bar\n"
+    "  -h, --help         show this help\n\n"
+    "Exit status: 0 success, 1 bad input or failure (spec fails its schema, unknown expression,\n"
+    "output folder exists), 2 usage error.\n";
+
+enum { OPT_FORCE = 256, OPT_LIB, OPT_RULES, OPT_THREADS, OPT_QUIET };
+
+typedef struct args {
+    const char *spec, *output, *library, *rules;
+    int force, quiet;
+    long threads;
+} args;
+
+static int parse_args(int argc, char **argv, args *a)
+{
+    static const struct option longopts[] = {
+        {"output", required_argument, NULL, 'o'},     {"force", no_argument, NULL, OPT_FORCE},
+        {"library", required_argument, NULL, OPT_LIB}, {"rules", required_argument, NULL, OPT_RULES},
+        {"threads", required_argument, NULL, OPT_THREADS}, {"quiet", no_argument, NULL, OPT_QUIET},
+        {"help", no_argument, NULL, 'h'},             {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'o': a->output = optarg; break;
+        case OPT_FORCE: a->force = 1; break;
+        case OPT_LIB: a->library = optarg; break;
+        case OPT_RULES: a->rules = optarg; break;
+        case OPT_QUIET: a->quiet = 1; break;
+        case OPT_THREADS:
+            if (!cli_parse_long(optarg, &a->threads) || a->threads < 1 || a->threads > 1024)
+                return cli_usage_error("stimuli", "--threads: '%s' is not a number in 1..1024", optarg);
+            break;
+        case ':': return cli_usage_error("stimuli", "option '%s' needs a value", argv[optind - 1]);
+        default: return cli_usage_error("stimuli", "unknown option '%s'", argv[optind - 1]);
+        }
+    }
+    if (optind >= argc)
+        return cli_usage_error("stimuli", "missing the spec file");
+    if (optind + 1 < argc)
+        return cli_usage_error("stimuli", "unexpected argument '%s'", argv[optind + 1]);
+    if (!a->output || !*a->output || strcmp(a->output, "-") == 0)
+        return cli_usage_error("stimuli", "-o DIR is required (a folder, not stdout)");
+    a->spec = argv[optind];
+    return CLI_OK;
+}
+
+/* Every name a stimulus uses must be in the library: checked before anything is written. */
+static int check_names(const fface_stimuli_spec *spec, const cx_session *s)
+{
+    for (size_t i = 0; i < spec->n; i++) {
+        const fface_stimulus *st = &spec->items[i];
+        const char *names[2] = {st->felt, st->fake};
+        for (int k = 0; k < 2; k++)
+            if (names[k][0] && !fface_library_find(s->lib, names[k])) {
+                cli_error("%s:%ld: unknown expression '%s' (stimulus '%s')", spec->path, st->line, names[k], st->id);
+                return CLI_FAIL;
+            }
+    }
+    return CLI_OK;
+}
+
+/* ---- the output folder ---- */
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+/* Remove the regular files directly in dir, then dir; a subfolder makes it fail (never recurse). */
+static int remove_flat_dir(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return -1;
+    int bad = 0;
+    for (struct dirent *e; (e = readdir(d));) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        char *p = join(dir, e->d_name);
+        bad |= !p || unlink(p) != 0;
+        free(p);
+    }
+    closedir(d);
+    return bad || rmdir(dir) != 0 ? -1 : 0;
+}
+
+/* ---- writing ---- */
+
+static int write_file(const char *dir, const char *id, const char *ext, const cx_session *s,
+                      const fface_complex_result *res, fface_error *err)
+{
+    char name[FFACE_STIMULUS_NAME_MAX + 8];
+    snprintf(name, sizeof name, "%s.%s", id, ext);
+    char *path = join(dir, name);
+    FILE *fp = path ? fopen(path, "w") : NULL;
+    int rc = fp ? FFACE_OK : fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot create: %s", strerror(errno));
+    if (!rc)
+        rc = strcmp(ext, "fap") == 0 ? cx_write_fap(fp, &res->expr, &s->setup.envelope, err)
+                                     : cx_write_xml(fp, &res->expr, err);
+    if (fp && fclose(fp) != 0 && !rc)
+        rc = fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write: %s", strerror(errno));
+    free(path);
+    return rc;
+}
+
+/* What the manifest needs of one result. */
+typedef struct row {
+    char felt[FFACE_STIMULUS_NAME_MAX], fake[FFACE_STIMULUS_NAME_MAX];
+    int source[FFACE_MAX_AREAS];
+} row;
+
+static int one(const fface_stimuli_spec *spec, size_t i, cx_session *s, fface_complex_workspace *ws,
+               fface_complex_result *res, const char *dir, row *out, fface_error *err)
+{
+    const fface_stimulus *st = &spec->items[i];
+    const fface_expr *felt = st->felt[0] ? fface_library_find(s->lib, st->felt) : NULL;
+    const fface_expr *fake = st->fake[0] ? fface_library_find(s->lib, st->fake) : NULL;
+    const fface_expr *e1 = st->type == FFACE_COMPLEX_FAKE ? fake : felt;
+    cx_session local = *s;          /* the per-stimulus seed: seed + i */
+    local.setup.opts.seed = spec->seed + i;
+    int rc = cx_compute(&local, ws, st->type, e1, fake, st->factor, res, err);
+    if (!rc)
+        rc = write_file(dir, st->id, "fap", s, res, err);
+    if (!rc)
+        rc = write_file(dir, st->id, "xml", s, res, err);
+    if (rc)
+        return rc;
+    snprintf(out->felt, sizeof out->felt, "%s", res->felt_name);
+    snprintf(out->fake, sizeof out->fake, "%s", res->fake_name);
+    for (size_t a = 0; a < res->n_areas; a++)
+        out->source[a] = res->area[a].source;
+    return FFACE_OK;
+}
+
+/* A CSV field, quoted when it holds a comma, a quote or a line break. */
+static void csv_field(FILE *fp, const char *s, int last)
+{
+    if (strpbrk(s, ",\"\r\n")) {
+        fputc('"', fp);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', fp);
+            fputc(*s, fp);
+        }
+        fputc('"', fp);
+    } else {
+        fputs(s, fp);
+    }
+    fputc(last ? '\n' : ',', fp);
+}
+
+static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const cx_session *s, const row *rows)
+{
+    char *path = join(dir, "manifest.csv");
+    FILE *fp = path ? fopen(path, "w") : NULL;
+    if (!fp) {
+        cli_error("%s: cannot create: %s", path ? path : dir, strerror(errno));
+        free(path);
+        return CLI_FAIL;
+    }
+    const fface_areamap *m = fface_complex_areamap(s->ctx);
+    fputs("id,type,felt,fake,factor", fp);
+    for (int a = 0; a < m->n_areas; a++)
+        fprintf(fp, ",%s", m->area_name[a]);
+    fputs(",fap,xml\n", fp);
+    for (size_t i = 0; i < spec->n; i++) {
+        const fface_stimulus *st = &spec->items[i];
+        char buf[FFACE_STIMULUS_NAME_MAX + 8];
+        csv_field(fp, st->id, 0);
+        csv_field(fp, fface_complex_type_name(st->type), 0);
+        csv_field(fp, rows[i].felt, 0);
+        csv_field(fp, rows[i].fake, 0);
+        fprintf(fp, "%.17g,", st->factor);
+        for (int a = 0; a < m->n_areas; a++)
+            fprintf(fp, "%s,", fface_source_name(rows[i].source[a]));
+        snprintf(buf, sizeof buf, "%s.fap", st->id);
+        csv_field(fp, buf, 0);
+        snprintf(buf, sizeof buf, "%s.xml", st->id);
+        csv_field(fp, buf, 1);
+    }
+    int bad = ferror(fp) != 0;
+    bad |= fclose(fp) != 0;
+    if (bad)
+        cli_error("%s: cannot write: %s", path, strerror(errno));
+    free(path);
+    return bad ? CLI_FAIL : CLI_OK;
+}
+
+/* Generate every stimulus into dir; the first failure stops the batch. */
+static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *dir, const args *a, row *rows)
+{
+    int failed = 0;
+    fface_error first;
+    fface_error_clear(&first);
+    size_t done = 0;
+#ifdef FFACE_HAVE_OPENMP
+    int nthreads = a->threads > 0 ? (int)a->threads : omp_get_max_threads();
+#pragma omp parallel num_threads(nthreads)
+#endif
+    {
+        fface_complex_workspace *ws = fface_complex_workspace_alloc(s->ctx);
+        fface_complex_result *res = fface_complex_result_alloc();
+        int ok = ws && res;
+        if (!ok) {
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp critical(stimuli_error)
+#endif
+            {
+                if (!failed)
+                    fface_error_set(&first, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+                failed = 1;
+            }
+        }
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp for schedule(dynamic, 4)
+#endif
+        for (size_t i = 0; i < spec->n; i++) {
+            int stop;
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp atomic read
+#endif
+            stop = failed;
+            if (stop || !ok)
+                continue;
+            fface_error err;
+            fface_error_clear(&err);
+            int rc = one(spec, i, s, ws, res, dir, &rows[i], &err);
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp critical(stimuli_error)
+#endif
+            {
+                if (rc && !failed) {
+                    first = err;
+                    failed = 1;
+                }
+                done++;
+                cli_progress(a->quiet, "stimuli", done, spec->n);
+            }
+        }
+        fface_complex_result_free(res);
+        fface_complex_workspace_free(ws);
+    }
+    if (failed)
+        return cli_report(&first);
+    return write_manifest(dir, spec, s, rows);
+}
+
+static int prepare_output(const args *a, char **tmp)
+{
+    struct stat st;
+    if (stat(a->output, &st) == 0 && !a->force) {
+        cli_error("%s exists (use --force to replace it)", a->output);
+        return CLI_FAIL;
+    }
+    size_t n = strlen(a->output) + 16;
+    *tmp = malloc(n);
+    if (!*tmp)
+        return CLI_FAIL;
+    snprintf(*tmp, n, "%s.tmpXXXXXX", a->output);
+    if (!mkdtemp(*tmp)) {
+        cli_error("%s: cannot create a temporary folder beside it: %s", a->output, strerror(errno));
+        free(*tmp);
+        *tmp = NULL;
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+static int finish_output(const args *a, const char *tmp)
+{
+    struct stat st;
+    if (a->force && stat(a->output, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(a->output) != 0)) {
+        cli_error("%s: cannot replace it (not a folder of files only?)", a->output);
+        return CLI_FAIL;
+    }
+    if (rename(tmp, a->output) != 0) {
+        cli_error("%s: cannot rename the finished batch into place: %s", a->output, strerror(errno));
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+static void apply_spec(const fface_stimuli_spec *spec, const args *a, cx_setup *setup)
+{
+    cx_setup_init(setup);
+    setup->library = a->library ? a->library : spec->library;
+    setup->rules = a->rules ? a->rules : spec->rules;
+    setup->area_map = spec->area_map;
+    setup->opts = spec->opts;
+    setup->envelope = spec->envelope;
+}
+
+int fface_cmd_stimuli(int argc, char **argv)
+{
+    if (cli_wants_help(argc, argv)) {
+        fputs(usage_text, stdout);
+        return CLI_OK;
+    }
+    args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != CLI_OK)
+        return rc;
+    fface_stimuli_spec *spec = NULL;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_stimuli_load(a.spec, &spec, &err))
+        return cli_report(&err);
+    cx_setup setup;
+    apply_spec(spec, &a, &setup);
+    cx_session s;
+    rc = cx_session_open(&s, &setup);
+    if (rc == CLI_OK) {
+        char *tmp = NULL;
+        row *rows = calloc(spec->n ? spec->n : 1, sizeof *rows);
+        rc = !rows ? CLI_FAIL : check_names(spec, &s);
+        if (rc == CLI_OK)
+            rc = prepare_output(&a, &tmp);
+        if (rc == CLI_OK)
+            rc = generate(spec, &s, tmp, &a, rows);
+        if (rc == CLI_OK)
+            rc = finish_output(&a, tmp);
+        if (rc != CLI_OK && tmp)
+            remove_flat_dir(tmp);
+        if (rc == CLI_OK && !a.quiet)
+            fprintf(stderr, "%zu stimuli written to %s\n", spec->n, a.output);
+        free(tmp);
+        free(rows);
+        cx_session_close(&s);
+    }
+    fface_stimuli_free(spec);
+    return rc;
+}
