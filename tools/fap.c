@@ -176,7 +176,10 @@ static int validate_one(const char *path)
         ;
     if (rc == FFACE_OK) {
         const fface_fap_header *h = fface_fap_reader_header(r);
-        printf("%s: ok, %ld frames at %.15g fps, %d-flag masks\n", path, h->nframes, h->fps, h->nflags);
+        if (h->nflags)
+            printf("%s: ok, %ld frames at %.15g fps, %d-flag masks\n", path, h->nframes, h->fps, h->nflags);
+        else
+            printf("%s: ok, no frames, %.15g fps\n", path, h->fps);
     } else {
         char buf[1200];
         printf("%s\n", fface_error_format(&err, buf, sizeof buf));

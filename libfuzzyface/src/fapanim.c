@@ -189,13 +189,21 @@ int fface_fap_anim_resample(const fface_fap_anim *anim, double new_fps, fface_fa
     if (!isfinite(new_fps) || !(new_fps > 0))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "the new frame rate must be > 0, got %g",
                                new_fps);
+    /* Input frames per output frame. Working with the ratio keeps simple ratios exact (25 -> 50
+     * is 0.5) whatever the magnitudes of the two rates. */
+    double step = anim->header.fps / new_fps;
+    if (!isfinite(step) || !(step > 0))
+        return fface_error_set(err, FFACE_ERANGE, NULL, 0, 0, "cannot resample from %g to %g fps",
+                               anim->header.fps, new_fps);
     long n = 0;
     double span = 0; /* last frame's time after the first, in input frames */
     if (anim->nframes > 0) {
         span = (double)(anim->frames[anim->nframes - 1].number - anim->frames[0].number);
-        double last = span / anim->header.fps * new_fps;
-        if (!(last < 1e9))
-            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "resampling would give %g frames", last);
+        double last = span / step;
+        if (!(last < FFACE_FAP_RESAMPLE_MAX))
+            return fface_error_set(err, FFACE_ERANGE, NULL, 0, 0,
+                                   "resampling would give %.0f frames, more than the %ld allowed",
+                                   floor(last) + 1, (long)FFACE_FAP_RESAMPLE_MAX);
         n = (long)floor(last + ON_FRAME) + 1;
     }
     fface_fap_anim *a = fface_fap_anim_alloc(anim->header.name, new_fps, n);
@@ -203,7 +211,7 @@ int fface_fap_anim_resample(const fface_fap_anim *anim, double new_fps, fface_fa
         return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     long j = 0;
     for (long k = 0; k < n; k++) {
-        double pos = (double)k / new_fps * anim->header.fps;
+        double pos = (double)k * step;
         if (pos > span)
             pos = span;
         a->frames[k].number = k;

@@ -61,7 +61,8 @@ static int next_significant(fface_fap_reader *r, fface_error *err)
         if (rc != 1)
             return rc == 0 ? 0 : fail_saved(r, err, rc);
         const char *s = r->lr.buf;
-        while (*s == ' ' || *s == '\t' || *s == '\v' || *s == '\f')
+        /* The same separators as fface_tokenize: a significant line has at least one token. */
+        while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\v' || *s == '\f')
             s++;
         if (*s != '\0' && *s != '#')
             return 1;
@@ -259,8 +260,8 @@ static int parse_values(fface_fap_reader *r, fface_fap_frame *frame, int nvalues
     size_t n = fface_tokenize(r->lr.buf, tok, NTOKENS_MAX);
     if (n != (size_t)nvalues) {
         char msg[240];
-        snprintf(msg, sizeof msg, "too %s values: the mask calls for the frame number and %d values, "
-                 "the line has %zu tokens%s", n < (size_t)nvalues ? "few" : "many", nvalues - 1, n,
+        snprintf(msg, sizeof msg, "too %s values: the mask calls for %d after the frame number, "
+                 "the line has %zu%s", n < (size_t)nvalues ? "few" : "many", nvalues - 1, n - 1,
                  !r->lr.newline && n < (size_t)nvalues ? " (truncated file?)" : "");
         return fail(r, err, FFACE_EPARSE, r->lr.line, 0, msg);
     }

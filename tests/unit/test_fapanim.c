@@ -139,6 +139,11 @@ static void test_resample_down_and_odd_rates(void **state)
     assert_null(r);
     assert_int_equal(fface_fap_anim_resample(a, -25, &r, &err), FFACE_EINVAL);
     assert_int_equal(fface_fap_anim_resample(a, INFINITY, &r, &err), FFACE_EINVAL);
+    /* Frames 0 and 10^12 would ask for 10^12 samples: refused, not allocated. */
+    a->frames[2].number = 1000000000000L;
+    assert_int_equal(fface_fap_anim_resample(a, 10, &r, &err), FFACE_ERANGE);
+    assert_null(r);
+    assert_non_null(strstr(err.message, "more than the 1048576 allowed"));
     fface_fap_anim_free(a);
 }
 

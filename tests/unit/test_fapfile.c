@@ -211,6 +211,8 @@ static void test_error_empty_file(void **state)
     assert_non_null(strstr(err.message, "empty file"));
     unlink(path);
     expect_error("# only\n#comments\n\n", 4, "empty file");
+    /* Found by fuzzing: a line of separators only (CRs inside) is blank, not a header. */
+    expect_error("\r \r ", 2, "empty file");
 }
 
 static void test_error_binary(void **state)

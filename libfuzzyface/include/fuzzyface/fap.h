@@ -224,7 +224,10 @@ int fface_fap_anim_save(const fface_fap_anim *anim, const char *path, fface_erro
  * from the first input frame. A FAP inactive in one of the two surrounding frames counts as 0 and
  * is active in the result (masks are the union); a sample that falls on an input frame copies it.
  * FAP 1 and 2 come from the nearer frame (the earlier one at a tie). FFACE_EINVAL for
- * new_fps <= 0 or not finite, FFACE_ENOMEM. *out is the caller's. */
+ * new_fps <= 0 or not finite; FFACE_ERANGE when the result would exceed FFACE_FAP_RESAMPLE_MAX
+ * frames (a guard against sparse frame numbers such as 0 and 10^12); FFACE_ENOMEM. *out is the
+ * caller's. */
+#define FFACE_FAP_RESAMPLE_MAX 1048576L  /* 11.6 hours at 25 fps */
 int fface_fap_anim_resample(const fface_fap_anim *anim, double new_fps, fface_fap_anim **out,
                             fface_error *err);
 
