@@ -52,35 +52,40 @@ int fface_ranges_from_libraries(const fface_library *const *libs, size_t n, ffac
     return FFACE_OK;
 }
 
+/* A whole field as a number: blanks around it allowed, nothing else. */
+static int field_number(const char *field, double *x)
+{
+    char *end;
+    *x = strtod(field, &end);
+    return end != field && end[strspn(end, " \t\r\n")] == '\0';
+}
+
 /* One data row "fap,lo,hi" of a ranges file; seen[] catches FAPs listed twice. */
 static int parse_row(char *line, const char *path, long lineno, fface_ranges *r, char *seen, fface_error *err)
 {
-    char *end;
-    errno = 0;
-    long fap = strtol(line, &end, 10);
-    if (end == line || *end != ',' || errno)
-        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "expected 'fap,lo,hi'");
-    char *p = end + 1;
-    double lo = strtod(p, &end);
-    if (end == p || *end != ',')
-        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "expected a number for lo");
-    p = end + 1;
-    double hi = strtod(p, &end);
-    while (*end == ' ' || *end == '\t' || *end == '\r' || *end == '\n')
-        end++;
-    if (end == p || *end)
-        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "expected a number for hi");
-    if (fap < FFACE_FAP_FIRST || fap > FFACE_NFAPS)
-        return fface_error_set(err, FFACE_EINVAL, path, lineno, 0, "unknown FAP number %ld (FAPs are %d..%d)",
-                               fap, FFACE_FAP_FIRST, FFACE_NFAPS);
+    char *comma1 = strchr(line, ','), *comma2 = comma1 ? strchr(comma1 + 1, ',') : NULL;
+    if (!comma2 || strchr(comma2 + 1, ','))
+        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "expected three fields 'fap,lo,hi'");
+    *comma1 = *comma2 = '\0';
+    double f, lo, hi;
+    if (!field_number(line, &f) || f != floor(f))
+        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "the FAP is not an integer");
+    if (!field_number(comma1 + 1, &lo))
+        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "lo is not a number");
+    if (!field_number(comma2 + 1, &hi))
+        return fface_error_set(err, FFACE_EPARSE, path, lineno, 0, "hi is not a number");
+    if (f < FFACE_FAP_FIRST || f > FFACE_NFAPS)
+        return fface_error_set(err, FFACE_EINVAL, path, lineno, 0, "unknown FAP number %g (FAPs are %d..%d)",
+                               f, FFACE_FAP_FIRST, FFACE_NFAPS);
+    int fap = (int)f;
     if (!isfinite(lo) || !isfinite(hi) || fabs(lo) > FFACE_FAP_VALUE_MAX || fabs(hi) > FFACE_FAP_VALUE_MAX)
-        return fface_error_set(err, FFACE_EINVAL, path, lineno, 0, "range of FAP %ld is not a finite value "
+        return fface_error_set(err, FFACE_EINVAL, path, lineno, 0, "range of FAP %d is not a finite value "
                                "within +-%g", fap, FFACE_FAP_VALUE_MAX);
     if (lo > hi)
-        return fface_error_set(err, FFACE_EINVAL, path, lineno, 0, "range of FAP %ld out of order: lo %g > hi %g",
+        return fface_error_set(err, FFACE_EINVAL, path, lineno, 0, "range of FAP %d out of order: lo %g > hi %g",
                                fap, lo, hi);
     if (seen[fap])
-        return fface_error_set(err, FFACE_EDUP, path, lineno, 0, "FAP %ld listed twice", fap);
+        return fface_error_set(err, FFACE_EDUP, path, lineno, 0, "FAP %d listed twice", fap);
     seen[fap] = 1;
     r->lo[fap] = lo;
     r->hi[fap] = hi;
