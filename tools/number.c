@@ -1,0 +1,32 @@
+/* Shortest round-trip and fixed-precision number printing. SPDX-License-Identifier: GPL-3.0-or-later */
+#include "number.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "cli.h"
+
+char *number_format(double x, int precision, char *buf, size_t n)
+{
+    if (x == 0)
+        x = 0;
+    if (precision > 0) {
+        snprintf(buf, n, "%.*g", precision, x);
+        return buf;
+    }
+    for (int p = 1; p <= NUMBER_MAX_PRECISION; p++) {
+        snprintf(buf, n, "%.*g", p, x);
+        if (strtod(buf, NULL) == x)
+            break;
+    }
+    return buf;
+}
+
+int number_parse_precision(const char *text, int *precision)
+{
+    long p;
+    if (!cli_parse_long(text, &p) || p < 1 || p > NUMBER_MAX_PRECISION)
+        return 0;
+    *precision = (int)p;
+    return 1;
+}
