@@ -133,6 +133,18 @@ static const char *missing_required(xmlNodePtr node)
     return NULL;
 }
 
+/* A <library> or <expression> whose name the schema refused (white space, empty, too long). */
+static int bad_label(xmlNodePtr node)
+{
+    if (!node || node->type != XML_ELEMENT_NODE ||
+        (strcmp((const char *)node->name, "library") != 0 && strcmp((const char *)node->name, "expression") != 0))
+        return 0;
+    char *label = fface_xml_attr(node, "name");
+    int bad = label && (!label[0] || strlen(label) > 128 || strcspn(label, " \t\r\n") != strlen(label));
+    xmlFree(label);
+    return bad;
+}
+
 static int validate(xmlDocPtr doc, const char *name, const char *schema_relative, fface_error *err)
 {
     char path[4096];
@@ -162,6 +174,9 @@ static int validate(xmlDocPtr doc, const char *name, const char *schema_relative
         if (attr)
             return fface_error_set(err, rc, name, line, 0, "<%s> lacks the required attribute '%s'",
                                    (const char *)report.node->name, attr);
+        if (bad_label(report.node))
+            return fface_error_set(err, rc, name, line, 0, "the name of <%s> must be 1 to 128 characters "
+                                   "without white space", (const char *)report.node->name);
         return fface_error_set(err, rc, name, line, 0, "schema %s: %s", schema_relative,
                                report.seen ? report.message : "document does not match");
     }
@@ -554,20 +569,21 @@ static int writable_text(const char *s)
 
 static int writable_name(const char *s)
 {
-    if (!s || !s[0] || !writable_text(s))
+    if (!s || !s[0] || !writable_text(s) || xmlUTF8Strlen((const xmlChar *)s) > 128)
         return 0;
     return strcspn(s, " \t\r\n") == strlen(s);
 }
 
 static int check_writable(const fface_library *lib, fface_error *err)
 {
-    if (lib->name && !writable_text(lib->name))
-        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "library name is not valid UTF-8 text");
+    if (lib->name && !writable_name(lib->name))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "the library's name must be 1 to 128 characters of "
+                               "UTF-8 without white space");
     for (size_t i = 0; i < lib->n; i++) {
         const fface_expr *e = &lib->expr[i];
         if (!writable_name(e->name))
-            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "expression %zu: its name is empty, holds white "
-                                   "space or is not valid UTF-8", i + 1);
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "expression %zu: its name must be 1 to 128 "
+                                   "characters of UTF-8 without white space", i + 1);
         if (!writable_text(e->source) || !writable_text(e->notes))
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "expression '%s': source or notes hold control "
                                    "characters or invalid UTF-8", e->name);
