@@ -250,6 +250,8 @@ static void test_csv_write(void **state)
     a->frames[0].value[3] = 0.1;
     a->frames[0].active[68] = 1;
     a->frames[0].value[68] = -12;
+    a->frames[0].active[4] = 1;
+    a->frames[0].value[4] = 2500; /* whole numbers in plain digits, not 2.5e+03 */
     a->frames[0].active[2] = 1;
     a->frames[0].expression = (fface_fap_expression){1, 63, 2, 0, 0, 1};
     int rc;
@@ -259,10 +261,10 @@ static void test_csv_write(void **state)
     assert_memory_equal(out, head, strlen(head));
     char *row = strchr(out, '\n') + 1;
     assert_non_null(strstr(out, ",raise_r_ear,pull_l_ear,pull_r_ear\n"));
-    /* 4, empty viseme, expression tokens, 0.1 printed exactly, 64 empty cells, -12. */
+    /* 4, empty viseme, expression tokens, 0.1 printed exactly, 2500, 63 empty cells, -12. */
     char want[512];
-    int n = snprintf(want, sizeof want, "4,,1 63 2 0 0 1,0.1");
-    for (int k = 4; k <= 67; k++)
+    int n = snprintf(want, sizeof want, "4,,1 63 2 0 0 1,0.1,2500");
+    for (int k = 5; k <= 67; k++)
         n += snprintf(want + n, sizeof want - (size_t)n, ",");
     snprintf(want + n, sizeof want - (size_t)n, ",-12\n");
     assert_string_equal(row, want);
