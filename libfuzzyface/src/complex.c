@@ -8,7 +8,6 @@
 #include "fuzzyface/rules.h"
 #include "internal.h"
 
-#include <ctype.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -229,41 +228,6 @@ static int check_sfr_variables(fface_complex *ctx, int role, fface_error *err)
     return FFACE_OK;
 }
 
-/* Which areas a rule concludes on: every word followed by "is" after "then" names an output. */
-static uint32_t rule_areas(const fface_complex *ctx, const char *text)
-{
-    const char *p = text;
-    const char *then = NULL;
-    for (; *p; p++)
-        if ((p == text || isspace((unsigned char)p[-1]) || p[-1] == ')') && strncmp(p, "then", 4) == 0 &&
-            (isspace((unsigned char)p[4]) || p[4] == '(')) {
-            then = p + 4;
-            break;
-        }
-    uint32_t mask = 0;
-    char prev[64] = "", word[64];
-    for (p = then; p && *p;) {
-        while (*p && (isspace((unsigned char)*p) || *p == '(' || *p == ')'))
-            p++;
-        size_t n = 0;
-        while (*p && !isspace((unsigned char)*p) && *p != '(' && *p != ')') {
-            if (n + 1 < sizeof word)
-                word[n++] = *p;
-            p++;
-        }
-        word[n] = '\0';
-        if (n == 0)
-            break;
-        if (strcmp(word, "is") == 0) {
-            long j = area_index(&ctx->map, prev);
-            if (j >= 0)
-                mask |= (uint32_t)1 << j;
-        }
-        memcpy(prev, word, n + 1);
-    }
-    return mask;
-}
-
 static int index_rules(fface_complex *ctx, int role, fface_error *err)
 {
     size_t n = fface_engine_rule_count(ctx->engine[role]);
@@ -274,7 +238,9 @@ static int index_rules(fface_complex *ctx, int role, fface_error *err)
     if (!ctx->concludes[role])
         return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     for (size_t r = 0; r < n; r++)
-        ctx->concludes[role][r] = rule_areas(ctx, fface_engine_rule_text(ctx->engine[role], r));
+        for (int j = 0; j < ctx->map.n_areas; j++)
+            if (fface_engine_rule_concludes(ctx->engine[role], r, (size_t)ctx->output_of_area[role][j]))
+                ctx->concludes[role][r] |= (uint32_t)1 << j;
     return FFACE_OK;
 }
 
@@ -571,8 +537,10 @@ static int eval_sfr(const fface_complex *ctx, int role, fface_complex_workspace 
         prof->degree[role][j] = isnan(d) ? 0.0 : d;   /* no rule fired: no evidence either way */
     }
     size_t nr = fface_engine_rule_count(e);
-    for (size_t r = 0; r < nr; r++)
+    for (size_t r = 0; r < nr; r++) {
         prof->activation[role][r] = fface_engine_rule_activation(ws->ews[role], r);
+        prof->fired[role][r] = fface_engine_rule_fired(ws->ews[role], r);
+    }
     return FFACE_OK;
 }
 

@@ -71,39 +71,92 @@ static void print_similarity(const fface_complex *ctx, const fface_complex_resul
     print_vector(ctx, "fake", res->fake_name, &res->fake, fp);
 }
 
-/* The rules of one rule base that fired (activation > 0) and conclude on area a. */
+/* "if A then x is s and y is t" -> "if A -> y is t" for area y: the part of the rule that speaks
+ * about this area, so that each line of the explanation reads on its own. */
+static void rule_for_area(const char *text, const char *area, char *buf, size_t n)
+{
+    if (n == 0)
+        return;
+    const char *then = strstr(text, " then ");
+    if (!then) {
+        snprintf(buf, n, "%s", text);
+        return;
+    }
+    size_t alen = strlen(area);
+    const char *p = then + 6;
+    const char *clause = NULL;
+    for (const char *q = p; (q = strstr(q, area)) != NULL; q += alen)
+        if ((q == p || q[-1] == ' ' || q[-1] == '(') && strncmp(q + alen, " is ", 4) == 0) {
+            clause = q;
+            break;
+        }
+    if (!clause) {
+        snprintf(buf, n, "%s", text);
+        return;
+    }
+    const char *end = strstr(clause, " and ");
+    const char *with = strstr(clause, " with ");
+    if (!end || (with && with < end))
+        end = with;
+    int clen = end ? (int)(end - clause) : (int)strlen(clause);
+    snprintf(buf, n, "%.*s -> %.*s", (int)(then - text), text, clen, clause);
+}
+
+int fface_complex_rule_for_area(const fface_complex *ctx, fface_rules_role role, size_t r, size_t area, char *buf,
+                                size_t n)
+{
+    const char *text = fface_complex_rule_text(ctx, role, r);
+    if (!text || area >= (size_t)fface_complex_areamap(ctx)->n_areas || !buf || n == 0)
+        return FFACE_EINVAL;
+    rule_for_area(text, fface_complex_areamap(ctx)->area_name[area], buf, n);
+    return FFACE_OK;
+}
+
+/* The rules of one rule base that fired (contributed to the output) and conclude on area a. */
 static void print_fired(const fface_complex *ctx, fface_rules_role role, const fface_complex_profile *p, size_t a,
                         FILE *fp)
 {
     const char *label = role == FFACE_RULES_FELT ? "SFRfelt" : "SFRfake";
+    char buf[1024];
     int any = 0;
     for (size_t r = 0; r < fface_complex_rule_count(ctx, role); r++) {
-        double act = p->activation[role][r];
-        if (act > 0 && fface_complex_rule_concludes(ctx, role, r, a)) {
-            fprintf(fp, "      %s %.4f  %s\n", label, act, fface_complex_rule_text(ctx, role, r));
+        if (p->fired[role][r] && fface_complex_rule_concludes(ctx, role, r, a)) {
+            fface_complex_rule_for_area(ctx, role, r, a, buf, sizeof buf);
+            fprintf(fp, "      %s %.4f  %s\n", label, p->activation[role][r], buf);
             any = 1;
         }
     }
     if (!any)
-        fprintf(fp, "      %s no rule fired\n", label);
+        fprintf(fp, "      %s no rule fired (degree 0)\n", label);
 }
 
-static const char *why(const fface_complex_result *res, const fface_complex_area *ar)
+/* Where a degree falls against the threshold: the row or column of the table of MODEL.md §5. */
+static const char *band(double d, double t, const char *pos, const char *neg)
+{
+    return d > t ? pos : d < -t ? neg : "unclear";
+}
+
+/* Why an area got its source, in the words of the composition table. */
+static void why(const fface_complex *ctx, const fface_complex_result *res, const fface_complex_area *ar, char *buf,
+                size_t n)
 {
     if (!res->uses_rules) {
+        const char *text;
         if (res->type == FFACE_COMPLEX_QUALIFIED)
-            return ar->source == FFACE_SOURCE_FELT   ? "the felt expression moves this area"
+            text = ar->source == FFACE_SOURCE_FELT   ? "the felt expression moves this area"
                    : ar->source == FFACE_SOURCE_FAKE ? "the felt expression is silent here"
                                                      : "both expressions are silent here";
-        return ar->source == FFACE_SOURCE_FELT ? "scaled" : "silent";
+        else
+            text = ar->source == FFACE_SOURCE_FELT ? "scaled" : "silent";
+        snprintf(buf, n, "%s", text);
+        return;
     }
-    if (ar->rule_source == FFACE_SOURCE_UNDECIDED)
-        return res->opts.undecided == FFACE_UNDECIDED_RANDOM ? "undecided, drawn" : "undecided, fake by policy";
-    switch (ar->rule_source) {
-    case FFACE_SOURCE_FELT: return "the felt expression leaks";
-    case FFACE_SOURCE_FAKE: return "the fake expression may show";
-    default: return "neither may show";
-    }
+    double t = res->opts.threshold > 0 ? res->opts.threshold : fface_complex_compose_threshold(ctx);
+    int len = snprintf(buf, n, "felt %s, fake %s", band(ar->felt_degree, t, "leaks", "does not leak"),
+                       band(ar->fake_degree, t, "shown", "not shown"));
+    if (ar->rule_source == FFACE_SOURCE_UNDECIDED && len > 0 && (size_t)len < n)
+        snprintf(buf + len, n - (size_t)len, ": undecided, %s",
+                 res->opts.undecided == FFACE_UNDECIDED_RANDOM ? "drawn" : "fake by policy");
 }
 
 static void print_areas(const fface_complex *ctx, const fface_complex_result *res, FILE *fp)
@@ -119,7 +172,9 @@ static void print_areas(const fface_complex *ctx, const fface_complex_result *re
         fprintf(fp, "  F%zu %-14s %-8s", a + 1, m->area_name[a], fface_source_name(ar->source));
         if (res->uses_rules)
             fprintf(fp, " f=%+.4f g=%+.4f", ar->felt_degree, ar->fake_degree);
-        fprintf(fp, "  (%s)\n", why(res, ar));
+        char reason[128];
+        why(ctx, res, ar, reason, sizeof reason);
+        fprintf(fp, "  (%s)\n", reason);
         if (res->uses_rules) {
             print_fired(ctx, FFACE_RULES_FELT, &res->felt, a, fp);
             print_fired(ctx, FFACE_RULES_FAKE, &res->fake, a, fp);

@@ -117,6 +117,11 @@ size_t fface_complex_rule_count(const fface_complex *ctx, fface_rules_role role)
 const char *fface_complex_rule_text(const fface_complex *ctx, fface_rules_role role, size_t r);
 /* 1 if rule r of that rule base concludes on area `area` (0-based), else 0. */
 int fface_complex_rule_concludes(const fface_complex *ctx, fface_rules_role role, size_t r, size_t area);
+/* The part of rule r that concerns area `area`: "if sadness is similar -> brows is shown" (the whole
+ * text when the rule does not name the area after "then"), into buf of size n (truncated to fit).
+ * FFACE_EINVAL for a rule or area out of range or n == 0. */
+int fface_complex_rule_for_area(const fface_complex *ctx, fface_rules_role role, size_t r, size_t area, char *buf,
+                                size_t n);
 /* Path of the rule base file that was loaded for a role (FFACE_RULES_FELT, FFACE_RULES_FAKE, or 2 for
  * compose). */
 const char *fface_complex_rules_path(const fface_complex *ctx, int role);
@@ -135,7 +140,9 @@ typedef struct fface_complex_profile {
     double sim[FFACE_COMPLEX_MAX_BASIC];          /* sim(e, B_k) */
     double input[FFACE_COMPLEX_MAX_BASIC];        /* what the SFR rules read */
     double degree[2][FFACE_MAX_AREAS];            /* [role][area]; NaN output (no rule fired) -> 0 */
-    double activation[2][FFACE_COMPLEX_MAX_RULES];/* [role][rule] */
+    double activation[2][FFACE_COMPLEX_MAX_RULES];/* [role][rule]: the degree the rule reached */
+    unsigned char fired[2][FFACE_COMPLEX_MAX_RULES]; /* [role][rule]: 1 if it contributed to its
+                                                     outputs (fface_engine_rule_fired) */
 } fface_complex_profile;
 
 /* Compute the profile of e. Its crisp values are fuzzified by the context's fuzzifier inside the

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# CLI tests of `fuzzyface complex`: the paper's figures as golden outputs, every format, bad input.
+source "$FFACE_SRC/tests/cli/lib.sh"
+
+# Figure 5: disappointment masked by joy (the README demo), short and explained
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy
+golden complex-figure5.txt
+expect_stdout '^  F1 brows +felt$'
+expect_stdout '^  F2 upper_eyelids +felt$'
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --explain
+golden complex-figure5-explain.txt
+
+# Figure 6: inhibited contempt, fake sadness
+expect_status 0 "$FF" complex inhibited contempt --explain
+golden complex-figure6-inhibited-contempt.txt
+expect_status 0 "$FF" complex fake sadness --explain
+golden complex-figure6-fake-sadness.txt
+expect_stdout '^  F1 brows +neutral'
+
+# the other types
+expect_status 0 "$FF" complex qualified --felt sadness --with joy
+golden complex-qualified.txt
+expect_status 0 "$FF" complex modulated anger --factor 0.5
+golden complex-modulated.txt
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --winner-take-all --explain
+golden complex-figure5-wta.txt
+
+# JSON (jansson) with every field a program needs
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --format json -o "$WORK/f5.json"
+golden complex-figure5.json "$WORK/f5.json"
+
+# xml: a library entry that loads again (here: as the library of another run)
+expect_status 0 "$FF" complex modulated joy --factor 2 --format xml -o "$WORK/joy2.xml"
+golden complex-modulated-joy.xml "$WORK/joy2.xml"
+expect_status 0 xmllint --noout --relaxng "$SRC/datasets/library.rng" "$WORK/joy2.xml"
+expect_status 0 "$FF" complex inhibited contempt --format xml -o "$WORK/ic.xml"
+expect_status 0 "$FF" library check "$WORK/ic.xml"
+expect_status 0 "$FF" library show "$WORK/ic.xml" inhibited-contempt
+expect_stdout 'lower_lip|upper_lip'
+# (a one-entry library cannot serve as the library of a run: it lacks the basic set; say which)
+expect_status 1 "$FF" complex fake inhibited-contempt --library "$WORK/ic.xml"
+expect_stderr "no basic expression 'anger'"
+
+# fap: the expression under an attack-sustain-release envelope: 0.2 + 0.4 + 0.2 s at 10 fps = 9 frames
+expect_status 0 "$FF" complex fake sadness --format fap --attack 0.2 --sustain 0.4 --release 0.2 --fps 10 \
+  -o "$WORK/fs.fap"
+golden complex-fake-sadness.fap "$WORK/fs.fap"
+expect_status 0 "$FF" fap info "$WORK/fs.fap"
+expect_stdout '^frames: +9$'
+
+# undecided areas: a seeded draw is reproducible
+expect_status 0 "$FF" complex masked --felt disappointment --fake contempt --threshold 0.95 --undecided random \
+  --seed 5 --format json -o "$WORK/r1.json"
+expect_status 0 "$FF" complex masked --felt disappointment --fake contempt --threshold 0.95 --undecided random \
+  --seed 5 --format json -o "$WORK/r2.json"
+expect_status 0 cmp "$WORK/r1.json" "$WORK/r2.json"
+expect_status 0 grep -q '"rule_source": "undecided"' "$WORK/r1.json"
+
+# same expression as felt and fake: allowed, with a warning saying what it means
+expect_status 0 "$FF" complex masked --felt joy --fake joy
+expect_stderr 'same expression'
+
+# bad input: exit 1 with a clear message, no output file
+expect_status 1 "$FF" complex masked --felt nosuch --fake joy -o "$WORK/x.txt"
+expect_stderr "unknown expression 'nosuch'"
+expect_no_file "$WORK/x.txt"
+expect_status 1 "$FF" complex masking --felt joy --fake joy
+expect_stderr "unknown complex expression type 'masking'"
+expect_status 1 "$FF" complex fake joy --rules "$WORK/none"
+expect_stderr "$WORK/none/sfr_felt.fll"
+mkdir -p "$WORK/badrules"
+cp "$SRC/rules/sfr_felt.fll" "$SRC/rules/compose.fll" "$WORK/badrules/"
+sed 's/\bjoy\b/happiness/g' "$SRC/rules/sfr_fake.fll" > "$WORK/badrules/sfr_fake.fll"
+expect_status 1 "$FF" complex fake joy --rules "$WORK/badrules" -o "$WORK/y.txt"
+expect_stderr "sfr_fake.fll: input variable 'happiness' is not a basic expression"
+expect_no_file "$WORK/y.txt"
+expect_status 1 "$FF" complex modulated joy --factor -1
+expect_stderr 'factor'
+
+# usage errors: exit 2
+expect_status 2 "$FF" complex
+expect_status 2 "$FF" complex masked --felt joy
+expect_stderr 'masked needs --felt E1 --fake E2'
+expect_status 2 "$FF" complex fake
+expect_status 2 "$FF" complex fake joy --format png
+expect_status 2 "$FF" complex modulated joy
+expect_status 2 "$FF" complex inhibited joy --factor 2
+expect_status 2 "$FF" complex fake joy --threshold 1.5
+expect_status 2 "$FF" complex fake joy --undecided coin
+expect_status 2 "$FF" complex fake joy --seed -3
+expect_status 2 "$FF" complex fake joy --bogus
+expect_status 0 "$FF" complex --help
+expect_stdout 'Exit status'
+
+finish

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# CLI tests of `fuzzyface stimuli`: the manifest matches the files, a failing spec leaves nothing.
+source "$FFACE_SRC/tests/cli/lib.sh"
+SPEC="$SRC/datasets/examples/stimuli-paper.xml"
+
+expect_status 0 "$FF" stimuli "$SPEC" -o "$WORK/batch" --quiet
+golden stimuli-paper-manifest.csv "$WORK/batch/manifest.csv"
+# 5 stimuli + 6 ordered pairs + 2 fakes = 13 rows; every file the manifest names exists and nothing else
+expect_status 0 test "$(tail -n +2 "$WORK/batch/manifest.csv" | wc -l)" -eq 13
+tail -n +2 "$WORK/batch/manifest.csv" | cut -d, -f14,15 | tr , '\n' | sort > "$WORK/named"
+(cd "$WORK/batch" && ls | grep -v '^manifest.csv$' | sort) > "$WORK/present"
+expect_status 0 cmp "$WORK/named" "$WORK/present"
+# each .fap is valid: 0.4 + 1.2 + 0.4 s at 25 fps = 51 frames
+for f in "$WORK"/batch/*.fap; do
+  expect_status 0 "$FF" fap info "$f"
+  expect_stdout '^frames: +51$'
+done
+# a stimulus equals the same expression made by `fuzzyface complex`
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --format xml -o "$WORK/f5.xml"
+expect_status 0 cmp "$WORK/f5.xml" "$WORK/batch/figure5.xml"
+expect_status 0 "$FF" complex inhibited contempt --format fap --attack 0.4 --sustain 1.2 --release 0.4 \
+  -o "$WORK/ic.fap"
+expect_status 0 cmp "$WORK/ic.fap" "$WORK/batch/figure6-inhibited-contempt.fap"
+# one thread gives the same batch
+expect_status 0 "$FF" stimuli "$SPEC" -o "$WORK/batch1" --quiet --threads 1
+expect_status 0 diff -r "$WORK/batch" "$WORK/batch1"
+
+# the output folder exists: refused, then replaced with --force
+expect_status 1 "$FF" stimuli "$SPEC" -o "$WORK/batch" --quiet
+expect_stderr 'exists'
+expect_status 0 "$FF" stimuli "$SPEC" -o "$WORK/batch" --quiet --force
+expect_status 0 test -f "$WORK/batch/manifest.csv"
+
+# failing specs leave nothing behind (no folder, no temporary folder)
+printf '<stimuli><stimulus id="a" type="masked" felt="joy"/></stimuli>\n' > "$WORK/schema.xml"
+expect_status 1 "$FF" stimuli "$WORK/schema.xml" -o "$WORK/bad1" --quiet
+expect_stderr 'schema.xml:1'
+expect_no_file "$WORK/bad1"
+printf '<stimuli>\n<stimulus id="a" type="fake" expression="joy"/>\n<stimulus id="b" type="fake" expression="nosuch"/>\n</stimuli>\n' \
+  > "$WORK/unknown.xml"
+expect_status 1 "$FF" stimuli "$WORK/unknown.xml" -o "$WORK/bad2" --quiet
+expect_stderr "unknown.xml:3: unknown expression 'nosuch'"
+expect_no_file "$WORK/bad2"
+printf '<stimuli>\n<each type="fake" expressions="joy sadness"/>\n<stimulus id="fake-joy" type="fake" expression="joy"/>\n</stimuli>\n' \
+  > "$WORK/dup.xml"
+expect_status 1 "$FF" stimuli "$WORK/dup.xml" -o "$WORK/bad3" --quiet
+expect_stderr "dup.xml:3: stimulus id 'fake-joy' is used twice"
+expect_no_file "$WORK/bad3"
+printf '<!DOCTYPE s [<!ENTITY x "y">]><stimuli/>\n' > "$WORK/dtd.xml"
+expect_status 1 "$FF" stimuli "$WORK/dtd.xml" -o "$WORK/bad4" --quiet
+expect_stderr 'entity declarations are not allowed'
+expect_no_file "$WORK/bad4"
+expect_status 1 "$FF" stimuli "$WORK/nonexistent.xml" -o "$WORK/bad5" --quiet
+expect_no_file "$WORK/bad5"
+# a folder that cannot be created beside: exit 1
+expect_status 1 "$FF" stimuli "$SPEC" -o "$WORK/no/such/dir" --quiet
+ls -d "$WORK"/*.tmp* >/dev/null 2>&1 && fail "a temporary folder was left behind"
+
+# usage errors
+expect_status 2 "$FF" stimuli "$SPEC"
+expect_status 2 "$FF" stimuli -o "$WORK/x"
+expect_status 2 "$FF" stimuli "$SPEC" -o "$WORK/x" --threads 0
+expect_status 0 "$FF" stimuli --help
+finish
