@@ -100,10 +100,8 @@ static int split(const char *s, cell *cells, int max)
     }
 }
 
-static int csv_error(const csv_reader *c, fface_error *err, size_t col, const char *fmt, const char *what)
+static int csv_error(const csv_reader *c, fface_error *err, size_t col, const char *msg)
 {
-    char msg[300];
-    snprintf(msg, sizeof msg, fmt, what);
     return fface_error_set(err, FFACE_EPARSE, c->label, c->lr.line, col ? (long)col : 0, "%s", msg);
 }
 
@@ -114,7 +112,7 @@ static int next_line(csv_reader *c, fface_error *err)
     while ((rc = fface_lr_next(&c->lr, err)) == 1) {
         const char *q = strchr(c->lr.buf, '"');
         if (q)
-            return csv_error(c, err, (size_t)(q - c->lr.buf) + 1, "%s", "quoted CSV cells are not supported");
+            return csv_error(c, err, (size_t)(q - c->lr.buf) + 1, "quoted CSV cells are not supported");
         if (c->lr.buf[strspn(c->lr.buf, " \t")] != '\0')
             return 1;
     }
@@ -133,18 +131,19 @@ static int parse_header(csv_reader *c, fface_error *err)
     const char *s = c->lr.buf;
     int n = split(s, cells, MAX_COLUMNS);
     if (cells[0].len != 5 || strncasecmp(s + cells[0].at, "frame", 5) != 0)
-        return csv_error(c, err, cells[0].at + 1, "%s", "the first CSV column must be `frame`");
+        return csv_error(c, err, cells[0].at + 1, "the first CSV column must be `frame`");
     if (n > MAX_COLUMNS)
-        return csv_error(c, err, 0, "%s", "more columns than `frame` and the 68 FAPs");
+        return csv_error(c, err, 0, "more columns than `frame` and the 68 FAPs");
     int seen[FFACE_NFAPS + 1] = {0};
     for (int i = 1; i < n; i++) {
-        char name[64];
+        char name[64], msg[160];
         snprintf(name, sizeof name, "%.*s", (int)(cells[i].len < 63 ? cells[i].len : 63), s + cells[i].at);
         const fface_fap_info *info = fface_fap_by_name(name);
-        if (!info)
-            return csv_error(c, err, cells[i].at + 1, "unknown FAP name '%s' in the CSV header", name);
-        if (seen[info->number]++)
-            return csv_error(c, err, cells[i].at + 1, "FAP '%s' appears twice in the CSV header", name);
+        if (!info || seen[info->number]++) {
+            snprintf(msg, sizeof msg, info ? "FAP '%s' appears twice in the CSV header"
+                                           : "unknown FAP name '%s' in the CSV header", name);
+            return csv_error(c, err, cells[i].at + 1, msg);
+        }
         c->fap_of[i] = info->number;
     }
     c->ncols = n;
@@ -184,10 +183,10 @@ static int parse_cell(const csv_reader *c, const cell *cl, int fap, fface_fap_fr
     else
         ok = fface_parse_number(s + cl->at, cl->len, &f->value[fap]);
     if (!ok) {
-        const char *what = fap == FFACE_FAP_VISEME ? "viseme cell must hold 4 integers%s"
-                         : fap == FFACE_FAP_EXPRESSION ? "expression cell must hold 6 integers%s"
-                                                       : "a FAP value must be a finite number%s";
-        return csv_error(c, err, cl->at + 1, what, "");
+        const char *what = fap == FFACE_FAP_VISEME ? "viseme cell must hold 4 integers"
+                         : fap == FFACE_FAP_EXPRESSION ? "expression cell must hold 6 integers"
+                                                       : "a FAP value must be a finite number";
+        return csv_error(c, err, cl->at + 1, what);
     }
     f->active[fap] = 1;
     return FFACE_OK;
@@ -199,16 +198,16 @@ static int parse_row(csv_reader *c, fface_fap_frame *f, fface_error *err)
     const char *s = c->lr.buf;
     int n = split(s, cells, MAX_COLUMNS);
     if (n != c->ncols) {
-        char what[80];
-        snprintf(what, sizeof what, "%d cells, the header has %d", n, c->ncols);
-        return csv_error(c, err, 0, "row has %s", what);
+        char msg[80];
+        snprintf(msg, sizeof msg, "row has %d cells, the header has %d", n, c->ncols);
+        return csv_error(c, err, 0, msg);
     }
     fface_fap_frame_clear(f);
     long number;
     if (!fface_parse_integer(s + cells[0].at, cells[0].len, &number) || number < 0)
-        return csv_error(c, err, cells[0].at + 1, "%s", "the frame cell must be an integer >= 0");
+        return csv_error(c, err, cells[0].at + 1, "the frame cell must be an integer >= 0");
     if (number <= c->last_number)
-        return csv_error(c, err, cells[0].at + 1, "%s", "frame numbers must increase");
+        return csv_error(c, err, cells[0].at + 1, "frame numbers must increase");
     f->number = c->last_number = number;
     for (int i = 1; i < n; i++) {
         int rc = parse_cell(c, &cells[i], c->fap_of[i], f, err);
