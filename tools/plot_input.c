@@ -296,7 +296,7 @@ static int csv_header(struct csv_state *cs, plot_input *in, size_t *nc)
     in->ncol_labels = *nc;
     for (size_t j = 0; j < *nc; j++) {
         if (!cs->fields[j + 1][0])
-            return csv_error(cs, "column %s has an empty name", "");
+            return csv_error(cs, "%s", "a column has an empty name");
         if (!(in->col_labels[j] = dup(cs->fields[j + 1])))
             return csv_error(cs, "%s", "out of memory");
     }
@@ -376,8 +376,8 @@ static int csv_matrix(const char *path, plot_input *in)
     free(cs.line);
     free(cs.fields);
     fclose(cs.fp);
-    snprintf(in->value_label, sizeof in->value_label, "value");
-    snprintf(in->title, sizeof in->title, "%s", base_name(path));
+    snprintf(in->value_label, sizeof in->value_label, "similarity");
+    snprintf(in->title, sizeof in->title, "Similarity: %s", base_name(path));
     return rc;
 }
 
@@ -416,6 +416,8 @@ static int load_heatmap(const plot_args *pa, plot_input *in)
     }
     in->lo = pa->lo;
     in->hi = pa->hi;
+    size_t len = strlen(in->title);
+    snprintf(in->title + len, sizeof in->title - len, pa->no_cluster ? " (input order)" : " (clustered, average linkage)");
     if (pa->no_cluster)
         return CLI_OK;
     size_t nr = in->m->size1, nc = in->m->size2;
@@ -536,6 +538,21 @@ static int load_fap(const plot_args *pa, plot_input *in)
     return fap_series(in, faps, n, pa->args[0]);
 }
 
+/* ---- Rule bases ---- */
+
+static int load_rules(const plot_args *pa, plot_input *in)
+{
+    int rc = nargs_ok(pa, 1, 1, "one FILE.fll");
+    if (rc)
+        return rc;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_engine_load(pa->args[0], &in->engine, &err) != FFACE_OK)
+        return cli_report(&err);
+    in->samples = pa->samples;
+    return CLI_OK;
+}
+
 /* ---- Areas of a complex expression (JSON of `fuzzyface complex --format json`) ---- */
 
 /* The first member of obj among the names given (the complex command's spelling, then a
@@ -585,10 +602,17 @@ static int json_names(json_t *root, plot_input *in)
     if (json_is_string(fake) && json_string_length(fake) > 0 && !(in->fake = dup(json_string_value(fake))))
         return CLI_FAIL;
     const char *t = json_is_string(type) ? json_string_value(type) : "complex";
-    if (in->felt && in->fake)
-        snprintf(in->title, sizeof in->title, "%s: felt %s, fake %s", t, in->felt, in->fake);
+    const char *f = in->felt ? in->felt : "?", *g = in->fake ? in->fake : "?";
+    if (strcmp(t, "masked") == 0)
+        snprintf(in->title, sizeof in->title, "masked: %s (felt) under %s (fake)", f, g);
+    else if (strcmp(t, "fake") == 0)
+        snprintf(in->title, sizeof in->title, "fake %s (simulated: felt = %s)", g, f);
+    else if (strcmp(t, "inhibited") == 0)
+        snprintf(in->title, sizeof in->title, "inhibited %s (fake = %s)", f, g);
+    else if (in->felt && in->fake)
+        snprintf(in->title, sizeof in->title, "%s: %s with %s", t, f, g);
     else
-        snprintf(in->title, sizeof in->title, "%s %s", t, in->felt ? in->felt : in->fake ? in->fake : "expression");
+        snprintf(in->title, sizeof in->title, "%s %s", t, in->felt ? f : in->fake ? g : "expression");
     return CLI_OK;
 }
 
@@ -601,7 +625,10 @@ static int load_areas(const plot_args *pa, plot_input *in)
     json_error_t je;
     json_t *root = json_load_file(path, JSON_REJECT_DUPLICATES, &je);
     if (!root) {
-        fprintf(stderr, "%s:%d:%d: %s\n", path, je.line, je.column, je.text);
+        if (je.line > 0)
+            fprintf(stderr, "%s:%d:%d: %s\n", path, je.line, je.column, je.text);
+        else
+            cli_error("%s", je.text);   /* cannot open: jansson's text names the file */
         return CLI_FAIL;
     }
     json_t *areas = json_object_get(root, "areas");
@@ -627,6 +654,7 @@ static int load_areas(const plot_args *pa, plot_input *in)
 int plot_input_load(const plot_args *pa, plot_input *in)
 {
     memset(in, 0, sizeof *in);
+    in->path = pa->nargs > 0 ? pa->args[0] : NULL;
     int rc;
     if (strcmp(pa->kind, "membership") == 0) {
         in->kind = PLOT_MEMBERSHIP;
@@ -637,6 +665,9 @@ int plot_input_load(const plot_args *pa, plot_input *in)
     } else if (strcmp(pa->kind, "fap") == 0) {
         in->kind = PLOT_FAP;
         rc = load_fap(pa, in);
+    } else if (strcmp(pa->kind, "rules") == 0) {
+        in->kind = PLOT_RULES;
+        rc = load_rules(pa, in);
     } else {
         in->kind = PLOT_AREAS;
         rc = load_areas(pa, in);
@@ -646,24 +677,35 @@ int plot_input_load(const plot_args *pa, plot_input *in)
     return rc;
 }
 
+static int write_kind(const plot_input *in, FILE *fp, const fface_plot_opts *o, fface_error *err);
+
 int plot_input_write(const plot_input *in, FILE *fp, const fface_plot_opts *opts, fface_error *err)
 {
     fface_plot_opts o = *opts;
     if (!o.title && in->title[0])
         o.title = in->title;
+    int rc = write_kind(in, fp, &o, err);
+    /* The writers know no file names: say which input could not be drawn. */
+    if (rc != FFACE_OK && err && !err->file[0] && in->path)
+        snprintf(err->file, sizeof err->file, "%s", in->path);
+    return rc;
+}
+
+static int write_kind(const plot_input *in, FILE *fp, const fface_plot_opts *o, fface_error *err)
+{
     switch (in->kind) {
     case PLOT_MEMBERSHIP:
-        return fface_plot_membership(fp, &o, in->a, in->b, in->faps, in->nfaps, &in->fz, err);
+        return fface_plot_membership(fp, o, in->a, in->b, in->faps, in->nfaps, &in->fz, err);
     case PLOT_HEATMAP:
-        return fface_plot_heatmap(fp, &o, in->m, (const char *const *)in->row_labels,
+        return fface_plot_heatmap(fp, o, in->m, (const char *const *)in->row_labels,
                                   (const char *const *)in->col_labels, in->rows, in->cols, in->lo, in->hi,
                                   in->value_label, err);
     case PLOT_FAP:
-        return fface_plot_curves(fp, &o, in->series, in->nseries, "time (s)", "value (FAPU)", err);
+        return fface_plot_curves(fp, o, in->series, in->nseries, "time (s)", "value (FAPU)", err);
     case PLOT_RULES:
-        break;
+        return fface_plot_rules(fp, o, in->engine, in->samples, err);
     case PLOT_AREAS:
-        return fface_plot_areas(fp, &o, in->areas, in->nareas, in->felt, in->fake, err);
+        return fface_plot_areas(fp, o, in->areas, in->nareas, in->felt, in->fake, err);
     }
     return fface_error_set(err, FFACE_EUNSUPPORTED, NULL, 0, 0, "plot kind not available");
 }
@@ -684,6 +726,7 @@ void plot_input_free(plot_input *in)
     gsl_permutation_free(in->rows);
     gsl_permutation_free(in->cols);
     fface_fap_anim_free(in->anim);
+    fface_engine_free(in->engine);
     free(in->series);
     free(in->points);
     free_strings(in->series_labels, in->nseries);

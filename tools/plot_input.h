@@ -44,6 +44,7 @@ typedef enum { PLOT_MEMBERSHIP, PLOT_HEATMAP, PLOT_RULES, PLOT_FAP, PLOT_AREAS }
 /* Everything one kind needs to write its script. */
 typedef struct plot_input {
     plot_kind kind;
+    const char *path;                /* the input file, named in errors */
     char title[512];                 /* derived title, used when --title is not given */
     /* membership */
     fface_library *lib;

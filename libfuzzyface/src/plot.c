@@ -10,16 +10,14 @@
 #include <string.h>
 #include <gsl/gsl_statistics_double.h>
 
-#include "internal.h"
+#include "plot_internal.h"
 
-/* Numbers in scripts: enough digits to draw exactly, few enough to keep golden files readable. */
-#define NUM "%.10g"
+#define NUM FFACE_PLOT_NUM
+#define palette fface_plot_palette
+#define NPALETTE FFACE_PLOT_NPALETTE
 
-/* Line colours, chosen to stay distinct for viewers with the common colour-vision deficiencies
- * (Okabe–Ito palette). */
-static const char *const palette[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
-                                      "#e69f00", "#56b4e9", "#000000", "#f0e442"};
-#define NPALETTE (sizeof palette / sizeof palette[0])
+const char *const fface_plot_palette[FFACE_PLOT_NPALETTE] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                                             "#e69f00", "#56b4e9", "#000000", "#f0e442"};
 
 void fface_plot_opts_default(fface_plot_opts *opts)
 {
@@ -56,9 +54,8 @@ int fface_plot_terminal_from_path(const char *path, fface_plot_terminal *termina
 
 /* ---- Script text helpers ---- */
 
-/* A gnuplot single-quoted string: '' stands for a quote; control characters become spaces so a
- * hostile label cannot end the string or the line. */
-static void put_quoted(FILE *fp, const char *s)
+/* Control characters become spaces so a hostile label cannot end the string or the line. */
+void fface_plot_put_quoted(FILE *fp, const char *s)
 {
     fputc('\'', fp);
     for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
@@ -72,17 +69,16 @@ static void put_quoted(FILE *fp, const char *s)
     fputc('\'', fp);
 }
 
-/* The image size: the caller's, else the plot kind's default. */
-static void plot_size(const fface_plot_opts *opts, int defw, int defh, int *w, int *h)
+void fface_plot_size(const fface_plot_opts *opts, int defw, int defh, int *w, int *h)
 {
     *w = opts && opts->width > 0 ? opts->width : defw;
     *h = opts && opts->height > 0 ? opts->height : defh;
 }
 
-static void put_header(FILE *fp, const fface_plot_opts *opts, const char *kind, int defw, int defh)
+void fface_plot_put_header(FILE *fp, const fface_plot_opts *opts, const char *kind, int defw, int defh)
 {
     int w, h;
-    plot_size(opts, defw, defh, &w, &h);
+    fface_plot_size(opts, defw, defh, &w, &h);
     fprintf(fp, "# fuzzyface plot %s: a gnuplot (>= 5.0) script, data inline.\n", kind);
     fputs("reset\n", fp);
     switch (opts ? opts->terminal : FFACE_PLOT_TERM_NONE) {
@@ -100,14 +96,14 @@ static void put_header(FILE *fp, const fface_plot_opts *opts, const char *kind, 
     }
     if (opts && opts->output) {
         fputs("set output ", fp);
-        put_quoted(fp, opts->output);
+        fface_plot_put_quoted(fp, opts->output);
         fputc('\n', fp);
     }
     /* Names such as raise_l_i_eyebrow must not turn into subscripts. */
     fputs("set termoption noenhanced\n", fp);
 }
 
-static int finish(FILE *fp, fface_error *err)
+int fface_plot_finish(FILE *fp, fface_error *err)
 {
     if (fflush(fp) != 0 || ferror(fp))
         return fface_error_set(err, FFACE_EIO, NULL, 0, 0, "cannot write the gnuplot script");
@@ -186,20 +182,6 @@ size_t fface_plot_set_rows(const fface_set *s, const fface_set *t, double *x, do
             mn[i] = fmin(rows[i].s, rows[i].t);
     }
     return n;
-}
-
-static const char *unit_name(fface_fapu_unit u)
-{
-    switch (u) {
-    case FFACE_FAPU_ES: return "ES";
-    case FFACE_FAPU_IRISD: return "IRISD";
-    case FFACE_FAPU_ENS: return "ENS";
-    case FFACE_FAPU_MNS: return "MNS";
-    case FFACE_FAPU_MW: return "MW";
-    case FFACE_FAPU_AU: return "AU";
-    case FFACE_FAPU_NONE: break;
-    }
-    return "no unit";
 }
 
 static int expr_carries(const fface_expr *e, int fap)
@@ -304,7 +286,7 @@ static void put_membership_legend(FILE *fp, const fface_expr *a, const fface_exp
             fprintf(fp, "set arrow %d from screen " NUM "," NUM " to screen " NUM "," NUM " nohead lw 2 lc rgb '%s'%s\n",
                     i, x, y, x + sx, y, palette[i - 1], i == 2 ? " dt 2" : "");
         fprintf(fp, "set label %d ", i + 1);
-        put_quoted(fp, names[i]);
+        fface_plot_put_quoted(fp, names[i]);
         fprintf(fp, " at screen " NUM "," NUM " left\n", x + sx + 8.0 / w, y);
         x += item[i];
     }
@@ -319,8 +301,9 @@ static void put_membership_panel(FILE *fp, int fap, const fface_expr *a, const f
     if (sb && len > 0 && (size_t)len < sizeof title)
         snprintf(title + len, sizeof title - (size_t)len, "   S = %.3f", fface_resemblance(sa, sb));
     fputs("set title ", fp);
-    put_quoted(fp, title);
-    fprintf(fp, "\nset xlabel 'value (%s)'\n", info ? unit_name(info->unit) : "FAPU");
+    fface_plot_put_quoted(fp, title);
+    const char *unit = info ? fface_fapu_symbol(info->unit) : "";
+    fprintf(fp, "\nset xlabel 'value (%s)'\n", *unit ? unit : "FAPU");
     fprintf(fp, "plot ");
     if (sb)
         fprintf(fp, "$fap%d using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder "
@@ -350,8 +333,8 @@ int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_exp
     int cols = (int)ceil(sqrt((double)n));
     int rows = (int)((n + (size_t)cols - 1) / (size_t)cols);
     int w, h;
-    plot_size(opts, 330 * cols, 250 * rows + 60, &w, &h);
-    put_header(fp, opts, "membership", w, h);
+    fface_plot_size(opts, 330 * cols, 250 * rows + 60, &w, &h);
+    fface_plot_put_header(fp, opts, "membership", w, h);
     for (size_t i = 0; i < n; i++)
         put_set_block(fp, list[i], &sa[i], b ? &sb[i] : NULL);
 
@@ -364,7 +347,7 @@ int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_exp
         snprintf(title, sizeof title, "Fuzzy sets per FAP: %s", a->name);
     fputs("set yrange [0:1.15]\nset ytics 0,0.25,1\nset ylabel 'membership'\nset grid ytics lc rgb '#dddddd'\n", fp);
     fprintf(fp, "set multiplot layout %d,%d title ", rows, cols);
-    put_quoted(fp, title);
+    fface_plot_put_quoted(fp, title);
     /* Fixed margins in pixels (as fractions of the image): the title and the legend above, room
      * for each panel's title and axis labels between the panels. */
     fprintf(fp, " font ',12' margins " NUM "," NUM "," NUM "," NUM " spacing " NUM "," NUM "\n", 78.0 / w,
@@ -377,7 +360,7 @@ int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_exp
             fputs("unset object\nunset arrow\nunset label\n", fp);
     }
     fputs("unset multiplot\n", fp);
-    return finish(fp, err);
+    return fface_plot_finish(fp, err);
 }
 
 /* ---- Hierarchical clustering ---- */
@@ -572,7 +555,7 @@ static void put_tics(FILE *fp, const char *axis, const char *const *labels, cons
 {
     fprintf(fp, "set %stics (", axis);
     for (size_t i = 0; i < n; i++) {
-        put_quoted(fp, labels[perm_at(p, i)]);
+        fface_plot_put_quoted(fp, labels[perm_at(p, i)]);
         fprintf(fp, " %zu%s", i, i + 1 < n ? ", " : "");
     }
     fputs(")\n", fp);
@@ -640,14 +623,14 @@ int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *
      * of 48 px, and for the colour bar. */
     int lab_r = (int)longest_label(row_labels, nr) * 7, lab_c = (int)longest_label(col_labels, nc) * 5;
     int w = 200 + lab_r + 48 * (int)nc, h = 110 + lab_c + 48 * (int)nr;
-    put_header(fp, opts, "heatmap", w < 560 ? 560 : w, h < 360 ? 360 : h);
+    fface_plot_put_header(fp, opts, "heatmap", w < 560 ? 560 : w, h < 360 ? 360 : h);
     fputs("$map << EOD\n", fp);
     for (size_t i = 0; i < nr; i++)
         for (size_t j = 0; j < nc; j++)
             fprintf(fp, NUM "%s", gsl_matrix_get(m, perm_at(rows, i), perm_at(cols, j)), j + 1 < nc ? " " : "\n");
     fputs("EOD\n", fp);
     fputs("set title ", fp);
-    put_quoted(fp, opts && opts->title ? opts->title : "Heatmap (clustered, average linkage)");
+    fface_plot_put_quoted(fp, opts && opts->title ? opts->title : "Heatmap (clustered, average linkage)");
     fputs(" font ',12'\n", fp);
     put_tics(fp, "x", col_labels, cols, nc);
     put_tics(fp, "y", row_labels, rows, nr);
@@ -656,7 +639,7 @@ int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *
     fprintf(fp, "set cbrange [" NUM ":" NUM "]\n", lo, hi);
     if (value_label) {
         fputs("set cblabel ", fp);
-        put_quoted(fp, value_label);
+        fface_plot_put_quoted(fp, value_label);
         fputc('\n', fp);
     }
     fputs("set palette defined (0 '#fff7ec', 0.35 '#fdbb84', 0.7 '#d7301f', 1 '#7f0000')\n", fp);
@@ -668,7 +651,7 @@ int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *
                     " ? 0xffffff : 0x000000) with labels tc rgb variable font ',8'",
                 lo + 0.6 * (hi - lo));
     fputc('\n', fp);
-    return finish(fp, err);
+    return fface_plot_finish(fp, err);
 }
 
 /* ---- Curves ---- */
@@ -700,7 +683,7 @@ int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_se
     int rc = check_series(series, n, err);
     if (rc)
         return rc;
-    put_header(fp, opts, "curves", 900, 480);
+    fface_plot_put_header(fp, opts, "curves", 900, 480);
     for (size_t i = 0; i < n; i++) {
         fprintf(fp, "$s%zu << EOD\n", i + 1);
         for (size_t k = 0; k < series[i].n; k++)
@@ -708,16 +691,16 @@ int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_se
         fputs("EOD\n", fp);
     }
     fputs("set title ", fp);
-    put_quoted(fp, opts && opts->title ? opts->title : "Curves");
+    fface_plot_put_quoted(fp, opts && opts->title ? opts->title : "Curves");
     fputs(" font ',12'\n", fp);
     if (xlabel) {
         fputs("set xlabel ", fp);
-        put_quoted(fp, xlabel);
+        fface_plot_put_quoted(fp, xlabel);
         fputc('\n', fp);
     }
     if (ylabel) {
         fputs("set ylabel ", fp);
-        put_quoted(fp, ylabel);
+        fface_plot_put_quoted(fp, ylabel);
         fputc('\n', fp);
     }
     fputs("set grid xtics ytics lc rgb '#dddddd'\nset key outside right top Left reverse\nset offsets 0, 0, graph 0.05, graph 0.05\n", fp);
@@ -725,10 +708,10 @@ int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_se
     for (size_t i = 0; i < n; i++) {
         fprintf(fp, "%s$s%zu using 1:2 with lines lw 2 lc rgb '%s' title ", i ? ", \\\n     " : "", i + 1,
                 palette[i % NPALETTE]);
-        put_quoted(fp, series[i].label);
+        fface_plot_put_quoted(fp, series[i].label);
     }
     fputc('\n', fp);
-    return finish(fp, err);
+    return fface_plot_finish(fp, err);
 }
 
 /* ---- Areas of a complex expression ---- */
@@ -830,7 +813,7 @@ static void put_area_row(FILE *fp, size_t k, const fface_plot_area *a, double y)
         snprintf(line, sizeof line, "F%zu %-14s (not given)", k + 1, shapes[k].label);
     }
     fputs("set label ", fp);
-    put_quoted(fp, line);
+    fface_plot_put_quoted(fp, line);
     fprintf(fp, " at 1.0," NUM " left font 'Monospace,9'\n", y);
 }
 
@@ -843,7 +826,7 @@ static void put_legend_entry(FILE *fp, fface_plot_source s, const char *name, in
         snprintf(title, sizeof title, "%s", source_name[s]);
     fprintf(fp, "%sNaN with boxes fs solid 0.9 border lc rgb '#333333' fc rgb '%s' title ", first ? "" : ", ",
             source_colour[s]);
-    put_quoted(fp, title);
+    fface_plot_put_quoted(fp, title);
 }
 
 int fface_plot_areas(FILE *fp, const fface_plot_opts *opts, const fface_plot_area *areas, size_t n,
@@ -853,9 +836,9 @@ int fface_plot_areas(FILE *fp, const fface_plot_opts *opts, const fface_plot_are
     int rc = match_areas(areas, n, by_shape, err);
     if (rc)
         return rc;
-    put_header(fp, opts, "areas", 980, 560);
+    fface_plot_put_header(fp, opts, "areas", 980, 560);
     fputs("set title ", fp);
-    put_quoted(fp, opts && opts->title ? opts->title : "Facial areas by source");
+    fface_plot_put_quoted(fp, opts && opts->title ? opts->title : "Facial areas by source");
     fputs(" font ',12'\n", fp);
     fputs("unset border\nunset tics\nset size ratio -1\nset xrange [-0.95:2.75]\nset yrange [-1.05:1.05]\n", fp);
     int obj = 1;
@@ -877,5 +860,5 @@ int fface_plot_areas(FILE *fp, const fface_plot_opts *opts, const fface_plot_are
     put_legend_entry(fp, FFACE_PLOT_SOURCE_FAKE, fake_name, 0);
     put_legend_entry(fp, FFACE_PLOT_SOURCE_NEUTRAL, NULL, 0);
     fputc('\n', fp);
-    return finish(fp, err);
+    return fface_plot_finish(fp, err);
 }

@@ -692,6 +692,69 @@ static void test_membership(void **state)
     fface_expr_free(&b);
 }
 
+/* ---- rule bases ---- */
+
+static const char fll_fixture[] =
+    "Engine: t\n"
+    "InputVariable: x\n  enabled: true\n  range: 0 10\n  lock-range: false\n"
+    "  term: low Trapezoid 0 0 2 5\n  term: mid Triangle 2 5 8 0.5\n"
+    "InputVariable: free\n  enabled: true\n  lock-range: false\n  term: r Rectangle -3 4\n"
+    "OutputVariable: y\n  enabled: true\n  range: -1 1\n  lock-range: false\n  aggregation: none\n"
+    "  defuzzifier: WeightedAverage TakagiSugeno\n  default: nan\n  lock-previous: false\n"
+    "  term: down Constant -0.5\n  term: lin Linear 0.1 0.2 0\n"
+    "RuleBlock: b\n  enabled: true\n  conjunction: Minimum\n  disjunction: none\n  implication: none\n"
+    "  activation: General\n  rule: if x is low and free is r then y is down\n"
+    "  rule: if x is mid then y is lin\n";
+
+static void test_rules(void **state)
+{
+    (void)state;
+    fface_engine *e = NULL;
+    fface_error err;
+    assert_int_equal(fface_engine_parse(fll_fixture, strlen(fll_fixture), "t.fll", &e, &err), FFACE_OK);
+    struct script sc;
+    assert_int_equal(fface_plot_rules(script_open(&sc), NULL, e, 11, &err), FFACE_OK);
+    char *text = script_close(&sc);
+    /* 11 even samples over [0, 10] plus the trapezoid's and triangle's corners with neighbours at
+     * 1e-4 of the range: low at 2.001 is (5 - 2.001) / 3, mid (height 0.5) at 5 is 0.5. */
+    assert_non_null(strstr(text, "$v1t1 << EOD\n0 1\n0.001 1\n1 1\n1.999 1\n2 1\n2.001 0.9996666667\n3 0.6666666667\n"));
+    assert_non_null(strstr(text, "\n5 0.5\n"));
+    /* No range on 'free': the hull of its terms' numbers, [-3, 4]. */
+    assert_non_null(strstr(text, "$v2t1 << EOD\n-3 1\n"));
+    assert_non_null(strstr(text, "set xrange [-3.28:4.28]\n"));
+    /* The Constant is a stem, the Linear term only a legend entry. */
+    assert_non_null(strstr(text, "$v3t1 << EOD\n-0.5 0\n-0.5 1\nEOD\n"));
+    assert_null(strstr(text, "$v3t2"));
+    assert_non_null(strstr(text, "NaN with lines lc rgb '#d55e00' title 'lin (Linear: depends on the inputs)'"));
+    assert_non_null(strstr(text, "set multiplot layout 2,2 title 'Terms of the rule base t'"));
+    assert_non_null(strstr(text, "set title 'input free'"));
+    assert_non_null(strstr(text, "set title 'output y'"));
+    free(text);
+
+    /* Default sampling: 201 points, so 201 + corners rows in the first block. */
+    assert_int_equal(fface_plot_rules(script_open(&sc), NULL, e, 0, &err), FFACE_OK);
+    text = script_close(&sc);
+    assert_non_null(strstr(text, "\n0.05 1\n"));
+    free(text);
+
+    FILE *fp = script_open(&sc);
+    assert_int_equal(fface_plot_rules(fp, NULL, e, 1, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "2 samples"));
+    assert_int_equal(fface_plot_rules(fp, NULL, NULL, 11, &err), FFACE_EINVAL);
+    free(script_close(&sc));
+    fface_engine_free(e);
+
+    /* An engine with no variable has nothing to draw. */
+    const char empty[] = "Engine: nothing\n";
+    if (fface_engine_parse(empty, strlen(empty), "e.fll", &e, &err) == FFACE_OK) {
+        fp = script_open(&sc);
+        assert_int_equal(fface_plot_rules(fp, NULL, e, 11, &err), FFACE_EINVAL);
+        assert_non_null(strstr(err.message, "no variable"));
+        free(script_close(&sc));
+        fface_engine_free(e);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -710,6 +773,7 @@ int main(void)
         cmocka_unit_test(test_source_parse),
         cmocka_unit_test(test_areas),
         cmocka_unit_test(test_membership),
+        cmocka_unit_test(test_rules),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -110,6 +110,16 @@ typedef struct fface_plot_series {
 int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_series *series,
                       size_t n, const char *xlabel, const char *ylabel, fface_error *err);
 
+/* ---- Rule bases ----
+ * One panel per variable (inputs, then outputs, in file order) with every term over the
+ * variable's range (or, without one, the hull of the terms' parameters): sampled at `samples`
+ * even points (>= 2; 0 = 201) plus each parameter and its two close neighbours, so corners and
+ * vertical edges come out sharp. A Takagi-Sugeno Constant term is drawn as a stem at its value;
+ * a Linear term (a function of the inputs, not of x) is only named in the legend.
+ * Errors: FFACE_EINVAL (NULL engine, no variable, samples == 1), FFACE_ENOMEM, FFACE_EIO. */
+int fface_plot_rules(FILE *fp, const fface_plot_opts *opts, const fface_engine *e, size_t samples,
+                     fface_error *err);
+
 /* ---- Areas of a complex expression (paper, Figure 5) ---- */
 typedef enum {
     FFACE_PLOT_SOURCE_NEUTRAL = 0,

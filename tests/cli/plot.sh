@@ -1,0 +1,164 @@
+# CLI tests of `fuzzyface plot`: golden gnuplot scripts for every plot kind from the fixed inputs in
+# tests/cli/data/plot-*, real gnuplot runs checked by the size of the image that comes out (PNG
+# IHDR, SVG and PDF headers), the missing-gnuplot and failing-gnuplot paths, usage errors and bad
+# inputs. SPDX-License-Identifier: GPL-3.0-or-later
+source "$FFACE_SRC/tests/cli/lib.sh"
+D="$SRC/tests/cli/data"
+
+# ---- help and usage errors ----
+expect_status 0 "$FF" plot --help && expect_stdout "membership LIB EXPR" && expect_stdout "Exit status: 0"
+expect_status 0 "$FF" plot heatmap --help && expect_stdout "gnuplot-nox"
+expect_status 2 "$FF" plot && expect_stderr "which kind of plot"
+expect_status 2 "$FF" plot pie x.csv -o x.png && expect_stderr "unknown kind 'pie'"
+expect_status 2 "$FF" plot membership "$D/plot-lib.xml" -o "$WORK/m.png" && expect_stderr "takes LIB EXPR \[EXPR2\]"
+expect_status 2 "$FF" plot membership "$D/plot-lib.xml" smile grin frown neutral -o "$WORK/m.png"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" --faps 3 -o "$WORK/h.png" && expect_stderr "does not apply"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" && expect_stderr "give the image to write with -o"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/h.jpg" && expect_stderr "\.png, \.svg or \.pdf"
+expect_no_file "$WORK/h.jpg"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" --size 10,10 --script-only && expect_stderr "--size"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" --range 1,0 --script-only && expect_stderr "--range"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" --terminal png -o "$WORK/h.png" && expect_stderr "--terminal goes with --script-only"
+expect_status 2 "$FF" plot heatmap "$D/plot-matrix.csv" --script-only --terminal gif && expect_stderr "not png, svg, pdf or none"
+expect_status 2 "$FF" plot fap "$D/plot-anim.fap" --faps 70 --script-only && expect_stderr "--faps"
+expect_status 2 "$FF" plot fap "$D/plot-anim.fap" --bogus --script-only && expect_stderr "unknown option"
+expect_status 2 "$FF" plot membership "$D/plot-lib.xml" smile --divisor 0 --script-only && expect_stderr "--divisor"
+
+# ---- golden scripts (stdout, pngcairo, no `set output`: `gnuplot F.gp > F.png` works) ----
+expect_status 0 "$FF" plot membership "$D/plot-lib.xml" smile grin --script-only && golden plot-membership.gp
+expect_status 0 "$FF" plot membership "$D/plot-lib.xml" frown --faps 12,31 --title "frown alone" --script-only &&
+  golden plot-membership-one.gp
+expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" --script-only && golden plot-heatmap-csv.gp
+expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --script-only && golden plot-heatmap-lib.gp
+expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" --no-cluster --range -1,1 --script-only &&
+  golden plot-heatmap-noclust.gp
+expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --script-only && golden plot-fap.gp
+expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --faps 3,48 --script-only --terminal none && golden plot-fap-3-48.gp
+expect_status 0 "$FF" plot areas "$D/plot-areas.json" --script-only && golden plot-areas.gp
+if [ -e "$SRC/rules/sfr_felt.fll" ] || [ -e "$D/plot-rules.fll" ]; then
+  expect_status 0 "$FF" plot rules "$D/plot-rules.fll" --samples 11 --script-only && golden plot-rules.gp
+fi
+
+# What the golden scripts say, checked by content: the fixed orders and values.
+checks=$((checks + 1))
+grep -q "^set xtics ('anger' 0, 'sadness' 1, 'disappointment' 2, 'joy, broad' 3)$" "$GOLDEN/plot-heatmap-csv.gp" ||
+  fail "the clustered order of plot-matrix.csv is not anger, sadness, disappointment, joy"
+checks=$((checks + 1))
+grep -q "^set xtics ('anger' 0, 'joy, broad' 1, 'sadness' 2, 'disappointment' 3)$" "$GOLDEN/plot-heatmap-noclust.gp" ||
+  fail "--no-cluster does not keep the input order"
+
+# -o NAME.gp: the script draws NAME.<terminal>.
+expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --script-only -o "$WORK/nod.gp" &&
+  { checks=$((checks + 1)); grep -q "^set output '$WORK/nod.png'$" "$WORK/nod.gp" || fail "nod.gp does not draw nod.png"; }
+expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --script-only --terminal svg -o "$WORK/nod2.gp" &&
+  { checks=$((checks + 1)); grep -q "^set terminal svg size 900,480 " "$WORK/nod2.gp" &&
+    grep -q "^set output '$WORK/nod2.svg'$" "$WORK/nod2.gp" || fail "--terminal svg"; }
+
+# ---- bad inputs: file:line messages, exit 1, no output file ----
+expect_status 1 "$FF" plot membership "$D/plot-lib.xml" smile laugh -o "$WORK/bad.png" && expect_stderr "no expression 'laugh'"
+expect_no_file "$WORK/bad.png"
+expect_status 1 "$FF" plot membership "$WORK/none.xml" smile -o "$WORK/bad.png" && expect_stderr "none.xml"
+expect_status 1 "$FF" plot membership "$D/plot-lib.xml" neutral -o "$WORK/bad.png" && expect_stderr "no FAP to draw"
+expect_status 1 "$FF" plot membership "$D/plot-lib.xml" smile --ranges "$WORK/none.csv" -o "$WORK/bad.png"
+expect_status 1 "$FF" plot heatmap "$D/plot-lib.xml" --measure nosuch -o "$WORK/bad.png" && expect_stderr "nosuch"
+expect_status 1 "$FF" plot heatmap "$D/plot-lib.xml" --owa "weights:x" -o "$WORK/bad.png"
+expect_no_file "$WORK/bad.png"
+bad_csv() {   # bad_csv NAME CONTENT PATTERN
+  printf '%b' "$2" >"$WORK/$1.csv"
+  expect_status 1 "$FF" plot heatmap "$WORK/$1.csv" -o "$WORK/$1.png" && expect_stderr "$3"
+  expect_no_file "$WORK/$1.png"
+}
+bad_csv empty "" "empty file"
+bad_csv blank "\n  \n" "empty file"
+bad_csv noname ",\na,1\n" "empty name"
+bad_csv onecol "x\n" "no column name"
+bad_csv ragged ",a,b\na,1,0.5\nb,0.5\n" "$WORK/ragged.csv:3: row has the wrong number of fields: expected 3"
+bad_csv notnum ",a,b\na,1,x\nb,0.5,1\n" "notnum.csv:2: 'x' is not a finite number"
+bad_csv nan ",a\na,nan\n" "nan.csv:2: 'nan' is not a finite number"
+bad_csv quote ",\"a\n" "quote.csv:1: unterminated quoted field"
+bad_csv junk ",\"a\"b\n" "junk.csv:1: unterminated quoted field"
+bad_csv norows ",a,b\n" "no data row after the header"
+bad_csv rowname ",a\n,1\n" "rowname.csv:2: row has an empty name"
+printf '\0\1\2binary' >"$WORK/bin.csv"
+expect_status 1 "$FF" plot heatmap "$WORK/bin.csv" -o "$WORK/bin.png"
+expect_status 1 "$FF" plot heatmap "$WORK/none.csv" -o "$WORK/bin.png" && expect_stderr "cannot open"
+expect_status 1 "$FF" plot fap "$D/plot-anim.fap" --faps 31 -o "$WORK/bad.png" && expect_stderr "FAP 31 is not set in any frame"
+expect_status 1 "$FF" plot fap "$D/plot-matrix.csv" -o "$WORK/bad.png" && expect_stderr "plot-matrix.csv:1"
+bad_json() {   # bad_json NAME CONTENT PATTERN
+  printf '%s' "$2" >"$WORK/$1.json"
+  expect_status 1 "$FF" plot areas "$WORK/$1.json" -o "$WORK/$1.png" && expect_stderr "$3"
+  expect_no_file "$WORK/$1.png"
+}
+bad_json syntax '{"areas": [' "syntax.json:1:[0-9]+: "
+bad_json noareas '{"type": "masked"}' "non-empty array \"areas\""
+bad_json emptyareas '{"areas": []}' "non-empty array \"areas\""
+bad_json notobj '{"areas": [3]}' "areas\[0\] needs the strings"
+bad_json badsrc '{"areas": [{"area": "brows", "source": "both"}]}' "areas\[0\]: 'both' is not a source"
+bad_json badarea '{"areas": [{"area": "chin", "source": "felt"}]}' "area 'chin' is not one the face diagram knows"
+bad_json twice '{"areas": [{"area": "brows", "source": "felt"}, {"area": "F1", "source": "fake"}]}' "given twice"
+bad_json dupkey '{"areas": [], "areas": []}' "duplicate"
+
+# ---- gnuplot missing: a clear error, the script kept as NAME.gp, no image ----
+mkdir -p "$WORK/empty"
+expect_status 1 env -u GNUPLOT PATH="$WORK/empty" "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/miss.png" &&
+  expect_stderr "gnuplot not found \(looked on PATH\).*apt-get install gnuplot-nox" &&
+  expect_stderr "the gnuplot script was written to $WORK/miss.gp"
+expect_no_file "$WORK/miss.png"
+checks=$((checks + 1))
+grep -q "^set output '$WORK/miss.png'$" "$WORK/miss.gp" || fail "the kept script does not draw miss.png"
+expect_status 1 env GNUPLOT="$WORK/empty/gnuplot" "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/miss2.svg" &&
+  expect_stderr "gnuplot not found \(GNUPLOT=$WORK/empty/gnuplot\)" && expect_stderr "miss2.gp"
+expect_no_file "$WORK/miss2.svg"
+
+# ---- gnuplot failing: its message is shown, the script kept, no image ----
+printf '#!/bin/sh\necho "line 12: undefined variable: foo" >&2\nexit 1\n' >"$WORK/badgp"
+printf '#!/bin/sh\nexit 0\n' >"$WORK/lazygp"
+chmod +x "$WORK/badgp" "$WORK/lazygp"
+expect_status 1 env GNUPLOT="$WORK/badgp" "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/fail.png" &&
+  expect_stderr "fuzzyface: gnuplot: line 12: undefined variable: foo" && expect_stderr "non-zero exit status" &&
+  expect_stderr "fail.gp"
+expect_no_file "$WORK/fail.png"
+expect_status 1 env GNUPLOT="$WORK/lazygp" "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/lazy.png" &&
+  expect_stderr "no image came out"
+expect_no_file "$WORK/lazy.png"
+
+# ---- real gnuplot runs: every kind gives an image of the asked size ----
+png_size() {   # print "W H" from the IHDR chunk (bytes 16..23, big-endian)
+  od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'
+}
+is_png() { [ "$(od -An -tx1 -N8 "$1" | tr -d ' \n')" = 89504e470d0a1a0a ]; }
+expect_png() {   # expect_png FILE W H
+  checks=$((checks + 1))
+  if [ ! -s "$1" ] || ! is_png "$1"; then fail "$1 is not a PNG"; return; fi
+  local got; got=$(png_size "$1")
+  [ "$got" = "$2 $3" ] || fail "$1 is $got pixels, expected $2 $3"
+}
+if command -v gnuplot >/dev/null 2>&1; then
+  expect_status 0 "$FF" plot membership "$D/plot-lib.xml" smile grin --size 640,520 -o "$WORK/m.png" && expect_png "$WORK/m.png" 640 520
+  expect_status 0 "$FF" plot membership "$D/plot-lib.xml" frown -o "$WORK/m1.png" && expect_png "$WORK/m1.png" 660 560
+  expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/h.png" && expect_png "$WORK/h.png" 560 372
+  expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --size 500,400 -o "$WORK/hl.png" && expect_png "$WORK/hl.png" 500 400
+  expect_status 0 "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/f.png" && expect_png "$WORK/f.png" 900 480
+  expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.png" && expect_png "$WORK/a.png" 980 560
+  if [ -e "$GOLDEN/plot-rules.gp" ]; then
+    expect_status 0 "$FF" plot rules "$D/plot-rules.fll" -o "$WORK/r.png" && { checks=$((checks + 1)); is_png "$WORK/r.png" || fail "rules: no PNG"; }
+  fi
+  expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --size 400,300 -o "$WORK/f.svg" &&
+    { checks=$((checks + 1)); grep -q '<svg' "$WORK/f.svg" && grep -q 'width="400"' "$WORK/f.svg" || fail "f.svg is not a 400-wide SVG"; }
+  expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.pdf" &&
+    { checks=$((checks + 1)); [ "$(head -c 5 "$WORK/a.pdf")" = "%PDF-" ] || fail "a.pdf is not a PDF"; }
+  # The golden scripts themselves run: `gnuplot F.gp > F.png`.
+  for g in "$GOLDEN"/plot-*.gp; do
+    case $g in *-3-48.gp) continue ;; esac   # terminal none: no image on stdout
+    checks=$((checks + 1))
+    (cd "$WORK" && gnuplot "$g" >"$WORK/golden.png" 2>"$WORK/gp.err") && is_png "$WORK/golden.png" ||
+      fail "gnuplot on $(basename "$g"): $(head -c 300 "$WORK/gp.err")"
+  done
+  # A failed run leaves no temporary file beside the image.
+  checks=$((checks + 1))
+  ls "$WORK"/*.tmp* >/dev/null 2>&1 && fail "temporary files left: $(ls "$WORK"/*.tmp*)"
+else
+  echo "note: gnuplot is not installed: the image checks were skipped (apt-get install gnuplot-nox)" >&2
+fi
+
+finish
