@@ -53,6 +53,11 @@ static int fail_saved(fface_fap_reader *r, fface_error *err, int code)
     return code;
 }
 
+static int is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
 /* Next line that is neither blank nor a `#` comment: 1, 0 at end of file, or an error code. */
 static int next_significant(fface_fap_reader *r, fface_error *err)
 {
@@ -62,7 +67,7 @@ static int next_significant(fface_fap_reader *r, fface_error *err)
             return rc == 0 ? 0 : fail_saved(r, err, rc);
         const char *s = r->lr.buf;
         /* The same separators as fface_tokenize: a significant line has at least one token. */
-        while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\v' || *s == '\f')
+        while (is_space(*s))
             s++;
         if (*s != '\0' && *s != '#')
             return 1;
@@ -71,6 +76,33 @@ static int next_significant(fface_fap_reader *r, fface_error *err)
 
 /* ---- header ---- */
 
+/* The last token that ends at or before offset end of s (len 0 when there is none after from). */
+static fface_token token_before(const char *s, size_t from, size_t end)
+{
+    while (end > from && is_space(s[end - 1]))
+        end--;
+    size_t at = end;
+    while (at > from && !is_space(s[at - 1]))
+        at--;
+    return (fface_token){at, end - at};
+}
+
+/* Store NAME, the text between the version and FPS with its inner spacing kept (a path). */
+static int set_name(fface_fap_reader *r, const char *s, size_t from, size_t to, fface_error *err)
+{
+    while (from < to && is_space(s[from]))
+        from++;
+    while (to > from && is_space(s[to - 1]))
+        to--;
+    r->header.name = malloc(to - from + 1);
+    if (!r->header.name)
+        return fail(r, err, FFACE_ENOMEM, r->lr.line, 0, "out of memory");
+    memcpy(r->header.name, s + from, to - from);
+    r->header.name[to - from] = '\0';
+    return FFACE_OK;
+}
+
+/* `2.1 NAME FPS NFRAMES`: FPS and NFRAMES are found from the end, since NAME may hold spaces. */
 static int parse_header(fface_fap_reader *r, fface_error *err)
 {
     int rc = next_significant(r, err);
@@ -81,33 +113,27 @@ static int parse_header(fface_fap_reader *r, fface_error *err)
         return rc;
     const char *s = r->lr.buf;
     long line = r->lr.line;
-    fface_token tok[NTOKENS_MAX];
-    size_t n = fface_tokenize(s, tok, NTOKENS_MAX);
-    if (tok[0].len != 3 || strncmp(s + tok[0].at, "2.1", 3) != 0)
-        return fail(r, err, FFACE_EPARSE, line, (long)tok[0].at + 1,
+    fface_token version;
+    fface_tokenize(s, &version, 1);
+    if (version.len != 3 || strncmp(s + version.at, "2.1", 3) != 0)
+        return fail(r, err, FFACE_EPARSE, line, (long)version.at + 1,
                     "not a .fap file: the header must be `2.1 NAME FPS NFRAMES`");
-    if (n < 3)
+    size_t after = version.at + version.len;
+    fface_token count = token_before(s, after, r->lr.len);
+    fface_token fps = token_before(s, after, count.at);
+    if (count.len == 0 || fps.len == 0)
         return fail(r, err, FFACE_EPARSE, line, 0,
                     "header must be `2.1 NAME FPS NFRAMES` (FPS or NFRAMES missing)");
-    if (n > NTOKENS_MAX)
-        return fail(r, err, FFACE_EPARSE, line, 0, "header has too many fields");
-    const fface_token *fps = &tok[n - 2], *count = &tok[n - 1];
     double v;
-    if (!fface_parse_number(s + fps->at, fps->len, &v) || !(v > 0))
-        return fail(r, err, FFACE_EPARSE, line, (long)fps->at + 1,
+    if (!fface_parse_number(s + fps.at, fps.len, &v) || !(v > 0))
+        return fail(r, err, FFACE_EPARSE, line, (long)fps.at + 1,
                     "frame rate (FPS, next to last header field) must be a positive number");
     long nf;
-    if (!fface_parse_integer(s + count->at, count->len, &nf) || nf < 0)
-        return fail(r, err, FFACE_EPARSE, line, (long)count->at + 1,
+    if (!fface_parse_integer(s + count.at, count.len, &nf) || nf < 0)
+        return fail(r, err, FFACE_EPARSE, line, (long)count.at + 1,
                     "frame count (NFRAMES, last header field) must be an integer >= 0");
-    /* NAME is the text between the version and FPS, inner spacing kept: it may be a path. */
-    size_t name_at = n > 3 ? tok[1].at : fps->at;
-    size_t name_end = n > 3 ? tok[n - 3].at + tok[n - 3].len : fps->at;
-    r->header.name = malloc(name_end - name_at + 1);
-    if (!r->header.name)
-        return fail(r, err, FFACE_ENOMEM, line, 0, "out of memory");
-    memcpy(r->header.name, s + name_at, name_end - name_at);
-    r->header.name[name_end - name_at] = '\0';
+    if ((rc = set_name(r, s, after, fps.at, err)) != FFACE_OK)
+        return rc;
     r->header.fps = v;
     r->header.nframes = nf;
     r->header_line = line;

@@ -109,6 +109,24 @@ static void test_read_name_path_crlf_comments(void **state)
     fface_fap_anim_free(a);
 }
 
+/* A name of many words: only FPS and NFRAMES, the last two fields, are special. */
+static void test_read_long_name(void **state)
+{
+    (void)state;
+    char text[4096];
+    size_t n = (size_t)sprintf(text, "2.1");
+    for (int i = 0; i < 300; i++)
+        n += (size_t)sprintf(text + n, " w");
+    sprintf(text + n, " 12 0\n");
+    fface_fap_anim *a;
+    fface_error err;
+    assert_int_equal(read_text(text, &a, &err), FFACE_OK);
+    assert_int_equal(strlen(a->header.name), 599);
+    assert_memory_equal(a->header.name, "w w w", 5);
+    assert_close(a->header.fps, 12, 0);
+    fface_fap_anim_free(a);
+}
+
 /* Greta 2.0 writes 69 flags; the 69th slot's value is read and dropped. An empty name is fine. */
 static void test_read_69_flags(void **state)
 {
@@ -688,6 +706,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_read_basic),
         cmocka_unit_test(test_read_name_path_crlf_comments),
+        cmocka_unit_test(test_read_long_name),
         cmocka_unit_test(test_read_69_flags),
         cmocka_unit_test(test_read_viseme_expression),
         cmocka_unit_test(test_streaming_reader_on_file),
