@@ -1,0 +1,3 @@
+<?xml version="1.0"?>
+<!DOCTYPE l [<!ENTITY a "aaaa"><!ENTITY b "&a;&a;&a;">]>
+<library name="&b;"/>

@@ -1,0 +1,1 @@
+<library name="x"><expression name="a"><fap num="31" value="NaN"/><fap num="3" value="1e999"/></expression></library>
