@@ -100,7 +100,7 @@
       of the lower eyelids area; lip corners pulled up and out (AU12: 59/60, 53/54). Lips may part
       (25/26): the set of 3 includes 0.
     </notes>
-    <fap num="3" name="open_jaw"><trapezoid a="-6" b="0" c="60" d="75"/></fap>
+    <fap num="3" name="open_jaw"><trapezoid a="0" b="0" c="60" d="75"/></fap>
     <fap num="21" name="close_b_l_eyelid"><trapezoid a="18" b="28" c="40" d="50"/></fap>
     <fap num="22" name="close_b_r_eyelid"><trapezoid a="18" b="28" c="40" d="50"/></fap>
     <fap num="41" name="lift_l_cheek"><trapezoid a="32" b="49" c="70" d="88"/></fap>
