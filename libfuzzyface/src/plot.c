@@ -292,6 +292,16 @@ static void put_membership_legend(FILE *fp, const fface_expr *a, const fface_exp
     }
 }
 
+/* A tic step of 1, 2 or 5 times a power of ten, the nearest at or above raw. */
+static double nice_step(double raw)
+{
+    if (!(raw > 0) || !isfinite(raw))
+        return 1;
+    double p = pow(10, floor(log10(raw)));
+    double f = raw / p;
+    return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
+}
+
 static void put_membership_panel(FILE *fp, int fap, const fface_expr *a, const fface_expr *b,
                                  const fface_set *sa, const fface_set *sb)
 {
@@ -304,6 +314,10 @@ static void put_membership_panel(FILE *fp, int fap, const fface_expr *a, const f
     fface_plot_put_quoted(fp, title);
     const char *unit = info ? fface_fapu_symbol(info->unit) : "";
     fprintf(fp, "\nset xlabel 'value (%s)'\n", *unit ? unit : "FAPU");
+    /* About four tic steps per panel: gnuplot's automatic choice crowds narrow panels. */
+    double x[FFACE_PLOT_MAX_ROWS], m[FFACE_PLOT_MAX_ROWS];
+    size_t n = fface_plot_set_rows(sa, sb, x, m, NULL, NULL, FFACE_PLOT_MAX_ROWS);
+    fprintf(fp, "set xrange [" NUM ":" NUM "]\nset xtics " NUM "\n", x[0], x[n - 1], nice_step((x[n - 1] - x[0]) / 4));
     fprintf(fp, "plot ");
     if (sb)
         fprintf(fp, "$fap%d using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder "

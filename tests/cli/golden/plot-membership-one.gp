@@ -28,11 +28,15 @@ set arrow 1 from screen 0.428030303,0.8774193548 to screen 0.4704545455,0.877419
 set label 2 'frown' at screen 0.4825757576,0.8774193548 left
 set title 'FAP 12 raise_l_cornerlip'
 set xlabel 'value (MNS)'
+set xrange [-43.2:-16.8]
+set xtics 10
 plot $fap12 using 1:2 with lines lw 2 lc rgb '#0072b2' notitle
 unset object
 unset arrow
 unset label
 set title 'FAP 31 raise_l_i_eyebrow'
 set xlabel 'value (ENS)'
+set xrange [-44.4:-35.6]
+set xtics 5
 plot $fap31 using 1:2 with lines lw 2 lc rgb '#0072b2' notitle
 unset multiplot

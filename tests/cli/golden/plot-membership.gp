@@ -66,6 +66,8 @@ set arrow 2 from screen 0.6196969697,0.9321428571 to screen 0.6621212121,0.93214
 set label 3 'grin' at screen 0.6742424242,0.9321428571 left
 set title 'FAP 12 raise_l_cornerlip   S = 0.000'
 set xlabel 'value (MNS)'
+set xrange [45.3:104.7]
+set xtics 20
 plot $fap12 using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder lc rgb '#9e9e9e' notitle, \
      $fap12 using 1:2 with lines lw 2 lc rgb '#0072b2' notitle, \
      $fap12 using 1:3 with lines lw 2 dt 2 lc rgb '#d55e00' notitle
@@ -74,16 +76,22 @@ unset arrow
 unset label
 set title 'FAP 13 raise_r_cornerlip   S = 0.005'
 set xlabel 'value (MNS)'
+set xrange [46.9:93.1]
+set xtics 20
 plot $fap13 using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder lc rgb '#9e9e9e' notitle, \
      $fap13 using 1:2 with lines lw 2 lc rgb '#0072b2' notitle, \
      $fap13 using 1:3 with lines lw 2 dt 2 lc rgb '#d55e00' notitle
 set title 'FAP 41 lift_l_cheek   S = 0.164'
 set xlabel 'value (ENS)'
+set xrange [7.75:57.25]
+set xtics 20
 plot $fap41 using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder lc rgb '#9e9e9e' notitle, \
      $fap41 using 1:2 with lines lw 2 lc rgb '#0072b2' notitle, \
      $fap41 using 1:3 with lines lw 2 dt 2 lc rgb '#d55e00' notitle
 set title 'FAP 53 stretch_l_cornerlip_o   S = 0.000'
 set xlabel 'value (MW)'
+set xrange [-3.2:23.2]
+set xtics 10
 plot $fap53 using 1:4 with filledcurves y=0 fs transparent solid 0.45 noborder lc rgb '#9e9e9e' notitle, \
      $fap53 using 1:2 with lines lw 2 lc rgb '#0072b2' notitle, \
      $fap53 using 1:3 with lines lw 2 dt 2 lc rgb '#d55e00' notitle

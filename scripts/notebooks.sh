@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# Regenerate notebooks-output/: the similarity table of the bundled library (CSV + heatmap), the
+# membership plots of disappointment vs sadness and vs joy, the paper's Figure 5 and 6 cases
+# (masked, inhibited, fake) with their area diagrams and explanations, and the index README.md.
+# Nothing in notebooks-output/ is edited by hand: this script writes all of it.
+#
+# Usage: scripts/notebooks.sh [--check] [--bin FUZZYFACE]
+#   --check   regenerate into a temporary folder and compare every data file (csv, json, txt, gp,
+#             md; not the images) with the committed notebooks-output/; exit 1 on any difference
+#   --bin     the fuzzyface binary (default: $FFACE_BIN, else build/tools/fuzzyface)
+# Images need gnuplot (apt-get install gnuplot-nox); --check does not draw them.
+# SPDX-License-Identifier: GPL-3.0-or-later
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+check=0
+ff=${FFACE_BIN:-"$here/build/tools/fuzzyface"}
+while [ $# -gt 0 ]; do
+  case $1 in
+    --check) check=1 ;;
+    --bin) ff=$2; shift ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "notebooks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+if [ ! -x "$ff" ]; then
+  echo "notebooks.sh: no fuzzyface binary at $ff: build first (scripts/setup.sh) or pass --bin" >&2
+  exit 1
+fi
+ff=$(cd "$(dirname "$ff")" && pwd)/$(basename "$ff")   # the script works in the output folder
+export FUZZYFACE_DATADIR="$here"
+lib="$here/datasets/expressions.xml"
+
+if [ "$check" = 1 ]; then
+  out=$(mktemp -d)
+  trap 'rm -rf "$out"' EXIT
+else
+  out="$here/notebooks-output"
+  rm -rf "$out.new"
+  mkdir -p "$out.new"
+  trap 'rm -rf "$out.new"' EXIT
+fi
+work=${out}
+[ "$check" = 1 ] || work="$out.new"
+cd "$work"
+
+# Each figure: the script (data, compared by --check) and, when not checking, its image.
+# Names are relative so the scripts do not depend on where the folder lives.
+figure() {   # figure NAME PLOT-ARGS...
+  local name=$1; shift
+  "$ff" plot "$@" --script-only -o "$name.gp"
+  if [ "$check" = 0 ]; then
+    command -v gnuplot >/dev/null || { echo "notebooks.sh: gnuplot is missing (apt-get install gnuplot-nox)" >&2; exit 1; }
+    gnuplot "$name.gp"
+  fi
+}
+
+# 1. The similarity table of the bundled library and its clustered heatmap.
+"$ff" similarity "$lib" -o similarity.csv
+figure similarity-heatmap heatmap similarity.csv --title "Similarity of the bundled expressions (resemblance, mean; clustered)"
+
+# 2. Disappointment against sadness (its most similar basic expression) and against joy.
+figure membership-disappointment-sadness membership "$lib" disappointment sadness
+figure membership-disappointment-joy membership "$lib" disappointment joy
+
+# 3. The paper's cases: Figure 5 (disappointment masked by joy), Figure 6 (inhibited contempt,
+#    fake sadness). Result as JSON, the explanation as text, and the area diagram.
+case_files() {   # case_files NAME COMPLEX-ARGS...
+  local name=$1; shift
+  "$ff" complex "$@" --format json -o "$name.json"
+  "$ff" complex "$@" --explain -o "$name.txt"
+  figure "$name-areas" areas "$name.json"
+}
+case_files figure5-masked-disappointment-joy masked --felt disappointment --fake joy
+case_files figure6-inhibited-contempt inhibited contempt
+case_files figure6-fake-sadness fake sadness
+
+# ---- the index ----
+sim() {   # sim ROW COL: the value of similarity.csv
+  awk -F, -v r="$1" -v c="$2" 'NR == 1 { for (i = 2; i <= NF; i++) col[$i] = i; next }
+    $1 == r { print $(col[c]) }' similarity.csv
+}
+nearest() {   # nearest ROW: the most similar other expression of the table
+  awk -F, -v r="$1" 'NR == 1 { for (i = 2; i <= NF; i++) name[i] = $i; next }
+    $1 == r { best = -1; for (i = 2; i <= NF; i++) if (name[i] != r && $i > best) { best = $i; who = name[i] }
+              print who " (" best ")" }' similarity.csv
+}
+areas_of() {   # areas_of NAME SOURCE: the areas of a case that come from SOURCE, as "brows, upper_eyelids"
+  awk -v s="$2" '$1 ~ /^F[0-9]+$/ && $3 == s { printf "%s%s", n++ ? ", " : "", $2 }
+    END { if (!n) printf "none" }' "$1.txt"
+}
+{
+  cat <<EOF
+# notebooks-output
+
+Figures and tables computed by fuzzyface from the bundled data (\`datasets/expressions.xml\`,
+\`rules/*.fll\`). Regenerate them all with \`scripts/notebooks.sh\`; never edit them by hand. CI runs
+\`scripts/notebooks.sh --check\`, which fails when a committed data file (CSV, JSON, text, gnuplot
+script, this index) no longer matches what the code produces. Each image has its gnuplot script
+beside it (\`NAME.gp\`, data inline): \`gnuplot NAME.gp\` redraws \`NAME.png\`.
+
+## Similarity of the bundled expressions
+
+[similarity.csv](similarity.csv): the M-measure of resemblance per FAP, averaged over the FAPs
+(paper §5.1), for every pair of the library.
+
+![similarity heatmap](similarity-heatmap.png)
+
+The heatmap orders the expressions by average-linkage clustering, so similar ones sit together;
+disappointment's nearest expression is $(nearest disappointment).
+
+## Disappointment against sadness and joy
+
+![disappointment vs sadness](membership-disappointment-sadness.png)
+
+The fuzzy set of every FAP of disappointment and sadness, the overlap shaded: their similarity is
+$(sim disappointment sadness), which is why the rules treat disappointment much like sadness.
+
+![disappointment vs joy](membership-disappointment-joy.png)
+
+The same for disappointment and joy, whose sets barely overlap (similarity $(sim disappointment joy)).
+
+## Figure 5: disappointment masked by joy
+
+![areas of disappointment masked by joy](figure5-masked-disappointment-joy-areas.png)
+
+From disappointment (felt): $(areas_of figure5-masked-disappointment-joy felt); from joy (fake):
+$(areas_of figure5-masked-disappointment-joy fake); neutral: $(areas_of figure5-masked-disappointment-joy neutral).
+Result: [JSON](figure5-masked-disappointment-joy.json), explanation:
+[text](figure5-masked-disappointment-joy.txt).
+
+## Figure 6: inhibited contempt and fake sadness
+
+![areas of inhibited contempt](figure6-inhibited-contempt-areas.png)
+
+Inhibited contempt (masked by neutral) keeps from contempt the areas where it leaks:
+$(areas_of figure6-inhibited-contempt felt); neutral: $(areas_of figure6-inhibited-contempt neutral).
+Result: [JSON](figure6-inhibited-contempt.json), explanation: [text](figure6-inhibited-contempt.txt).
+
+![areas of fake sadness](figure6-fake-sadness-areas.png)
+
+Fake sadness (neutral masked by sadness) shows $(areas_of figure6-fake-sadness fake) and leaves
+neutral the areas SFRfake says a posed sadness lacks: $(areas_of figure6-fake-sadness neutral).
+Result: [JSON](figure6-fake-sadness.json), explanation: [text](figure6-fake-sadness.txt).
+EOF
+} >README.md
+
+if [ "$check" = 1 ]; then
+  status=0
+  committed="$here/notebooks-output"
+  for f in "$out"/*; do
+    case $f in *.png|*.svg|*.pdf) continue ;; esac
+    name=$(basename "$f")
+    if [ ! -e "$committed/$name" ]; then
+      echo "notebooks.sh --check: $name is generated but not committed" >&2; status=1
+    elif ! diff -u "$committed/$name" "$f" >&2; then
+      echo "notebooks.sh --check: notebooks-output/$name differs from what the code produces" >&2; status=1
+    fi
+  done
+  for f in "$committed"/*; do
+    case $f in *.png|*.svg|*.pdf) continue ;; esac
+    [ -e "$out/$(basename "$f")" ] || { echo "notebooks.sh --check: notebooks-output/$(basename "$f") is no longer generated" >&2; status=1; }
+  done
+  [ "$status" = 0 ] && echo "notebooks-output/ is up to date"
+  exit "$status"
+fi
+
+# Replace the folder only once everything was generated.
+cd "$here"
+rm -rf "$out.old"
+[ -d "$out" ] && mv "$out" "$out.old"
+mv "$out.new" "$out"
+rm -rf "$out.old"
+echo "notebooks-output/ regenerated ($(ls "$out" | wc -l) files)"
