@@ -523,6 +523,38 @@ static void winner_take_all(const double *sim, double *input, size_t n)
         input[k] = k == best ? sim[k] : 0.0;
 }
 
+/* Profiles are large (room for FFACE_COMPLEX_MAX_RULES rules) but a context uses a few entries:
+ * clear and copy only those, which keeps a batch's per-pair cost independent of the maxima. */
+static void profile_clear(const fface_complex *ctx, fface_complex_profile *p)
+{
+    p->winner_take_all = 0;
+    p->n_basic = ctx->n_basic;
+    p->n_areas = (size_t)ctx->map.n_areas;
+    memset(p->sim, 0, sizeof p->sim);
+    memset(p->input, 0, sizeof p->input);
+    memset(p->degree, 0, sizeof p->degree);
+    for (int role = 0; role < 2; role++) {
+        size_t nr = fface_engine_rule_count(ctx->engine[role]);
+        memset(p->activation[role], 0, nr * sizeof(double));
+        memset(p->fired[role], 0, nr);
+    }
+}
+
+static void profile_copy(const fface_complex *ctx, fface_complex_profile *dst, const fface_complex_profile *src)
+{
+    dst->winner_take_all = src->winner_take_all;
+    dst->n_basic = src->n_basic;
+    dst->n_areas = src->n_areas;
+    memcpy(dst->sim, src->sim, sizeof dst->sim);
+    memcpy(dst->input, src->input, sizeof dst->input);
+    memcpy(dst->degree, src->degree, sizeof dst->degree);
+    for (int role = 0; role < 2; role++) {
+        size_t nr = fface_engine_rule_count(ctx->engine[role]);
+        memcpy(dst->activation[role], src->activation[role], nr * sizeof(double));
+        memcpy(dst->fired[role], src->fired[role], nr);
+    }
+}
+
 static int eval_sfr(const fface_complex *ctx, int role, fface_complex_workspace *ws, fface_complex_profile *prof,
                     fface_error *err)
 {
@@ -552,10 +584,8 @@ static int profile_roles(const fface_complex *ctx, const fface_expr *e, const ff
     int rc = check_expr(e, err);
     if (rc)
         return rc;
-    memset(prof, 0, sizeof *prof);
+    profile_clear(ctx, prof);
     prof->winner_take_all = opts->winner_take_all ? 1 : 0;
-    prof->n_basic = ctx->n_basic;
-    prof->n_areas = (size_t)ctx->map.n_areas;
     for (size_t k = 0; k < ctx->n_basic; k++) {
         rc = fface_similarity(e, ctx->basic[k], &ctx->sim, ws->sws, &prof->sim[k]);
         if (rc)
@@ -669,14 +699,28 @@ static int compose(const fface_complex *ctx, const fface_expr *felt, const fface
     if (opts->undecided == FFACE_UNDECIDED_RANDOM)
         gsl_rng_set(ws->rng, opts->seed);
     res->uses_rules = 1;
-    res->felt = *fp;
-    res->fake = *gp;
+    profile_copy(ctx, &res->felt, fp);
+    profile_copy(ctx, &res->fake, gp);
+    /* Areas often share their (f, g): the rule base is a function of its inputs (compose.fll keeps no
+     * state between evaluations), so an input pair seen in an earlier area reuses that area's code. */
+    double seen_f[FFACE_MAX_AREAS], seen_g[FFACE_MAX_AREAS];
+    int seen_code[FFACE_MAX_AREAS], nseen = 0;
     for (int a = 0; a < ctx->map.n_areas; a++) {
         double f = fp->degree[FFACE_RULES_FELT][a], g = gp->degree[FFACE_RULES_FAKE][a];
-        int code;
-        int rc = compose_code(ctx, ws, fmax(-1, fmin(1, f * scale)), fmax(-1, fmin(1, g * scale)), &code, err);
-        if (rc)
-            return rc;
+        double fs = fmax(-1, fmin(1, f * scale)), gs = fmax(-1, fmin(1, g * scale));
+        int code = FFACE_SOURCE_UNDECIDED, k = 0;
+        while (k < nseen && !(seen_f[k] == fs && seen_g[k] == gs))
+            k++;
+        if (k < nseen) {
+            code = seen_code[k];
+        } else {
+            int rc = compose_code(ctx, ws, fs, gs, &code, err);
+            if (rc)
+                return rc;
+            seen_f[nseen] = fs;
+            seen_g[nseen] = gs;
+            seen_code[nseen++] = code;
+        }
         int source = code;
         if (code == FFACE_SOURCE_UNDECIDED)
             source = opts->undecided == FFACE_UNDECIDED_RANDOM && gsl_rng_uniform(ws->rng) < 0.5 ? FFACE_SOURCE_FELT

@@ -26,8 +26,12 @@ expect_status 0 "$FF" complex masked --felt disappointment --fake joy --winner-t
 golden complex-figure5-wta.txt
 
 # JSON (jansson) with every field a program needs
+# (reals are written with 17 digits to read back exactly; the golden copy keeps 10 decimals, so that
+# a change in the last bits of the similarity module's sums does not count as a difference)
 expect_status 0 "$FF" complex masked --felt disappointment --fake joy --format json -o "$WORK/f5.json"
-golden complex-figure5.json "$WORK/f5.json"
+sed -E 's/([0-9]\.[0-9]{10})[0-9]+/\1/g' "$WORK/f5.json" > "$WORK/f5-10.json"
+golden complex-figure5.json "$WORK/f5-10.json"
+expect_status 0 grep -Eq '"felt_degree": 0\.39787787353235[0-9]*,' "$WORK/f5.json"
 
 # xml: a library entry that loads again (here: as the library of another run)
 expect_status 0 "$FF" complex modulated joy --factor 2 --format xml -o "$WORK/joy2.xml"

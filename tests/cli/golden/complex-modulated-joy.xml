@@ -2,7 +2,7 @@
 <library name="joy-modulated-2">
   <expression name="joy-modulated-2">
     <source>fuzzyface complex modulated joy --factor 2</source>
-    <fap num="3" name="open_jaw"><trapezoid a="-12" b="0" c="120" d="150"/></fap>
+    <fap num="3" name="open_jaw"><trapezoid a="0" b="0" c="120" d="150"/></fap>
     <fap num="21" name="close_b_l_eyelid"><trapezoid a="36" b="56" c="80" d="100"/></fap>
     <fap num="22" name="close_b_r_eyelid"><trapezoid a="36" b="56" c="80" d="100"/></fap>
     <fap num="41" name="lift_l_cheek"><trapezoid a="64" b="98" c="140" d="176"/></fap>
