@@ -474,6 +474,58 @@ static void test_explain(void **state)
     free(buf);
 }
 
+/* The attack-sustain-release envelope and the animation of an expression under it. */
+static void test_envelope_and_animation(void **state)
+{
+    fixture *fx = *state;
+    fface_envelope env;
+    fface_envelope_default(&env);
+    assert_close(env.attack, 0.5, 0);
+    assert_close(env.sustain, 1.0, 0);
+    assert_close(env.release, 0.5, 0);
+    assert_close(env.fps, 25, 0);
+    env = (fface_envelope){0.4, 0.5, 0.25, 20};
+    assert_close(fface_envelope_at(&env, -0.1), 0, 0);
+    assert_close(fface_envelope_at(&env, 0), 0, 0);
+    assert_close(fface_envelope_at(&env, 0.1), 0.25, 1e-15);
+    assert_close(fface_envelope_at(&env, 0.4), 1, 0);
+    assert_close(fface_envelope_at(&env, 0.9), 1, 1e-15);
+    assert_close(fface_envelope_at(&env, 1.0), 0.6, 1e-12);   /* 0.1 s into the 0.25 s release */
+    assert_close(fface_envelope_at(&env, 1.15), 0, 1e-12);
+    assert_close(fface_envelope_at(&env, 7), 0, 0);
+    fface_envelope step = {0, 1, 0, 10};                       /* zero-length phases are skipped */
+    assert_close(fface_envelope_at(&step, 0), 1, 0);
+    assert_close(fface_envelope_at(&step, 1.0), 1, 0);
+    assert_close(fface_envelope_at(&step, 1.01), 0, 0);
+
+    const fface_expr *joy = expr(fx, "joy");
+    fface_fap_anim *anim = NULL;
+    assert_int_equal(fface_complex_animate(joy, &env, &anim, NULL), 0);
+    assert_int_equal(anim->nframes, 24);                       /* round(1.15 * 20) + 1 */
+    assert_string_equal(anim->header.name, "joy");
+    assert_close(anim->header.fps, 20, 0);
+    const fface_fapvalue *v59 = fface_expr_get(joy, 59);
+    for (long f = 0; f < anim->nframes; f++) {
+        assert_int_equal(fface_fap_frame_count_active(&anim->frames[f]), (int)joy->n);
+        assert_close(anim->frames[f].value[59], v59->value * fface_envelope_at(&env, f / 20.0), 1e-12);
+    }
+    assert_close(anim->frames[4].value[59], v59->value * 0.5, 1e-12);   /* t = 0.2 s: half the attack */
+    assert_close(anim->frames[21].value[59], v59->value * 0.4, 1e-12);  /* t = 1.05 s: 0.15 of 0.25 s released */
+    assert_close(anim->frames[10].value[59], v59->value, 0);
+    assert_close(anim->frames[23].value[59], 0, 1e-12);
+    fface_fap_anim_free(anim);
+
+    fface_error err;
+    const fface_envelope bad[] = {{-1, 1, 1, 25}, {1, 1, 1, 0}, {1, 1, 1, 2000}, {NAN, 1, 1, 25}, {3000, 600, 1, 25}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        anim = (fface_fap_anim *)1;
+        assert_int_equal(fface_complex_animate(joy, &bad[i], &anim, &err), FFACE_EINVAL);
+        assert_null(anim);
+        assert_non_null(strstr(err.message, "bad envelope"));
+    }
+    assert_int_equal(fface_complex_animate(NULL, &env, &anim, &err), FFACE_EINVAL);
+}
+
 /* ---- rule files that do not fit: clear errors naming the mismatch ---- */
 
 static char *read_file(const char *path)
@@ -633,6 +685,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_modulated, setup, teardown),
         cmocka_unit_test_setup_teardown(test_outside_areas_follow_fake, setup, teardown),
         cmocka_unit_test_setup_teardown(test_explain, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_envelope_and_animation, setup, teardown),
         cmocka_unit_test_setup_teardown(test_rule_file_mismatches, setup, teardown),
         cmocka_unit_test_setup_teardown(test_load_errors, setup, teardown),
         cmocka_unit_test_setup_teardown(test_call_errors, setup, teardown),
