@@ -18,6 +18,7 @@
 
 #include <libxml/parser.h>
 #include <libxml/relaxng.h>
+#include <libxml/globals.h>
 #include <libxml/xmlerror.h>
 
 /* ==== Safe XML reading ==== */
@@ -200,7 +201,15 @@ xmlDocPtr fface_xml_parse(const char *data, size_t len, const char *name, int al
     /* No NOENT (entities stay unexpanded), no DTDLOAD/DTDATTR, no network; NOERROR keeps libxml2
      * from printing (the error is taken from the context instead). */
     int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+    /* Some errors (encoding conversion) bypass the context and go to libxml2's global handler, which
+     * prints; the library never prints, so a (per-thread) structured handler swallows them while we
+     * parse, and the previous one is put back. */
+    struct xml_report ignored = {0};
+    xmlStructuredErrorFunc saved = xmlStructuredError;
+    void *saved_ctx = xmlStructuredErrorContext;
+    xmlSetStructuredErrorFunc(&ignored, xml_collect);
     xmlDocPtr doc = xmlCtxtReadMemory(ctxt, data, (int)len, name, NULL, options);
+    xmlSetStructuredErrorFunc(saved_ctx, saved);
     if (!doc) {
         xmlErrorPtr e = xmlCtxtGetLastError(ctxt);
         char message[400];

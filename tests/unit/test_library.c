@@ -282,6 +282,34 @@ static void test_hostile_inputs(void **state)
     assert_null(lib);
 }
 
+/* The library never prints: libxml2's encoding errors, which bypass the parser context, must not
+ * reach stderr. */
+static void test_never_prints(void **state)
+{
+    (void)state;
+    char path[256];
+    fface_test_tmpfile("", 0, path, sizeof path);
+    fflush(stderr);
+    int saved = dup(2);
+    FILE *capture = fopen(path, "w");
+    dup2(fileno(capture), 2);
+    fface_error err;
+    fface_library *lib;
+    const char bad_encoding[] = "<?xml version=\"1.0\" encoding=\"EUC-JP\"?>\n<library name=\"\x8f\xff\xff\"/>";
+    int rc = fface_library_load_memory(bad_encoding, strlen(bad_encoding), NULL, &lib, &err);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    fclose(capture);
+    char *text;
+    size_t len;
+    assert_int_equal(fface_xml_slurp(path, &text, &len, &err), FFACE_OK);
+    unlink(path);
+    assert_int_equal(rc, FFACE_EPARSE);
+    assert_int_equal(len, 0);
+    free(text);
+}
+
 static void test_add_find_and_free(void **state)
 {
     (void)state;
@@ -342,6 +370,7 @@ int main(void)
         cmocka_unit_test(test_numbers_round_trip),
         cmocka_unit_test(test_reader_errors),
         cmocka_unit_test(test_hostile_inputs),
+        cmocka_unit_test(test_never_prints),
         cmocka_unit_test(test_add_find_and_free),
         cmocka_unit_test(test_save_refuses_what_cannot_be_read_back),
     };
