@@ -20,14 +20,6 @@
  * a unit test keeps the two equal. */
 static const char default_unused[] = "14 15 16 23-30 39 40 43-50 63-68";
 
-struct fface_sim_workspace {
-    fface_owa_workspace *owa;
-    int fap[FFACE_NFAPS];        /* FAPs compared by the last collect(), increasing */
-    double val[FFACE_NFAPS];     /* their per-FAP degrees */
-    double sub[FFACE_NFAPS];     /* the degrees of one area */
-    char msg[256];
-};
-
 /* ---- Options ---- */
 
 void fface_simopts_default(fface_simopts *opts)
@@ -163,7 +155,29 @@ int fface_simopts_load_unused(fface_simopts *opts, const char *path, fface_error
     return status;
 }
 
-/* ---- Workspace ---- */
+/* ---- Compared entries ----
+ * The pair loop works on a compact view of an expression: per FAP compared, its number, whether it
+ * is neutral, its crisp value, the extent of its set and the set itself. For one pair the view is
+ * built in the workspace; for a matrix it is built once per expression, so the loop over columns
+ * reads 40 bytes per FAP instead of the library's entries and sets. */
+
+typedef struct entry {
+    int fap;
+    int neutral;          /* absent or crisp 0 (a given set is never neutral: it is a range) */
+    double value;         /* crisp value; the core centre of a given set; 0 for an absent FAP */
+    double lo, hi;        /* first and last abscissa of the set: bounds of its support */
+    const fface_set *set;
+} entry;
+
+struct fface_sim_workspace {
+    fface_owa_workspace *owa;
+    int fap[FFACE_NFAPS];          /* FAPs compared by the last collect(), increasing */
+    double val[FFACE_NFAPS];       /* their per-FAP degrees */
+    double sub[FFACE_NFAPS];       /* the degrees of one area */
+    entry ea[FFACE_NFAPS], eb[FFACE_NFAPS];        /* the views of one pair */
+    fface_set sa[FFACE_NFAPS], sb[FFACE_NFAPS];    /* their fuzzified crisp values */
+    char msg[256];
+};
 
 fface_sim_workspace *fface_sim_workspace_alloc(void)
 {
@@ -206,69 +220,142 @@ static int ws_fail(fface_sim_workspace *ws, const char *fmt, ...)
     return FFACE_EINVAL;
 }
 
-/* ---- One pair ---- */
-
-/* A FAP whose value is 0 in an expression: absent, or a crisp 0. A given set is never neutral: it
- * stands for a range of plausible values. */
-static int is_neutral(const fface_fapvalue *v)
+static void entry_fill(entry *en, int fap, int neutral, double value, const fface_set *set)
 {
-    return !v || (v->kind == FFACE_VALUE_CRISP && v->value == 0.0);
+    en->fap = fap;
+    en->neutral = neutral;
+    en->value = value;
+    en->lo = set->p[0].x;
+    en->hi = set->p[set->n - 1].x;
+    en->set = set;
 }
 
-/* The set an expression contributes for FAP k (v = its entry, NULL if it does not carry k). */
-static const fface_set *set_of(const fface_fapvalue *v, int k, const fface_fuzzifier *fz, fface_set *tmp)
+/* Whether FAP k can take part at all: a low-level FAP, not left out as never used. */
+static int fap_allowed(int k, const fface_simopts *opts)
 {
-    if (v && v->kind == FFACE_VALUE_SET)
-        return &v->set;
-    fface_fuzzify(fz, k, v ? v->value : 0.0, tmp);
+    return k >= FFACE_FAP_FIRST && k <= FFACE_NFAPS && !(opts->skip_unused && opts->unused[k]);
+}
+
+/* The view of e into out (FAPs in increasing order); crisp values fuzzified into store. */
+static size_t make_entries(const fface_expr *e, const fface_simopts *opts, fface_set *store, entry *out)
+{
+    size_t n = 0;
+    for (size_t k = 0; k < e->n; k++) {
+        const fface_fapvalue *v = &e->v[k];
+        if (!fap_allowed(v->fap, opts))
+            continue;
+        const fface_set *set = &v->set;
+        if (v->kind != FFACE_VALUE_SET) {
+            fface_fuzzify(opts->fuzzifier, v->fap, v->value, store);
+            set = store++;
+        }
+        entry_fill(&out[n++], v->fap, v->kind != FFACE_VALUE_SET && v->value == 0.0, v->value, set);
+    }
+    return n;
+}
+
+/* What every pair of one computation shares. */
+typedef struct pair_ctx {
+    const fface_simopts *opts;
+    const entry *zero;          /* NULL, or the entry of an absent FAP for each FAP number */
+    fface_measure_fn fn;        /* the per-FAP measure (unused by greta2007) */
+    int zero_when_apart;        /* fn is 0 whenever the two supports are apart */
+} pair_ctx;
+
+/* Every measure of the fuzzy module's table is built on A∩B (its area, its height or its alpha-cuts),
+ * which is empty when the supports are apart: the degree is then exactly 0 and computing it can be
+ * skipped. That is most FAP pairs of a large library, so the test pays. Another measure (one added
+ * to the table later, say) is always computed. */
+static int zero_when_apart(fface_measure_fn fn)
+{
+    return fn == fface_resemblance || fn == fface_satisfiability || fn == fface_inclusion ||
+           fn == fface_consistency || fn == fface_hamming || fn == fface_alphacut_similarity;
+}
+
+static void pair_ctx_init(pair_ctx *c, const fface_simopts *opts, const entry *zero)
+{
+    c->opts = opts;
+    c->zero = zero;
+    c->fn = opts->measure ? opts->measure->fn : fface_resemblance;
+    c->zero_when_apart = zero_when_apart(c->fn);
+}
+
+/* The entry of FAP k for an expression that does not carry it: the fuzzified 0, from the table or
+ * built in tmp. */
+static const entry *absent(const pair_ctx *c, int k, entry *tmp, fface_set *tmpset)
+{
+    if (c->zero)
+        return &c->zero[k];
+    fface_fuzzify(c->opts->fuzzifier, k, 0.0, tmpset);
+    entry_fill(tmp, k, 1, 0.0, tmpset);
     return tmp;
 }
 
 /* The degree of FAP k; FFACE_EINVAL if the measure leaves [0,1]. */
-static int fap_degree(const fface_fapvalue *va, const fface_fapvalue *vb, int k, const fface_simopts *opts,
-                      fface_sim_workspace *ws, double *out)
+static int fap_degree(const entry *a, const entry *b, const pair_ctx *c, fface_sim_workspace *ws, double *out)
 {
-    fface_set ta, tb;
-    const fface_set *sa = set_of(va, k, opts->fuzzifier, &ta);
     double d;
-    if (opts->greta2007) {
-        d = fface_set_membership(sa, vb ? vb->value : 0.0);
-    } else {
-        const fface_set *sb = set_of(vb, k, opts->fuzzifier, &tb);
-        d = opts->measure ? opts->measure->fn(sa, sb) : fface_resemblance(sa, sb);
-    }
+    if (c->opts->greta2007)
+        d = fface_set_membership(a->set, b->value);
+    else
+        d = c->zero_when_apart && (a->hi < b->lo || b->hi < a->lo) ? 0.0 : c->fn(a->set, b->set);
     if (!(d >= 0.0 && d <= 1.0))
         return ws_fail(ws, "measure %s gave %g for FAP %d, outside [0,1]",
-                       opts->greta2007 ? "greta2007" : opts->measure ? opts->measure->name : "resemblance",
-                       d, k);
+                       c->opts->greta2007 ? "greta2007" : c->opts->measure ? c->opts->measure->name : "resemblance",
+                       d, a->fap);
     *out = d;
     return FFACE_OK;
 }
 
-/* Whether FAP k takes part, given the two entries (NULL = absent). */
-static int compared(int k, const fface_fapvalue *va, const fface_fapvalue *vb, const fface_simopts *opts)
+/* Compare FAP k given the entries of a and b (NULL = absent) and append the degree. */
+static int add_fap(int k, const entry *a, const entry *b, const pair_ctx *c, fface_sim_workspace *ws, size_t *n)
 {
-    if (k < FFACE_FAP_FIRST || k > FFACE_NFAPS)
-        return 0;
-    if (opts->skip_unused && opts->unused[k])
-        return 0;
-    return !(opts->skip_neutral && is_neutral(va) && is_neutral(vb));
-}
-
-static int add_fap(const fface_fapvalue *va, const fface_fapvalue *vb, int k, const fface_simopts *opts,
-                   fface_sim_workspace *ws, size_t *n)
-{
-    if (!compared(k, va, vb, opts))
+    if (c->opts->skip_neutral && (!a || a->neutral) && (!b || b->neutral))
         return FFACE_OK;
-    int status = fap_degree(va, vb, k, opts, ws, &ws->val[*n]);
+    entry ta, tb;
+    fface_set sa, sb;
+    if (!a)
+        a = absent(c, k, &ta, &sa);
+    if (!b)
+        b = absent(c, k, &tb, &sb);
+    int status = fap_degree(a, b, c, ws, &ws->val[*n]);
     if (status == FFACE_OK)
         ws->fap[(*n)++] = k;
     return status;
 }
 
 /* Fill ws->fap/ws->val with the degrees of the FAPs compared. With skip_neutral the candidates are
- * the union of the two sorted sparse lists (a FAP absent in both is neutral in both); without it,
- * every FAP 3..68, the two lists being walked alongside. */
+ * the union of the two sorted views (a FAP absent in both is neutral in both); without it, every
+ * allowed FAP 3..68, the two views being walked alongside. */
+static int collect_views(const entry *a, size_t na, const entry *b, size_t nb, const pair_ctx *c,
+                         fface_sim_workspace *ws, size_t *n)
+{
+    ws->msg[0] = '\0';
+    *n = 0;
+    size_t i = 0, j = 0;
+    int status = FFACE_OK;
+    if (c->opts->skip_neutral) {
+        while (status == FFACE_OK && (i < na || j < nb)) {
+            int ka = i < na ? a[i].fap : FFACE_NFAPS + 1;
+            int kb = j < nb ? b[j].fap : FFACE_NFAPS + 1;
+            int k = ka < kb ? ka : kb;
+            const entry *ea = ka == k ? &a[i++] : NULL;
+            const entry *eb = kb == k ? &b[j++] : NULL;
+            status = add_fap(k, ea, eb, c, ws, n);
+        }
+        return status;
+    }
+    for (int k = FFACE_FAP_FIRST; status == FFACE_OK && k <= FFACE_NFAPS; k++) {
+        if (!fap_allowed(k, c->opts))
+            continue;
+        const entry *ea = i < na && a[i].fap == k ? &a[i++] : NULL;
+        const entry *eb = j < nb && b[j].fap == k ? &b[j++] : NULL;
+        status = add_fap(k, ea, eb, c, ws, n);
+    }
+    return status;
+}
+
+/* One pair, views built in the workspace, arguments checked. */
 static int collect(const fface_expr *a, const fface_expr *b, const fface_simopts *opts,
                    fface_sim_workspace *ws, size_t *n)
 {
@@ -276,31 +363,11 @@ static int collect(const fface_expr *a, const fface_expr *b, const fface_simopts
         return ws ? ws_fail(ws, "NULL argument") : FFACE_EINVAL;
     if (!opts->fuzzifier)
         return ws_fail(ws, "no fuzzifier in the similarity options");
-    ws->msg[0] = '\0';
-    *n = 0;
-    size_t i = 0, j = 0;
-    int status = FFACE_OK;
-    if (opts->skip_neutral) {
-        while (status == FFACE_OK && (i < a->n || j < b->n)) {
-            int ka = i < a->n ? a->v[i].fap : FFACE_NFAPS + 1;
-            int kb = j < b->n ? b->v[j].fap : FFACE_NFAPS + 1;
-            int k = ka < kb ? ka : kb;
-            const fface_fapvalue *va = ka == k ? &a->v[i++] : NULL;
-            const fface_fapvalue *vb = kb == k ? &b->v[j++] : NULL;
-            status = add_fap(va, vb, k, opts, ws, n);
-        }
-    } else {
-        for (int k = FFACE_FAP_FIRST; status == FFACE_OK && k <= FFACE_NFAPS; k++) {
-            while (i < a->n && a->v[i].fap < k)
-                i++;
-            while (j < b->n && b->v[j].fap < k)
-                j++;
-            const fface_fapvalue *va = i < a->n && a->v[i].fap == k ? &a->v[i] : NULL;
-            const fface_fapvalue *vb = j < b->n && b->v[j].fap == k ? &b->v[j] : NULL;
-            status = add_fap(va, vb, k, opts, ws, n);
-        }
-    }
-    return status;
+    pair_ctx c;
+    pair_ctx_init(&c, opts, NULL);
+    size_t na = make_entries(a, opts, ws->sa, ws->ea);
+    size_t nb = make_entries(b, opts, ws->sb, ws->eb);
+    return collect_views(ws->ea, na, ws->eb, nb, &c, ws, n);
 }
 
 /* OWA of n degrees, 1 when there are none; truncated as the options say. */
@@ -403,30 +470,95 @@ size_t fface_similarity_nearest(const double *sim, size_t n, size_t k, size_t ex
     return m;
 }
 
-/* ---- Matrices ---- */
+/* ---- Matrices ----
+ * Rows are handled in blocks: a thread takes a block of rows and runs over the columns once,
+ * comparing each column with every row of the block while its view is in cache. Blocks are
+ * delivered in order (an ordered loop), so a thread holds at most one block of finished rows. */
+
+enum { MAX_BLOCK = 16 };
+
+/* The views of a list of expressions, built once: expression i has count[i] entries from
+ * e + offset[i] (offsets count raw entries, so each expression's slots in e and store line up). */
+typedef struct views {
+    entry *e;
+    fface_set *store;
+    size_t *offset, *count;
+} views;
+
+static void views_free(views *v)
+{
+    free(v->e);
+    free(v->store);
+    free(v->offset);
+    free(v->count);
+    memset(v, 0, sizeof *v);
+}
+
+static int views_build(const fface_expr *const *x, size_t n, const fface_simopts *opts, views *v)
+{
+    size_t total = 0;
+    for (size_t i = 0; i < n; i++)
+        total += x[i]->n;
+    v->e = malloc((total ? total : 1) * sizeof *v->e);
+    v->store = malloc((total ? total : 1) * sizeof *v->store);
+    v->offset = malloc((n ? n : 1) * sizeof *v->offset);
+    v->count = malloc((n ? n : 1) * sizeof *v->count);
+    if (!v->e || !v->store || !v->offset || !v->count) {
+        views_free(v);
+        return FFACE_ENOMEM;
+    }
+    size_t at = 0;
+    for (size_t i = 0; i < n; i++) {
+        v->offset[i] = at;
+        v->count[i] = make_entries(x[i], opts, v->store + at, v->e + at);
+        at += x[i]->n;
+    }
+    return FFACE_OK;
+}
 
 typedef struct matrix_job {
     const fface_expr *const *rows, *const *cols;
-    size_t ncols;
+    size_t nrows, ncols, block;
     const fface_simopts *opts;
     const fface_areamap *areamap;
     int n_areas;
+    views vr, vc;
+    const views *pc;                  /* &vc, or &vr when the columns are the rows */
+    pair_ctx ctx;
+    entry zero[FFACE_NFAPS + 1];      /* the fuzzified 0 of every FAP */
+    fface_set zset[FFACE_NFAPS + 1];
 } matrix_job;
 
-/* Row i into sim (and areas); on failure the failing column in *bad_col. */
-static int compute_row(const matrix_job *job, size_t i, fface_sim_workspace *ws, double *sim, double *areas,
-                       size_t *bad_col)
+static void job_free(matrix_job *job)
 {
+    if (!job)
+        return;
+    views_free(&job->vr);
+    views_free(&job->vc);
+    free(job);
+}
+
+/* Rows r0 .. r0+nr-1 into buf (row r at buf + r*stride: ncols similarities, then the areas). On
+ * failure the failing pair in *bad_row, *bad_col. */
+static int compute_block(const matrix_job *job, size_t r0, size_t nr, fface_sim_workspace *ws, double *buf,
+                         size_t stride, size_t *bad_row, size_t *bad_col)
+{
+    const views *vr = &job->vr, *vc = job->pc;
     for (size_t j = 0; j < job->ncols; j++) {
-        size_t n;
-        int status = collect(job->rows[i], job->cols[j], job->opts, ws, &n);
-        if (status == FFACE_OK)
-            status = aggregate(ws->val, n, job->opts, ws, &sim[j]);
-        if (status == FFACE_OK && job->n_areas > 0)
-            status = split_areas(n, job->opts, job->areamap, ws, &areas[j * (size_t)job->n_areas]);
-        if (status != FFACE_OK) {
-            *bad_col = j;
-            return status;
+        const entry *b = vc->e + vc->offset[j];
+        for (size_t r = 0; r < nr; r++) {
+            size_t i = r0 + r, n;
+            double *row = buf + r * stride;
+            int status = collect_views(vr->e + vr->offset[i], vr->count[i], b, vc->count[j], &job->ctx, ws, &n);
+            if (status == FFACE_OK)
+                status = aggregate(ws->val, n, job->opts, ws, &row[j]);
+            if (status == FFACE_OK && job->n_areas > 0)
+                status = split_areas(n, job->opts, job->areamap, ws, row + job->ncols + j * (size_t)job->n_areas);
+            if (status != FFACE_OK) {
+                *bad_row = i;
+                *bad_col = j;
+                return status;
+            }
         }
     }
     return FFACE_OK;
@@ -467,41 +599,47 @@ static int check_matrix_args(const fface_expr *const *rows, size_t nrows, const 
     return FFACE_OK;
 }
 
-/* Runs inside the ordered section (one row at a time, in row order): report a failed row or hand a
- * finished one to the callback. Returns the new overall status. */
-static int deliver_row(const matrix_job *job, size_t i, int row_status, size_t bad_col,
-                       const fface_sim_workspace *ws, const double *sim, const double *areas,
-                       fface_sim_row_fn fn, void *user, fface_error *err)
+/* Runs inside the ordered section (one block at a time, in order): report a failed block, or hand
+ * its rows to the callback until one returns non-zero. Returns the new overall status. */
+static int deliver_block(const matrix_job *job, size_t r0, size_t nr, int block_status, size_t bad_row,
+                         size_t bad_col, const fface_sim_workspace *ws, const double *buf, size_t stride,
+                         fface_sim_row_fn fn, void *user, fface_error *err)
 {
-    if (row_status != FFACE_OK)
-        return fface_error_set(err, row_status, NULL, 0, 0, "similarity of '%s' and '%s': %s",
-                               job->rows[i]->name ? job->rows[i]->name : "?",
+    if (block_status != FFACE_OK)
+        return fface_error_set(err, block_status, NULL, 0, 0, "similarity of '%s' and '%s': %s",
+                               job->rows[bad_row]->name ? job->rows[bad_row]->name : "?",
                                job->cols[bad_col]->name ? job->cols[bad_col]->name : "?", ws->msg);
-    fface_sim_row row = {i, job->ncols, sim, job->n_areas, job->n_areas ? areas : NULL};
-    return fn(&row, user);
+    for (size_t r = 0; r < nr; r++) {
+        const double *row = buf + r * stride;
+        fface_sim_row out = {r0 + r, job->ncols, row, job->n_areas, job->n_areas ? row + job->ncols : NULL};
+        int status = fn(&out, user);
+        if (status != 0)
+            return status;
+    }
+    return FFACE_OK;
 }
 
-/* Rows go to threads one at a time; the ordered section delivers them in order, so at most one row
- * per thread is held. Once the status is set, the remaining rows are skipped. */
-static int run_rows(const matrix_job *job, size_t nrows, int nt, double *buf, size_t stride,
-                    fface_sim_workspace **ws, fface_sim_row_fn fn, void *user, fface_error *err)
+/* Once the status is set, the remaining blocks are skipped. */
+static int run_blocks(const matrix_job *job, int nt, double *buf, size_t stride, fface_sim_workspace **ws,
+                      fface_sim_row_fn fn, void *user, fface_error *err)
 {
     int status = FFACE_OK;
-    const size_t ncols = job->ncols;
-    (void)nt; /* without OpenMP the rows run in this thread */
+    const long long nblocks = (long long)((job->nrows + job->block - 1) / job->block);
+    (void)nt; /* without OpenMP the blocks run in this thread */
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 1) ordered if (nt > 1)
 #endif
-    for (long long i = 0; i < (long long)nrows; i++) {
+    for (long long bi = 0; bi < nblocks; bi++) {
         int current;
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp atomic read
 #endif
         current = status;
         int t = thread_id();
-        double *sim = buf + stride * (size_t)t;
-        size_t bad_col = 0;
-        int row_status = current ? current : compute_row(job, (size_t)i, ws[t], sim, sim + ncols, &bad_col);
+        size_t r0 = (size_t)bi * job->block, nr = job->nrows - r0 < job->block ? job->nrows - r0 : job->block;
+        double *mine = buf + stride * job->block * (size_t)t;
+        size_t bad_row = 0, bad_col = 0;
+        int block_status = current ? current : compute_block(job, r0, nr, ws[t], mine, stride, &bad_row, &bad_col);
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp ordered
 #endif
@@ -510,11 +648,44 @@ static int run_rows(const matrix_job *job, size_t nrows, int nt, double *buf, si
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp atomic write
 #endif
-                status = deliver_row(job, (size_t)i, row_status, bad_col, ws[t], sim, sim + ncols, fn, user, err);
+                status = deliver_block(job, r0, nr, block_status, bad_row, bad_col, ws[t], mine, stride, fn, user, err);
             }
         }
     }
     return status;
+}
+
+/* The job of a matrix: views built once (the columns share the rows' when they are the same list),
+ * the absent FAPs' entries, the block size. */
+static matrix_job *job_alloc(const fface_expr *const *rows, size_t nrows, const fface_expr *const *cols,
+                             size_t ncols, const fface_simopts *opts, const fface_areamap *areamap, int nt)
+{
+    matrix_job *job = calloc(1, sizeof *job);
+    if (!job)
+        return NULL;
+    job->rows = rows;
+    job->cols = cols;
+    job->nrows = nrows;
+    job->ncols = ncols;
+    job->opts = opts;
+    job->areamap = areamap;
+    job->n_areas = areamap ? areamap->n_areas : 0;
+    /* Four blocks per thread at least, so the last ones do not leave a thread idle for long. */
+    job->block = nrows / (4 * (size_t)nt);
+    job->block = job->block < 1 ? 1 : job->block > MAX_BLOCK ? MAX_BLOCK : job->block;
+    for (int k = 0; k <= FFACE_NFAPS; k++) {
+        fface_fuzzify(opts->fuzzifier, k, 0.0, &job->zset[k]);
+        entry_fill(&job->zero[k], k, 1, 0.0, &job->zset[k]);
+    }
+    pair_ctx_init(&job->ctx, opts, job->zero);
+    int shared = rows == cols && nrows == ncols;
+    if (views_build(rows, nrows, opts, &job->vr) != FFACE_OK ||
+        (!shared && views_build(cols, ncols, opts, &job->vc) != FFACE_OK)) {
+        job_free(job);
+        return NULL;
+    }
+    job->pc = shared ? &job->vr : &job->vc;
+    return job;
 }
 
 int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const fface_expr *const *cols,
@@ -522,23 +693,25 @@ int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const f
                             int nthreads, fface_sim_row_fn fn, void *user, fface_error *err)
 {
     int status = check_matrix_args(rows, nrows, cols, ncols, opts, areamap, fn, err);
-    if (status != FFACE_OK)
+    if (status != FFACE_OK || nrows == 0)
         return status;
-    matrix_job job = {rows, cols, ncols, opts, areamap, areamap ? areamap->n_areas : 0};
     int nt = threads_for(nthreads, nrows);
-    size_t stride = ncols * (1 + (size_t)job.n_areas);
-    double *buf = malloc((stride ? stride : 1) * (size_t)nt * sizeof *buf);
+    matrix_job *job = job_alloc(rows, nrows, cols, ncols, opts, areamap, nt);
+    size_t stride = ncols * (1 + (size_t)(areamap ? areamap->n_areas : 0));
+    size_t per_thread = (stride ? stride : 1) * (job ? job->block : 1);
+    double *buf = malloc(per_thread * (size_t)nt * sizeof *buf);
     fface_sim_workspace **ws = calloc((size_t)nt, sizeof *ws);
-    int ok = buf && ws;
+    int ok = job && buf && ws;
     for (int t = 0; ok && t < nt; t++)
         ok = (ws[t] = fface_sim_workspace_alloc()) != NULL;
     if (ok)
-        status = run_rows(&job, nrows, nt, buf, stride, ws, fn, user, err);
+        status = run_blocks(job, nt, buf, stride, ws, fn, user, err);
     else
         status = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory for a similarity matrix");
     for (int t = 0; ws && t < nt; t++)
         fface_sim_workspace_free(ws[t]);
     free(ws);
     free(buf);
+    job_free(job);
     return status;
 }
