@@ -7,6 +7,7 @@
  * interval is integrated from the one-sided values at its ends, so vertical edges need no special
  * case. Two trapezoids (the hot path) go through a closed form over alpha instead. */
 #include "fuzzyface/fuzzy.h"
+#include "fuzzy_trapezoid.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -138,7 +139,7 @@ static void values_at(const fface_set *s, double x, double *left, double *right,
     unsigned m = j;
     double top = p[j].mu;
     while (m + 1 < n && p[m + 1].x == x)
-        top = fmax(top, p[++m].mu);
+        top = max2(top, p[++m].mu);
     *left = j > 0 ? p[j].mu : 0;
     *right = m + 1 < n ? p[m].mu : 0;
     *peak = top;
@@ -171,7 +172,7 @@ double fface_set_height(const fface_set *s)
 {
     double h = 0;
     for (unsigned i = 0; i < s->n; i++)
-        h = fmax(h, s->p[i].mu);
+        h = max2(h, s->p[i].mu);
     return h;
 }
 
@@ -498,54 +499,6 @@ double fface_set_area(const fface_set *s)
     return 0.5 * m;
 }
 
-/* Integral over [0, w] of max(0, g) for g linear from g0 to g1. Written as
- * w/2 (p0 + p1) (p0 - p1)/(g0 - g1), p = max(g, 0), which covers all four sign cases without
- * branches: the last factor is exactly 1 when both are positive and the fraction of the interval
- * where g > 0 otherwise. */
-static inline double positive_part(double g0, double g1, double w)
-{
-    double p0 = fmax(g0, 0), p1 = fmax(g1, 0), dg = g0 - g1;
-    double frac = dg != 0 ? (p0 - p1) / dg : (g0 > 0 ? 1.0 : 0.0);
-    return 0.5 * w * (p0 + p1) * frac;
-}
-
-static inline double clamp01(double t)
-{
-    return t < 0 ? 0 : (t > 1 ? 1 : t);
-}
-
-/* M(A ∩ B) for two trapezoids, by the alpha-cuts: the area of min(A,B) is the integral over alpha of
- * the length of A_alpha ∩ B_alpha = [max(loA, loB), min(hiA, hiB)]. With t = alpha / min(hA, hB) the
- * four cut ends are linear in t, so g = min(hi) - max(lo) is linear between the (at most two) values
- * of t where loA = loB or hiA = hiB, and its positive part integrates in closed form. */
-static double trapezoid_intersection(const fface_point *A, const fface_point *B)
-{
-    double ha = A[1].mu, hb = B[1].mu, hm = fmin(ha, hb);
-    double ka = hm / ha, kb = hm / hb;
-    double a1 = A[0].x, d1 = A[3].x, a2 = B[0].x, d2 = B[3].x;
-    double ua = (A[1].x - a1) * ka, va = (d1 - A[2].x) * ka;
-    double ub = (B[1].x - a2) * kb, vb = (d2 - B[2].x) * kb;
-    double du = ua - ub, dv = va - vb;
-    double tl = du != 0 ? clamp01((a2 - a1) / du) : 0;
-    double tr = dv != 0 ? clamp01((d1 - d2) / dv) : 0;
-    double t1 = fmin(tl, tr), t2 = fmax(tl, tr);
-#define FFACE_GAP(t) (fmin(d1 - va * (t), d2 - vb * (t)) - fmax(a1 + ua * (t), a2 + ub * (t)))
-    double g0 = FFACE_GAP(0.0), g1 = FFACE_GAP(t1), g2 = FFACE_GAP(t2), g3 = FFACE_GAP(1.0);
-#undef FFACE_GAP
-    return hm * (positive_part(g0, g1, t1) + positive_part(g1, g2, t2 - t1) + positive_part(g2, g3, 1 - t2));
-}
-
-static inline int is_trapezoid(const fface_set *s)
-{
-    const fface_point *p = s->p;
-    return s->n == 4 && p[0].mu == 0 && p[3].mu == 0 && p[1].mu == p[2].mu;
-}
-
-static inline double trapezoid_area(const fface_point *p)
-{
-    return 0.5 * p[1].mu * ((p[3].x - p[0].x) + (p[2].x - p[1].x));
-}
-
 enum { MAX_MERGED = 2 * FFACE_SET_MAX_POINTS };
 
 /* The distinct abscissae of both sets, increasing. */
@@ -583,7 +536,7 @@ static void sample_sides(const fface_set *s, const double *u, unsigned m, double
             unsigned e = j;
             double top = p[j].mu;
             while (e + 1 < n && p[e + 1].x == x)
-                top = fmax(top, p[++e].mu);
+                top = max2(top, p[++e].mu);
             left[k] = j > 0 ? p[j].mu : 0;
             right[k] = e + 1 < n ? p[e].mu : 0;
             peak[k] = top;
@@ -601,7 +554,7 @@ static void sweep(const fface_set *a, const fface_set *b, double *inter, double 
     sample_sides(b, u, m, bl, br, bp);
     double lo = 0, hi = 0, top = 0;
     for (unsigned k = 0; k < m; k++)
-        top = fmax(top, fmin(ap[k], bp[k]));
+        top = max2(top, min2(ap[k], bp[k]));
     for (unsigned k = 0; k + 1 < m; k++) {
         double w = u[k + 1] - u[k];
         double a0 = ar[k], a1 = al[k + 1], b0 = br[k], b1 = bl[k + 1];
@@ -609,13 +562,13 @@ static void sweep(const fface_set *a, const fface_set *b, double *inter, double 
         if ((d0 < 0 && d1 > 0) || (d0 > 0 && d1 < 0)) {
             /* The edges cross at fraction t of the interval, at height c. */
             double t = d0 / (d0 - d1);
-            double c = fmin(a0 + t * (a1 - a0), fmin(fmax(a0, a1), fmax(b0, b1)));   /* no rounding above */
-            lo += w * (t * (fmin(a0, b0) + c) + (1 - t) * (c + fmin(a1, b1)));
-            hi += w * (t * (fmax(a0, b0) + c) + (1 - t) * (c + fmax(a1, b1)));
-            top = fmax(top, c);
+            double c = min2(a0 + t * (a1 - a0), min2(max2(a0, a1), max2(b0, b1)));   /* no rounding above */
+            lo += w * (t * (min2(a0, b0) + c) + (1 - t) * (c + min2(a1, b1)));
+            hi += w * (t * (max2(a0, b0) + c) + (1 - t) * (c + max2(a1, b1)));
+            top = max2(top, c);
         } else {
-            lo += w * (fmin(a0, b0) + fmin(a1, b1));
-            hi += w * (fmax(a0, b0) + fmax(a1, b1));
+            lo += w * (min2(a0, b0) + min2(a1, b1));
+            hi += w * (max2(a0, b0) + max2(a1, b1));
         }
     }
     if (inter)

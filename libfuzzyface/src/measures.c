@@ -8,6 +8,7 @@
  * hamming 2c / (hA + hB), satisfiability c / hB, inclusion c / hA. This keeps every measure in
  * [0, 1] and S(A, A) = 1, and gives 0 for spikes at different places. */
 #include "fuzzyface/fuzzy.h"
+#include "fuzzy_trapezoid.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -26,7 +27,12 @@ double fface_consistency(const fface_set *a, const fface_set *b)
 double fface_resemblance(const fface_set *a, const fface_set *b)
 {
     double inter, uni;
-    fface_set_areas(a, b, &inter, &uni);
+    if (is_trapezoid(a) & is_trapezoid(b)) {   /* the hot path, inlined */
+        inter = trapezoid_intersection(a->p, b->p);
+        uni = trapezoid_area(a->p) + trapezoid_area(b->p) - inter;
+    } else {
+        fface_set_areas(a, b, &inter, &uni);
+    }
     if (uni > 0)
         return clamp_unit(inter / uni);
     return clamp_unit(fface_consistency(a, b) / fmax(fface_set_height(a), fface_set_height(b)));

@@ -1,0 +1,79 @@
+/* The closed form of M(A ∩ B) for two trapezoids, shared by fuzzy.c (areas) and measures.c
+ * (resemblance) as static inline functions so that the hot path of similarity matrices compiles
+ * into the measure without a call. Internal; never installed.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef FFACE_FUZZY_TRAPEZOID_H
+#define FFACE_FUZZY_TRAPEZOID_H
+
+#include <math.h>
+
+#include "fuzzyface/fuzzy.h"
+
+/* min and max of the area code: unlike fmin/fmax (libm calls, as they must order NaN) these compile
+ * to one instruction; the operands here are never NaN. */
+static inline double min2(double x, double y)
+{
+    return x < y ? x : y;
+}
+
+static inline double max2(double x, double y)
+{
+    return x > y ? x : y;
+}
+
+/* Integral over s in [0, 1] of |e0 + (e1 - e0) s|. Without a sign change it is the mean |e0 + e1|/2
+ * (no division: the common case); with one, (e0^2 + e1^2) / (2 (|e0| + |e1|)), free of
+ * cancellation. */
+static inline double abs_integral(double e0, double e1)
+{
+    if ((e0 >= 0) == (e1 >= 0))
+        return 0.5 * fabs(e0 + e1);
+    return 0.5 * (e0 * e0 + e1 * e1) / (fabs(e0) + fabs(e1));
+}
+
+/* M(A ∩ B) for two trapezoids, by the alpha-cuts: the area of min(A,B) is the integral over alpha of
+ * the length L of A_alpha ∩ B_alpha = [max(loA, loB), min(hiA, hiB)]. With t = alpha / min(hA, hB)
+ * the four cut ends are linear in t, the lo rising and the hi falling, so L is non-increasing and
+ * positive exactly on [0, T), where T is the first t at which hiA meets loB or hiB meets loA (or 1).
+ * On [0, T], min and max of two linear functions integrate as (f + g)/2 -/+ |f - g|/2, and |f - g|
+ * is linear. Abscissae are taken relative to a1 so that large FAP values lose no digits. Typical
+ * pairs cost one division or none. */
+static inline double trapezoid_intersection(const fface_point *A, const fface_point *B)
+{
+    double a1 = A[0].x, d1 = A[3].x - a1, a2 = B[0].x - a1, d2 = B[3].x - a1;
+    double e1 = d1 - a2, e2 = d2;   /* hiA - loB and hiB - loA at t = 0 */
+    if (!(e1 > 0 && e2 > 0))
+        return 0;   /* the supports at most touch */
+    double ha = A[1].mu, hb = B[1].mu, hm = ha, ka = 1, kb = 1;
+    if (ha != hb) {
+        hm = min2(ha, hb);
+        ka = hm / ha;
+        kb = hm / hb;
+    }
+    double ua = (A[1].x - A[0].x) * ka, va = (A[3].x - A[2].x) * ka;
+    double ub = (B[1].x - B[0].x) * kb, vb = (B[3].x - B[2].x) * kb;
+    double t = 1, s1 = va + ub, s2 = vb + ua;
+    if (e1 < s1)
+        t = e1 / s1;
+    if (e2 < s2 * t)
+        t = e2 / s2;
+    double hia = d1 - va * t, hib = d2 - vb * t, loa = ua * t, lob = a2 + ub * t;
+    double top = 0.25 * (d1 + d2 + hia + hib) - 0.5 * abs_integral(d1 - d2, hia - hib);
+    double bottom = 0.25 * (a2 + loa + lob) + 0.5 * abs_integral(-a2, loa - lob);
+    return hm * t * max2(top - bottom, 0);
+}
+
+/* The shape every constructor writes, (a,0) (b,h) (c,h) (d,0); tested with & rather than && so that
+ * the test is one branch, not six. */
+static inline int is_trapezoid(const fface_set *s)
+{
+    const fface_point *p = s->p;
+    return (s->n == 4) & (p[0].mu == 0) & (p[3].mu == 0) & (p[1].mu == p[2].mu);
+}
+
+static inline double trapezoid_area(const fface_point *p)
+{
+    return 0.5 * p[1].mu * ((p[3].x - p[0].x) + (p[2].x - p[1].x));
+}
+
+#endif
