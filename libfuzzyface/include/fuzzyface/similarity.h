@@ -98,10 +98,13 @@ typedef int (*fface_sim_row_fn)(const fface_sim_row *row, void *user);
 
 /* Compute the similarity of every rows[i] to every cols[j] and stream the rows in order to fn.
  * Rows are computed in parallel when built with OpenMP: nthreads threads (0 = all cores, 1 =
- * sequential). Memory beyond the inputs: one row buffer per thread (ncols * (1 + n_areas) doubles),
- * so O(ncols). areamap may be NULL (no per-area values). Errors: FFACE_EINVAL (bad arguments or a
- * failed pair, message in err naming the pair), FFACE_ENOMEM, or the callback's non-zero value
- * (err untouched). */
+ * sequential), each taking blocks of up to 16 rows that it compares with every column in turn.
+ * Memory beyond the inputs is O(nrows + ncols): per thread one block of finished rows
+ * (block * ncols * (1 + n_areas) doubles), and once per expression a compact view of its FAPs with
+ * its crisp values fuzzified (about 250 bytes per FAP entry). The results are those of
+ * fface_similarity / fface_similarity_areas on each pair, bit for bit. areamap may be NULL (no
+ * per-area values). Errors: FFACE_EINVAL (bad arguments or a failed pair, message in err naming
+ * the pair), FFACE_ENOMEM, or the callback's non-zero value (err untouched). */
 int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const fface_expr *const *cols,
                             size_t ncols, const fface_simopts *opts, const fface_areamap *areamap,
                             int nthreads, fface_sim_row_fn fn, void *user, fface_error *err);

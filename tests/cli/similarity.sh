@@ -1,0 +1,107 @@
+# CLI tests of `fuzzyface similarity`: the hand-computed library in every format and mode, the
+# bundled library's matrix (golden, checked for plausibility), the examples of docs/similarity.md,
+# and the error paths (exit 1 / 2, never a partial output file).
+# SPDX-License-Identifier: GPL-3.0-or-later
+source "$FFACE_SRC/tests/cli/lib.sh"
+export FUZZYFACE_DATADIR="$SRC"
+
+DATA="$SRC/tests/cli/data"
+# Every FAP range [-15, 15]: a crisp x becomes the trapezoid (x-3, x-1, x+1, x+3). By hand
+# (tests/unit/test_similarity.c has the arithmetic): A-B = 823/1980 = 0.41566 (per FAP 1/3, 3/4,
+# 9/55), A-neutral = (1/3 + 2 * 9/55)/3 = 0.22020, B-neutral = 2/19 = 0.10526 (FAP 31 only).
+HAND=("$DATA/similarity-hand.xml" --ranges "$DATA/similarity-hand-ranges.csv")
+
+# ---- Formats ----
+expect_status 0 "$FF" similarity "${HAND[@]}" && golden similarity-hand.csv
+[ -s "$WORK/err" ] && fail "stderr not empty although it is not a terminal: $(cat "$WORK/err")"
+expect_status 0 "$FF" similarity "${HAND[@]}" --format tsv && golden similarity-hand.tsv
+expect_status 0 "$FF" similarity "${HAND[@]}" --format json && golden similarity-hand.json
+expect_status 0 "$FF" similarity "${HAND[@]}" -f markdown && golden similarity-hand.md
+expect_status 0 "$FF" similarity "${HAND[@]}" -p 6 && expect_stdout '^A,1\.000000,0\.415657,0\.220202$'
+expect_stdout '^B,0\.415657,1\.000000,0\.105263$'
+
+# -o writes the same bytes, through a temporary file renamed at the end.
+expect_status 0 "$FF" similarity "${HAND[@]}" -o "$WORK/m.csv" --quiet
+golden similarity-hand.csv "$WORK/m.csv"
+ls "$WORK"/m.csv.tmp* >/dev/null 2>&1 && fail "temporary output left behind"
+
+# ---- Model options ----
+# Truncation as the original: 0.415656... -> 0.4156 (rounding gives 0.4157).
+expect_status 0 "$FF" similarity "${HAND[@]}" --truncate 4 && expect_stdout '^A,1\.0000,0\.4156,0\.2202$'
+# quantifier:2 on A-neutral: degrees 1/3, 9/55, 9/55, weights 1/9, 3/9, 5/9 -> 1/27 + 8/55 = 0.18249
+expect_status 0 "$FF" similarity "${HAND[@]}" --owa quantifier:2 && expect_stdout '^A,1\.0000,0\.2854,0\.1825$'
+expect_status 0 "$FF" similarity "${HAND[@]}" --owa min && expect_stdout '^A,1\.0000,0\.1636,0\.1636$'
+# greta2007: membership of the column's value (0 when absent) in the row's set. A-neutral: FAP 19
+# mu_(-1,1,3,5)(0) = 1/2, FAP 31 mu_(0,2,4,6)(0) = 0, FAP 59 likewise 0: 1/6.
+expect_status 0 "$FF" similarity "${HAND[@]}" --measure greta2007 && golden similarity-hand-greta2007.csv
+expect_stdout '^A,1\.0000,0\.5000,0\.1667$'
+# Consistency (sup of min): A-B per FAP 1, 1, 0.75.
+expect_status 0 "$FF" similarity "${HAND[@]}" -m consistency && expect_stdout '^A,1\.0000,0\.9167,'
+# With every FAP compared (39 of them, 36 equal to 1): (823/660 + 36)/39 = 0.95505.
+expect_status 0 "$FF" similarity "${HAND[@]}" --keep-neutral && expect_stdout '^A,1\.0000,0\.9551,'
+# A user list of unused FAPs that leaves out FAP 31: A-B = (1/3 + 9/55)/2 = 0.24848.
+printf '31 # brows\n' >"$WORK/unused.txt"
+expect_status 0 "$FF" similarity "${HAND[@]}" --unused-faps "$WORK/unused.txt" && expect_stdout '^A,1\.0000,0\.2485,'
+expect_status 0 "$FF" similarity "${HAND[@]}" --keep-unused && expect_stdout '^A,1\.0000,0\.4157,'
+# A larger divisor narrows the sets: with 30, (19) crisp 2 -> (0.5,1.5,2.5,3.5) meets Z = (-1.5,-0.5,0.5,1.5)
+# in a triangle of height 1/2: 0.25 / (2 + 2 - 0.25) = 1/15; (31) 3/4; (59) supports touch: 0. Mean 0.27222.
+expect_status 0 "$FF" similarity "${HAND[@]}" --divisor 30 && expect_stdout '^A,1\.0000,0\.2722,'
+expect_status 0 "$FF" similarity "${HAND[@]}" -j 1 && golden similarity-hand.csv
+
+# ---- Modes ----
+expect_status 0 "$FF" similarity "${HAND[@]}" --areas && golden similarity-hand-areas.csv
+expect_status 0 "$FF" similarity "${HAND[@]}" --areas --format json --rows B && golden similarity-hand-areas.json
+expect_status 0 "$FF" similarity "${HAND[@]}" --areas --area-map superposition -f tsv --rows A --columns B
+expect_stdout $'^A\tB\t0\\.4157\t0\\.7500\t0\\.3333\t'
+expect_status 0 "$FF" similarity "${HAND[@]}" --areas --areas-file "$SRC/datasets/areas.xml" --area-map masking
+golden similarity-hand-areas.csv
+expect_status 0 "$FF" similarity "${HAND[@]}" --nearest 2 && golden similarity-hand-nearest.csv
+expect_status 0 "$FF" similarity "${HAND[@]}" --nearest 1 -f json && golden similarity-hand-nearest.json
+expect_status 0 "$FF" similarity "${HAND[@]}" --nearest 9 -f md
+expect_stdout '^\| neutral \| 2 \| B \| 0\.1053 \|$'
+# Rows and columns chosen by name; a second library as the columns.
+expect_status 0 "$FF" similarity "${HAND[@]}" --rows neutral,A --columns B
+golden similarity-hand-subset.csv
+expect_status 0 "$FF" similarity "$DATA/similarity-hand.xml" "$DATA/similarity-hand.xml" \
+  --ranges "$DATA/similarity-hand-ranges.csv" && golden similarity-hand.csv
+
+# ---- The bundled library (datasets/expressions.xml) with the default options ----
+expect_status 0 "$FF" similarity && golden similarity-bundled.csv
+expect_status 0 "$FF" similarity --nearest 2 && golden similarity-bundled-nearest.csv
+
+# ---- Errors: exit 1 (bad input) or 2 (usage), and no output file ----
+out="$WORK/never.csv"
+expect_status 1 "$FF" similarity "${HAND[@]}" --rows A,nobody -o "$out"
+expect_stderr "no expression named 'nobody'"; expect_no_file "$out"
+expect_status 1 "$FF" similarity "${HAND[@]}" --columns , -o "$out"; expect_no_file "$out"
+expect_status 2 "$FF" similarity "${HAND[@]}" --owa median -o "$out"
+expect_stderr "--owa 'median'"; expect_no_file "$out"
+expect_status 2 "$FF" similarity "${HAND[@]}" --owa weights:0.5,0.6 -o "$out"; expect_no_file "$out"
+expect_status 2 "$FF" similarity "${HAND[@]}" --measure cosine -o "$out"
+expect_stderr "unknown measure 'cosine'"; expect_no_file "$out"
+expect_status 1 "$FF" similarity "$WORK/missing.xml" -o "$out"
+expect_stderr "missing\.xml"; expect_no_file "$out"
+expect_status 1 "$FF" similarity "$DATA/similarity-hand.xml" "$WORK/missing2.xml" -o "$out"; expect_no_file "$out"
+expect_status 1 "$FF" similarity "$DATA/similarity-hand.xml" --ranges "$WORK/missing.csv" -o "$out"
+expect_no_file "$out"
+expect_status 1 "$FF" similarity "${HAND[@]}" --unused-faps "$WORK/missing.txt" -o "$out"; expect_no_file "$out"
+printf '14 fifteen\n' >"$WORK/bad-unused.txt"
+expect_status 1 "$FF" similarity "${HAND[@]}" --unused-faps "$WORK/bad-unused.txt" -o "$out"
+expect_stderr "bad-unused\.txt:1: expected a FAP number"; expect_no_file "$out"
+expect_status 1 "$FF" similarity "${HAND[@]}" --areas --area-map cheeks_only -o "$out"; expect_no_file "$out"
+# A failure in the middle of the computation: explicit weights for 2 values, 3 FAPs compared.
+expect_status 1 "$FF" similarity "${HAND[@]}" --owa weights:0.5,0.5 -o "$out"
+expect_stderr "similarity of 'A' and 'A'"; expect_no_file "$out"
+expect_status 2 "$FF" similarity "${HAND[@]}" --format xml -o "$out"; expect_no_file "$out"
+expect_status 2 "$FF" similarity "${HAND[@]}" --precision 18; expect_status 2 "$FF" similarity "${HAND[@]}" -p x
+expect_status 2 "$FF" similarity "${HAND[@]}" --nearest 0
+expect_status 2 "$FF" similarity "${HAND[@]}" --divisor -1
+expect_status 2 "$FF" similarity "${HAND[@]}" --truncate 99
+expect_status 2 "$FF" similarity "${HAND[@]}" --threads 0
+expect_status 2 "$FF" similarity "${HAND[@]}" --areas --nearest 2 -o "$out"; expect_no_file "$out"
+expect_status 2 "$FF" similarity a.xml b.xml c.xml
+expect_status 2 "$FF" similarity --no-such-option
+expect_status 1 "$FF" similarity "${HAND[@]}" -o "$WORK/no/such/dir/x.csv"
+expect_status 0 "$FF" similarity --help && expect_stdout '^Exit status: 0 success, 1 bad input'
+
+finish
