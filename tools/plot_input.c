@@ -165,7 +165,9 @@ static int library_matrix(const plot_args *pa, plot_input *in)
         in->col_labels[i] = dup(in->lib->expr[i].name);
     }
     struct matrix_fill fill = {in->m};
-    int rc = fface_similarity_matrix(list, n, list, n, &so, NULL, 0, fill_row, &fill, &err);
+    /* One thread: a matrix small enough to read as a heatmap takes milliseconds, and OpenMP's
+     * thread pool would outlive the command (valgrind reports its stacks as possibly lost). */
+    int rc = fface_similarity_matrix(list, n, list, n, &so, NULL, 1, fill_row, &fill, &err);
     free(list);
     if (rc != FFACE_OK)
         return cli_report(&err);

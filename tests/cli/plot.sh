@@ -143,10 +143,18 @@ if command -v gnuplot >/dev/null 2>&1; then
   if [ -e "$GOLDEN/plot-rules.gp" ]; then
     expect_status 0 "$FF" plot rules "$D/plot-rules.fll" -o "$WORK/r.png" && { checks=$((checks + 1)); is_png "$WORK/r.png" || fail "rules: no PNG"; }
   fi
-  expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --size 400,300 -o "$WORK/f.svg" &&
+  expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --faps 3,48 --size 400,300 -o "$WORK/f.svg" &&
     { checks=$((checks + 1)); grep -q '<svg' "$WORK/f.svg" && grep -q 'width="400"' "$WORK/f.svg" || fail "f.svg is not a 400-wide SVG"; }
   expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.pdf" &&
     { checks=$((checks + 1)); [ "$(head -c 5 "$WORK/a.pdf")" = "%PDF-" ] || fail "a.pdf is not a PDF"; }
+  # The documented pipeline of the paper's Figure 5: complex JSON into the area diagram.
+  if "$FF" complex --help >/dev/null 2>&1; then
+    expect_status 0 "$FF" complex masked --felt disappointment --fake joy --format json -o "$WORK/fig5.json" &&
+      expect_status 0 "$FF" plot areas "$WORK/fig5.json" -o "$WORK/fig5.png" && expect_png "$WORK/fig5.png" 980 560
+    expect_status 0 "$FF" plot areas "$WORK/fig5.json" --script-only &&
+      expect_stdout "^set title 'masked: disappointment \(felt\) under joy \(fake\)'" &&
+      expect_stdout "'F1 brows          felt " && expect_stdout "'F4 lower eyelids  neutral "
+  fi
   # The golden scripts themselves run: `gnuplot F.gp > F.png`.
   for g in "$GOLDEN"/plot-*.gp; do
     case $g in *-3-48.gp) continue ;; esac   # terminal none: no image on stdout
