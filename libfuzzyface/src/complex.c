@@ -36,6 +36,7 @@ struct fface_complex {
     fface_fuzzifier fz;
     fface_simopts sim;
     double threshold;                             /* compose.fll's own t, NaN if not measurable */
+    fface_complex_profile neutral_profile[2];     /* [winner_take_all]: fake and inhibited reuse it */
 };
 
 struct fface_complex_workspace {
@@ -348,6 +349,8 @@ static int setup_fuzzifier(fface_complex *ctx, const fface_library *lib, const f
     return FFACE_OK;
 }
 
+static int profile_neutral(fface_complex *ctx, fface_error *err);
+
 int fface_complex_load(const fface_library *lib, const fface_complex_config *cfg_in, fface_complex **out,
                        fface_error *err)
 {
@@ -379,6 +382,8 @@ int fface_complex_load(const fface_library *lib, const fface_complex_config *cfg
         rc = check_compose_variables(ctx, err);
     if (!rc)
         rc = measure_threshold(ctx, err);
+    if (!rc)
+        rc = profile_neutral(ctx, err);
     if (rc) {
         if (err && err->code == 0)
             fface_error_set(err, rc, NULL, 0, 0, "%s", fface_strerror(rc));
@@ -740,6 +745,24 @@ static int check_call(const fface_complex *ctx, const fface_complex_opts *opts, 
     return check_opts(ctx, opts, err);
 }
 
+/* The neutral face's profile in both input modes, computed once: every fake and inhibited
+ * expression needs one of them. */
+static int profile_neutral(fface_complex *ctx, fface_error *err)
+{
+    fface_complex_workspace *ws = fface_complex_workspace_alloc(ctx);
+    if (!ws)
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    fface_complex_opts opts;
+    fface_complex_opts_default(&opts);
+    int rc = FFACE_OK;
+    for (int wta = 0; wta < 2 && !rc; wta++) {
+        opts.winner_take_all = wta;
+        rc = profile_roles(ctx, ctx->neutral, &opts, ws, &ctx->neutral_profile[wta], 3u, err);
+    }
+    fface_complex_workspace_free(ws);
+    return rc;
+}
+
 static int masked_as(fface_complex_type type, const fface_complex *ctx, const fface_expr *felt,
                      const fface_expr *fake, const fface_complex_opts *opts, fface_complex_workspace *ws,
                      fface_complex_result *res, fface_error *err)
@@ -748,13 +771,17 @@ static int masked_as(fface_complex_type type, const fface_complex *ctx, const ff
     if (rc)
         return rc;
     fface_complex_profile fp, gp;
-    rc = profile_roles(ctx, felt, opts, ws, &fp, 1u << FFACE_RULES_FELT, err);
-    if (!rc)
+    const fface_complex_profile *neutral = &ctx->neutral_profile[opts->winner_take_all ? 1 : 0];
+    const fface_complex_profile *fpp = felt == ctx->neutral ? neutral : &fp;
+    const fface_complex_profile *gpp = fake == ctx->neutral ? neutral : &gp;
+    if (fpp == &fp)
+        rc = profile_roles(ctx, felt, opts, ws, &fp, 1u << FFACE_RULES_FELT, err);
+    if (!rc && gpp == &gp)
         rc = profile_roles(ctx, fake, opts, ws, &gp, 1u << FFACE_RULES_FAKE, err);
     if (rc)
         return rc;
     result_begin(res, type, felt, fake, opts, (size_t)ctx->map.n_areas);
-    return compose(ctx, felt, &fp, fake, &gp, opts, ws, res, err);
+    return compose(ctx, felt, fpp, fake, gpp, opts, ws, res, err);
 }
 
 int fface_complex_masked(const fface_complex *ctx, const fface_expr *felt, const fface_expr *fake,
