@@ -1,7 +1,7 @@
 /* Complex facial expressions (paper §5.3): similarity vectors -> SFR rule bases -> per-area
- * composition -> final expression. The rule tables are data (the .fll files of rules/); this file only wires
- * them: it maps the basic set B onto the SFR inputs, the areas onto their outputs, and the
- * composition codes onto FAP values.
+ * composition -> final expression. The rule tables are data (the .fll files of rules/); this file
+ * only wires them: it maps the basic set B onto the SFR inputs, the areas onto their outputs, and
+ * the composition codes onto FAP values.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "fuzzyface/complex.h"
 #include "fuzzyface/data.h"
@@ -158,19 +158,18 @@ static int load_basic(fface_complex *ctx, const fface_library *lib, const char *
     return FFACE_OK;
 }
 
+/* Load the rule base of a role: the explicit file of the config, else <rules_dir>/<default name>,
+ * else the bundled rules/<default name>. */
 static int load_engine(fface_complex *ctx, int role, const fface_complex_config *cfg, fface_error *err)
 {
     const char *explicit_path[NROLES] = {cfg->felt_rules, cfg->fake_rules, cfg->compose_rules};
     char buf[4096];
     const char *path = explicit_path[role];
     if (!path) {
+        char rel[64];
+        snprintf(rel, sizeof rel, "rules/%s", default_rule_file[role]);
         int len = cfg->rules_dir ? snprintf(buf, sizeof buf, "%s/%s", cfg->rules_dir, default_rule_file[role])
-                                 : -1;
-        if (!cfg->rules_dir) {
-            char rel[64];
-            snprintf(rel, sizeof rel, "rules/%s", default_rule_file[role]);
-            len = fface_data_path(rel, buf, sizeof buf) ? -1 : (int)strlen(buf);
-        }
+                                 : (fface_data_path(rel, buf, sizeof buf) ? -1 : 0);
         if (len < 0 || (size_t)len >= sizeof buf)
             return fface_error_set(err, FFACE_ERANGE, NULL, 0, 0, "rule file path too long");
         path = buf;
@@ -322,7 +321,7 @@ static int load_areas(fface_complex *ctx, const fface_complex_config *cfg, fface
     const char *name = cfg->area_map ? cfg->area_map : "masking";
     int rc = cfg->areas_path ? fface_areamap_load(cfg->areas_path, name, &ctx->map, err)
                              : fface_areamap_default(name, &ctx->map, err);
-    if (!rc && (ctx->map.n_areas < 1 || ctx->map.n_areas > 32 || ctx->map.n_areas > FFACE_MAX_AREAS))
+    if (!rc && (ctx->map.n_areas < 1 || ctx->map.n_areas > FFACE_MAX_AREAS))   /* area sets are uint32_t masks */
         rc = fface_error_set(err, FFACE_ERANGE, cfg->areas_path, 0, 0, "area map '%s' has %d areas", name,
                              ctx->map.n_areas);
     return rc;
@@ -635,8 +634,20 @@ static void result_begin(fface_complex_result *res, fface_complex_type type, con
 }
 
 /* Name the result and record how it was made (the command that makes it again). */
+/* x in the shortest of %.15g, %.16g, %.17g that reads back exactly (0.1, not 0.10000000000000001). */
+static const char *exact(double x, char *buf, size_t n)
+{
+    for (int digits = 15; digits <= 17; digits++) {
+        snprintf(buf, n, "%.*g", digits, x);
+        if (strtod(buf, NULL) == x)
+            break;
+    }
+    return buf;
+}
+
 static void result_name(fface_complex_result *res)
 {
+    char num[32];
     result_storage *st = res->storage_;
     const char *f = res->felt_name, *g = res->fake_name;
     switch (res->type) {
@@ -657,8 +668,8 @@ static void result_name(fface_complex_result *res)
         snprintf(st->source, sizeof st->source, "fuzzyface complex qualified --felt %s --with %s", f, g);
         break;
     case FFACE_COMPLEX_MODULATED:
-        snprintf(st->name, sizeof st->name, "%s-modulated-%g", f, res->factor);
-        snprintf(st->source, sizeof st->source, "fuzzyface complex modulated %s --factor %.17g", f, res->factor);
+        snprintf(st->name, sizeof st->name, "%s-modulated-%s", f, exact(res->factor, num, sizeof num));
+        snprintf(st->source, sizeof st->source, "fuzzyface complex modulated %s --factor %s", f, num);
         break;
     }
     if (res->uses_rules) {
@@ -670,7 +681,7 @@ static void result_name(fface_complex_result *res)
             snprintf(st->source + n, sizeof st->source - n, " --seed %lu", res->opts.seed);
         n = strlen(st->source);
         if (res->opts.threshold > 0)
-            snprintf(st->source + n, sizeof st->source - n, " --threshold %.17g", res->opts.threshold);
+            snprintf(st->source + n, sizeof st->source - n, " --threshold %s", exact(res->opts.threshold, num, sizeof num));
     }
 }
 
