@@ -10,6 +10,16 @@ expect_stdout '^  F2 upper_eyelids +felt$'
 expect_status 0 "$FF" complex masked --felt disappointment --fake joy --explain
 golden complex-figure5-explain.txt
 
+# the same from an explicit library and rule folder
+cp "$SRC/datasets/expressions.xml" "$WORK/lib.xml"
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --library "$WORK/lib.xml" --rules "$SRC/rules"
+golden complex-figure5.txt
+# the superposition map moves FAPs between the lip areas: same area names, other FAP sets
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --area-map superposition --format json \
+  -o "$WORK/sup.json"
+expect_status 0 grep -q '"area": "lower_lip",' "$WORK/sup.json"
+expect_status 1 "$FF" complex masked --felt disappointment --fake joy --area-map nosuch
+
 # Figure 6: inhibited contempt, fake sadness
 expect_status 0 "$FF" complex inhibited contempt --explain
 golden complex-figure6-inhibited-contempt.txt
