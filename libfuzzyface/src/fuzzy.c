@@ -494,9 +494,9 @@ int fface_set_format(const fface_set *s, char *buf, size_t n)
 double fface_set_area(const fface_set *s)
 {
     double m = 0;
-    for (unsigned i = 0; i + 1 < s->n; i++)
-        m += (s->p[i + 1].x - s->p[i].x) * (s->p[i].mu + s->p[i + 1].mu);
-    return 0.5 * m;
+    for (unsigned i = 0; i + 1 < s->n; i++)   /* the mean height first: no overflow for huge widths */
+        m += (s->p[i + 1].x - s->p[i].x) * (0.5 * (s->p[i].mu + s->p[i + 1].mu));
+    return m;
 }
 
 enum { MAX_MERGED = 2 * FFACE_SET_MAX_POINTS };
@@ -563,18 +563,18 @@ static void sweep(const fface_set *a, const fface_set *b, double *inter, double 
             /* The edges cross at fraction t of the interval, at height c. */
             double t = d0 / (d0 - d1);
             double c = min2(a0 + t * (a1 - a0), min2(max2(a0, a1), max2(b0, b1)));   /* no rounding above */
-            lo += w * (t * (min2(a0, b0) + c) + (1 - t) * (c + min2(a1, b1)));
-            hi += w * (t * (max2(a0, b0) + c) + (1 - t) * (c + max2(a1, b1)));
+            lo += w * (0.5 * (t * (min2(a0, b0) + c) + (1 - t) * (c + min2(a1, b1))));
+            hi += w * (0.5 * (t * (max2(a0, b0) + c) + (1 - t) * (c + max2(a1, b1))));
             top = max2(top, c);
-        } else {
-            lo += w * (min2(a0, b0) + min2(a1, b1));
-            hi += w * (max2(a0, b0) + max2(a1, b1));
+        } else {   /* mean heights first, as in fface_set_area */
+            lo += w * (0.5 * (min2(a0, b0) + min2(a1, b1)));
+            hi += w * (0.5 * (max2(a0, b0) + max2(a1, b1)));
         }
     }
     if (inter)
-        *inter = 0.5 * lo;
+        *inter = lo;
     if (uni)
-        *uni = 0.5 * hi;
+        *uni = hi;
     if (height)
         *height = top;
 }

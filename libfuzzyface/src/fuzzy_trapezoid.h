@@ -21,14 +21,17 @@ static inline double max2(double x, double y)
     return x > y ? x : y;
 }
 
-/* Integral over s in [0, 1] of |e0 + (e1 - e0) s|. Without a sign change it is the mean |e0 + e1|/2
- * (no division: the common case); with one, (e0^2 + e1^2) / (2 (|e0| + |e1|)), free of
- * cancellation. */
+/* Integral over s in [0, 1] of |e0 + (e1 - e0) s|. Without a sign change it is the mean
+ * (|e0| + |e1|)/2 (no division: the common case); with one, (e0^2 + e1^2) / (2 (|e0| + |e1|)),
+ * written with r = |e0| / (|e0| + |e1|) so that nothing is squared (no overflow for huge x) and
+ * nothing cancels. */
 static inline double abs_integral(double e0, double e1)
 {
+    double m0 = fabs(e0), m1 = fabs(e1);
     if ((e0 >= 0) == (e1 >= 0))
-        return 0.5 * fabs(e0 + e1);
-    return 0.5 * (e0 * e0 + e1 * e1) / (fabs(e0) + fabs(e1));
+        return 0.5 * m0 + 0.5 * m1;
+    double m = m0 + m1, r = m0 / m;
+    return 0.5 * m * (r * r + (1 - r) * (1 - r));
 }
 
 /* M(A ∩ B) for two trapezoids, by the alpha-cuts: the area of min(A,B) is the integral over alpha of
@@ -58,8 +61,9 @@ static inline double trapezoid_intersection(const fface_point *A, const fface_po
     if (e2 < s2 * t)
         t = e2 / s2;
     double hia = d1 - va * t, hib = d2 - vb * t, loa = ua * t, lob = a2 + ub * t;
-    double top = 0.25 * (d1 + d2 + hia + hib) - 0.5 * abs_integral(d1 - d2, hia - hib);
-    double bottom = 0.25 * (a2 + loa + lob) + 0.5 * abs_integral(-a2, loa - lob);
+    /* Means of four terms are summed in quarters, so that they cannot overflow. */
+    double top = 0.25 * d1 + 0.25 * d2 + 0.25 * hia + 0.25 * hib - 0.5 * abs_integral(d1 - d2, hia - hib);
+    double bottom = 0.25 * a2 + 0.25 * loa + 0.25 * lob + 0.5 * abs_integral(-a2, loa - lob);
     return hm * t * max2(top - bottom, 0);
 }
 

@@ -118,7 +118,8 @@ static double ratio_integral(double i0, double i1, double u0, double u1)
     if (fabs(e) < 1e-3)   /* series in e: the closed form below would cancel */
         return (i0 * (1 - e / 2 + e * e / 3 - e * e * e / 4 + e * e * e * e / 5) +
                 di * (0.5 - e / 3 + e * e / 4 - e * e * e / 5 + e * e * e * e / 6)) / u0;
-    return di / du + (i0 - di * u0 / du) * log(u1 / u0) / du;
+    /* Divisions before products: lengths near DBL_MAX must not overflow. */
+    return di / du + (i0 - di * (u0 / du)) * (log(u1 / u0) / du);
 }
 
 struct cuts {
@@ -130,7 +131,8 @@ static void lengths(const struct cuts *c, double alpha, double *inter, double *u
     double la = end_at(&c->la, alpha), ha = end_at(&c->ha, alpha);
     double lb = end_at(&c->lb, alpha), hb = end_at(&c->hb, alpha);
     *inter = fmax(0, fmin(ha, hb) - fmax(la, lb));
-    *uni = (ha - la) + (hb - lb) - *inter;
+    /* The hull of overlapping cuts, else both lengths: never a sum that could overflow needlessly. */
+    *uni = *inter > 0 ? fmax(ha, hb) - fmin(la, lb) : (ha - la) + (hb - lb);
 }
 
 /* Integral of |A∩B|/|A∪B| over the levels [s0, s1], where the orders of the four ends are fixed. */
