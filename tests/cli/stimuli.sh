@@ -25,6 +25,16 @@ expect_status 0 cmp "$WORK/ic.fap" "$WORK/batch/figure6-inhibited-contempt.fap"
 expect_status 0 "$FF" stimuli "$SPEC" -o "$WORK/batch1" --quiet --threads 1
 expect_status 0 diff -r "$WORK/batch" "$WORK/batch1"
 
+# seeded draws of undecided areas (stimulus i uses seed + i): the same batch on 1 and 2 threads
+printf '<stimuli seed="3"><options undecided="random" threshold="0.95"/>\n<pairs type="masked" expressions="disappointment contempt embarrassment"/></stimuli>\n' \
+  > "$WORK/random.xml"
+expect_status 0 "$FF" stimuli "$WORK/random.xml" -o "$WORK/r1" --quiet --threads 1
+expect_status 0 "$FF" stimuli "$WORK/random.xml" -o "$WORK/r2" --quiet --threads 2
+expect_status 0 diff -r "$WORK/r1" "$WORK/r2"
+# (the entry's source says how to make it again; the library writer wraps it, so join the lines)
+tr -s ' \n' ' ' < "$WORK/r1/masked-embarrassment-contempt.xml" > "$WORK/r1-joined"
+expect_status 0 grep -q -- '--undecided random --seed 8 --threshold 0.95' "$WORK/r1-joined"
+
 # the output folder exists: refused, then replaced with --force
 expect_status 1 "$FF" stimuli "$SPEC" -o "$WORK/batch" --quiet
 expect_stderr 'exists'
