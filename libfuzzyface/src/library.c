@@ -115,21 +115,18 @@ static int refuse_dtd(const char *data, size_t len, const char *name, int allow_
 /* A required attribute the schema would only call "failed to validate attributes": name it. */
 static const char *missing_required(xmlNodePtr node)
 {
-    static const char *const required[][5] = {
-        {"library", "name"},        {"expression", "name"},       {"fap", "num"},
-        {"trapezoid", "a", "b", "c"}, {"point", "x", "mu"},       {"map", "name"},
-        {"area", "name", "faps"},
+    static const char *const required[][6] = {
+        {"library", "name"},           {"expression", "name"}, {"fap", "num"}, {"trapezoid", "a", "b", "c", "d"},
+        {"point", "x", "mu"},          {"map", "name"},        {"area", "name", "faps"},
     };
     if (!node || node->type != XML_ELEMENT_NODE)
         return NULL;
     for (size_t i = 0; i < sizeof required / sizeof required[0]; i++) {
         if (strcmp((const char *)node->name, required[i][0]) != 0)
             continue;
-        for (size_t j = 1; j < 5 && required[i][j]; j++)
+        for (size_t j = 1; j < 6 && required[i][j]; j++)
             if (!xmlHasProp(node, (const xmlChar *)required[i][j]))
                 return required[i][j];
-        if (strcmp(required[i][0], "trapezoid") == 0 && !xmlHasProp(node, (const xmlChar *)"d"))
-            return "d";
     }
     return NULL;
 }
