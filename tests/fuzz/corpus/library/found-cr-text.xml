@@ -1,0 +1,6 @@
+<library name="heado_lslrEed">
+  <expression name="a">
+    <source>##########ed</source>
+  </expression>
+  <expression name="b"/>
+</library>
