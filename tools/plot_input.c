@@ -4,7 +4,6 @@
 #include "plot_input.h"
 
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -177,210 +176,23 @@ static int library_matrix(const plot_args *pa, plot_input *in)
     return CLI_OK;
 }
 
-/* One CSV record: fields split at ',' with RFC 4180 quotes. Returns the number of fields
- * (at most cap), or -1 for an unterminated quote. The fields point into line, which is edited. */
-static long csv_split(char *line, char **fields, size_t cap)
-{
-    size_t n = 0;
-    char *p = line;
-    for (;;) {
-        char *out = p, *start = p;
-        if (*p == '"') {
-            p++;
-            for (;;) {
-                if (!*p)
-                    return -1;
-                if (*p == '"' && p[1] == '"') {
-                    *out++ = '"';
-                    p += 2;
-                } else if (*p == '"') {
-                    p++;
-                    break;
-                } else {
-                    *out++ = *p++;
-                }
-            }
-            if (*p && *p != ',')
-                return -1;
-        } else {
-            while (*p && *p != ',')
-                p++;
-            out = p;
-        }
-        char sep = *p;
-        *out = '\0';
-        if (n < cap)
-            fields[n] = start;
-        n++;
-        if (!sep)
-            return (long)n;
-        p++;
-    }
-}
-
-/* Read the next line into a growing buffer without its line end. 0 at end of file. */
-static int read_line(FILE *fp, char **buf, size_t *cap)
-{
-    size_t len = 0;
-    int c;
-    if ((c = fgetc(fp)) == EOF)
-        return 0;
-    do {
-        if (c == '\n')
-            break;
-        if (len + 2 > *cap) {
-            size_t ncap = *cap ? 2 * *cap : 256;
-            char *nb = realloc(*buf, ncap);
-            if (!nb)
-                return -1;
-            *buf = nb;
-            *cap = ncap;
-        }
-        (*buf)[len++] = (char)c;
-    } while ((c = fgetc(fp)) != EOF);
-    if (len > 0 && (*buf)[len - 1] == '\r')
-        len--;
-    if (!*buf && !(*buf = malloc(*cap = 1)))
-        return -1;
-    (*buf)[len] = '\0';
-    return 1;
-}
-
-#define MAX_MATRIX 2000
-
-struct csv_state {
-    const char *path;
-    FILE *fp;
-    char *line;
-    size_t cap;
-    long lineno;
-    char **fields;
-};
-
-static int csv_error(const struct csv_state *cs, const char *fmt, const char *detail)
-{
-    fprintf(stderr, "%s:%ld: ", cs->path, cs->lineno);
-    fprintf(stderr, fmt, detail);
-    fputc('\n', stderr);
-    return CLI_FAIL;
-}
-
-static int csv_next(struct csv_state *cs, long *nf)
-{
-    int got;
-    do {
-        got = read_line(cs->fp, &cs->line, &cs->cap);
-        cs->lineno++;
-    } while (got == 1 && cs->line[strspn(cs->line, " \t")] == '\0');
-    if (got <= 0)
-        return got;
-    *nf = csv_split(cs->line, cs->fields, MAX_MATRIX + 2);
-    return 1;
-}
-
-static int csv_header(struct csv_state *cs, plot_input *in, size_t *nc)
-{
-    long nf = 0;
-    int got = csv_next(cs, &nf);
-    if (got < 0)
-        return csv_error(cs, "%s", "out of memory");
-    if (got == 0)
-        return csv_error(cs, "%s", "empty file: expected a header row of column names");
-    if (nf < 0)
-        return csv_error(cs, "%s", "unterminated quoted field");
-    if (nf < 2 || nf > MAX_MATRIX + 1)
-        return csv_error(cs, "header has %s: expected an empty corner cell and 1..2000 column names",
-                         nf < 2 ? "no column name" : "too many columns");
-    *nc = (size_t)nf - 1;
-    in->col_labels = calloc(*nc, sizeof *in->col_labels);
-    if (!in->col_labels)
-        return csv_error(cs, "%s", "out of memory");
-    in->ncol_labels = *nc;
-    for (size_t j = 0; j < *nc; j++) {
-        if (!cs->fields[j + 1][0])
-            return csv_error(cs, "%s", "a column has an empty name");
-        if (!(in->col_labels[j] = dup(cs->fields[j + 1])))
-            return csv_error(cs, "%s", "out of memory");
-    }
-    return CLI_OK;
-}
-
-/* Rows go into a growing array of values, then into the matrix once their number is known. */
-static int csv_rows(struct csv_state *cs, plot_input *in, size_t nc, double **vals, size_t *nr)
-{
-    size_t cap = 0;
-    long nf;
-    int got;
-    while ((got = csv_next(cs, &nf)) == 1) {
-        char want[64];
-        snprintf(want, sizeof want, "%zu", nc + 1);
-        if (nf < 0)
-            return csv_error(cs, "%s", "unterminated quoted field");
-        if (nf != (long)nc + 1)
-            return csv_error(cs, "row has the wrong number of fields: expected %s (name, then one value per column)", want);
-        if (*nr == MAX_MATRIX)
-            return csv_error(cs, "more than %s rows", "2000");
-        if (*nr == cap) {
-            cap = cap ? 2 * cap : 16;
-            double *nv = realloc(*vals, cap * nc * sizeof **vals);
-            char **nl = realloc(in->row_labels, cap * sizeof *nl);
-            if (nl)
-                in->row_labels = nl;
-            if (!nv || !nl) {
-                if (nv)
-                    *vals = nv;
-                return csv_error(cs, "%s", "out of memory");
-            }
-            *vals = nv;
-        }
-        in->row_labels[*nr] = dup(cs->fields[0]);
-        in->nrow_labels = *nr + 1;
-        if (!in->row_labels[*nr] || !cs->fields[0][0])
-            return csv_error(cs, "%s", !cs->fields[0][0] ? "row has an empty name" : "out of memory");
-        (*nr)++;
-        for (size_t j = 0; j < nc; j++) {
-            double v;
-            if (!cli_parse_double(cs->fields[j + 1], &v))
-                return csv_error(cs, "'%s' is not a finite number", cs->fields[j + 1]);
-            (*vals)[(*nr - 1) * nc + j] = v;
-        }
-    }
-    if (got < 0)
-        return csv_error(cs, "%s", "out of memory");
-    if (*nr == 0)
-        return csv_error(cs, "%s", "no data row after the header");
-    return CLI_OK;
-}
-
 static int csv_matrix(const char *path, plot_input *in)
 {
-    struct csv_state cs = {path, fopen(path, "r"), NULL, 0, 0, malloc((MAX_MATRIX + 2) * sizeof(char *))};
-    if (!cs.fp || !cs.fields) {
-        cli_error("%s: cannot open: %s", path, cs.fp ? "out of memory" : strerror(errno));
-        if (cs.fp)
-            fclose(cs.fp);
-        free(cs.fields);
-        return CLI_FAIL;
-    }
-    size_t nc = 0, nr = 0;
-    double *vals = NULL;
-    int rc = csv_header(&cs, in, &nc);
-    if (rc == CLI_OK)
-        rc = csv_rows(&cs, in, nc, &vals, &nr);
-    if (rc == CLI_OK && !(in->m = gsl_matrix_alloc(nr, nc)))
-        rc = csv_error(&cs, "%s", "out of memory");
-    if (rc == CLI_OK) {
-        for (size_t i = 0; i < nr; i++)
-            for (size_t j = 0; j < nc; j++)
-                gsl_matrix_set(in->m, i, j, vals[i * nc + j]);
-    }
-    free(vals);
-    free(cs.line);
-    free(cs.fields);
-    fclose(cs.fp);
+    fface_error err;
+    fface_error_clear(&err);
+    fface_plot_matrix *pm;
+    if (fface_plot_matrix_load(path, &pm, &err) != FFACE_OK)
+        return cli_report(&err);
+    /* Take the matrix and its labels over; the container goes. */
+    in->m = pm->m;
+    in->row_labels = pm->row_labels;
+    in->col_labels = pm->col_labels;
+    in->nrow_labels = pm->nrow_labels;
+    in->ncol_labels = pm->ncol_labels;
+    free(pm);
     snprintf(in->value_label, sizeof in->value_label, "similarity");
     snprintf(in->title, sizeof in->title, "Similarity: %s", base_name(path));
-    return rc;
+    return CLI_OK;
 }
 
 static int labels_equal(char **a, char **b, size_t n)

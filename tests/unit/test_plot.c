@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <gsl/gsl_rng.h>
 
 #include "fuzzyface/plot.h"
@@ -692,6 +693,94 @@ static void test_membership(void **state)
     fface_expr_free(&b);
 }
 
+/* ---- matrix CSV ---- */
+
+static int read_csv(const char *text, fface_plot_matrix **m, fface_error *err)
+{
+    FILE *fp = fmemopen((void *)text, strlen(text), "r");
+    assert_non_null(fp);
+    int rc = fface_plot_matrix_read_csv(fp, "m.csv", m, err);
+    fclose(fp);
+    return rc;
+}
+
+static void test_matrix_csv(void **state)
+{
+    (void)state;
+    fface_plot_matrix *m = NULL;
+    fface_error err;
+    const char *ok = ",a,\"b, \"\"c\"\"\"\r\n\n  \nr1,1,-2.5e-3\r\n\"r,2\",0.125,7\n";
+    assert_int_equal(read_csv(ok, &m, &err), FFACE_OK);
+    assert_int_equal(m->nrow_labels, 2);
+    assert_int_equal(m->ncol_labels, 2);
+    assert_string_equal(m->col_labels[0], "a");
+    assert_string_equal(m->col_labels[1], "b, \"c\"");
+    assert_string_equal(m->row_labels[1], "r,2");
+    assert_close(gsl_matrix_get(m->m, 0, 1), -0.0025, 0);
+    assert_close(gsl_matrix_get(m->m, 1, 0), 0.125, 0);
+    assert_close(gsl_matrix_get(m->m, 1, 1), 7, 0);
+    fface_plot_matrix_free(m);
+    fface_plot_matrix_free(NULL);
+
+    static const struct {
+        const char *text;
+        int code;
+        long line;
+        const char *msg;
+    } bad[] = {
+        {"", FFACE_EPARSE, 1, "empty file"},
+        {"\n \t\n", FFACE_EPARSE, 3, "empty file"},
+        {"x\n", FFACE_EPARSE, 1, "no column name"},
+        {",a,\n", FFACE_EPARSE, 1, "empty name"},
+        {",a,b\nr,1,2\ns,1\n", FFACE_EPARSE, 3, "expected 3"},
+        {",a\nr,1,2\n", FFACE_EPARSE, 2, "wrong number of fields"},
+        {",a\nr,x\n", FFACE_EPARSE, 2, "'x' is not a finite number"},
+        {",a\nr,\n", FFACE_EPARSE, 2, "'' is not a finite number"},
+        {",a\nr,inf\n", FFACE_EPARSE, 2, "'inf'"},
+        {",a\nr,1e999\n", FFACE_EPARSE, 2, "'1e999'"},
+        {",a\nr,1 \n", FFACE_EPARSE, 2, "'1 '"},
+        {",\"a\n", FFACE_EPARSE, 1, "unterminated quoted field"},
+        {",\"a\"b\n", FFACE_EPARSE, 1, "unterminated quoted field"},
+        {",a\n", FFACE_EPARSE, 2, "no data row"},
+        {",a\n,1\n", FFACE_EPARSE, 2, "row has an empty name"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        m = (fface_plot_matrix *)1;
+        int rc = read_csv(bad[i].text, &m, &err);
+        if (rc != bad[i].code || err.line != bad[i].line || !strstr(err.message, bad[i].msg))
+            fail_msg("case %zu: status %d line %ld message '%s'", i, rc, err.line, err.message);
+        assert_null(m);
+        assert_string_equal(err.file, "m.csv");
+    }
+    /* A NUL byte: binary data. */
+    const char nul[] = ",a\nr,\0\n";
+    FILE *fp = fmemopen((void *)nul, sizeof nul - 1, "r");
+    assert_int_equal(fface_plot_matrix_read_csv(fp, NULL, &m, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "NUL"));
+    assert_string_equal(err.file, "<stream>");
+    fclose(fp);
+    /* Too many columns. */
+    size_t n = 2 + 2 * (FFACE_PLOT_MAX_MATRIX + 1);
+    char *wide = malloc(n + 1);
+    for (size_t i = 0; i + 1 < n; i += 2) {
+        wide[i] = ',';
+        wide[i + 1] = 'c';
+    }
+    wide[n - 1] = '\n';
+    wide[n] = '\0';
+    assert_int_equal(read_csv(wide, &m, &err), FFACE_ERANGE);
+    free(wide);
+    /* Files. */
+    assert_int_equal(fface_plot_matrix_load("/nonexistent/m.csv", &m, &err), FFACE_EIO);
+    assert_non_null(strstr(err.message, "cannot open"));
+    char path[256];
+    assert_non_null(fface_test_tmpfile(ok, strlen(ok), path, sizeof path));
+    assert_int_equal(fface_plot_matrix_load(path, &m, &err), FFACE_OK);
+    assert_int_equal(m->nrow_labels, 2);
+    fface_plot_matrix_free(m);
+    unlink(path);
+}
+
 /* ---- rule bases ---- */
 
 static const char fll_fixture[] =
@@ -774,6 +863,7 @@ int main(void)
         cmocka_unit_test(test_areas),
         cmocka_unit_test(test_membership),
         cmocka_unit_test(test_rules),
+        cmocka_unit_test(test_matrix_csv),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

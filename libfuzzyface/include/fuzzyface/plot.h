@@ -98,6 +98,28 @@ int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *
                        const gsl_permutation *rows, const gsl_permutation *cols, double lo,
                        double hi, const char *value_label, fface_error *err);
 
+/* ---- Labelled matrices from CSV ----
+ * The CSV `fuzzyface similarity` writes: a header row of column names after a corner cell, then
+ * one row per item, its name first; fields may be quoted as in RFC 4180 ("joy, broad", "" for a
+ * quote); LF or CRLF; blank lines ignored; at most FFACE_PLOT_MAX_MATRIX rows and columns. */
+#define FFACE_PLOT_MAX_MATRIX 2000
+
+typedef struct fface_plot_matrix {
+    gsl_matrix *m;                 /* nrow_labels x ncol_labels */
+    char **row_labels, **col_labels;
+    size_t nrow_labels, ncol_labels;
+} fface_plot_matrix;
+
+/* Read a matrix; name labels errors (NULL: "<stream>"). On success *out is the caller's, to free
+ * with fface_plot_matrix_free; on failure NULL. Errors (with name:line): FFACE_EPARSE (empty file,
+ * no column name, an empty name, a row of the wrong width, a value that is not a finite number,
+ * an unterminated quote, a NUL byte, no data row), FFACE_ERANGE (too many rows or columns),
+ * FFACE_EIO, FFACE_ENOMEM. */
+int fface_plot_matrix_read_csv(FILE *fp, const char *name, fface_plot_matrix **out, fface_error *err);
+/* The same from a file (FFACE_EIO when it cannot be opened). */
+int fface_plot_matrix_load(const char *path, fface_plot_matrix **out, fface_error *err);
+void fface_plot_matrix_free(fface_plot_matrix *m);   /* NULL is a no-op */
+
 /* ---- Curves ---- */
 typedef struct fface_plot_series {
     const char *label;          /* legend entry */

@@ -1,0 +1,253 @@
+/* Plot module, matrix input: reading a labelled matrix from CSV (what `fuzzyface similarity`
+ * writes: a header row of column names after a corner cell, then one row per item starting with
+ * its name), with RFC 4180 quoting and file:line errors.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "fuzzyface/plot.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "internal.h"
+
+void fface_plot_matrix_free(fface_plot_matrix *m)
+{
+    if (!m)
+        return;
+    for (size_t i = 0; m->row_labels && i < m->nrow_labels; i++)
+        free(m->row_labels[i]);
+    for (size_t j = 0; m->col_labels && j < m->ncol_labels; j++)
+        free(m->col_labels[j]);
+    free(m->row_labels);
+    free(m->col_labels);
+    gsl_matrix_free(m->m);
+    free(m);
+}
+
+struct csv {
+    FILE *fp;
+    const char *name;
+    char *line;
+    size_t cap;
+    long lineno;
+    char **fields;          /* FFACE_PLOT_MAX_MATRIX + 2 slots */
+    fface_error *err;
+};
+
+static int csv_fail(struct csv *cs, int code, const char *msg, const char *detail)
+{
+    return fface_error_set(cs->err, code, cs->name, cs->lineno, 0, msg, detail);
+}
+
+/* The next line without its line end (LF or CRLF) in cs->line. 1 read, 0 end of file, or an
+ * error status (negative of FFACE_ENOMEM / FFACE_EIO). */
+static int read_line(struct csv *cs)
+{
+    size_t len = 0;
+    int c = fgetc(cs->fp);
+    if (c == EOF)
+        return ferror(cs->fp) ? -FFACE_EIO : 0;
+    for (; c != EOF && c != '\n'; c = fgetc(cs->fp)) {
+        if (len + 2 > cs->cap) {
+            size_t ncap = cs->cap ? 2 * cs->cap : 256;
+            char *nb = realloc(cs->line, ncap);
+            if (!nb)
+                return -FFACE_ENOMEM;
+            cs->line = nb;
+            cs->cap = ncap;
+        }
+        if (c == '\0')
+            return -FFACE_EPARSE;
+        cs->line[len++] = (char)c;
+    }
+    if (ferror(cs->fp))
+        return -FFACE_EIO;
+    if (!cs->line && !(cs->line = malloc(cs->cap = 1)))
+        return -FFACE_ENOMEM;
+    if (len > 0 && cs->line[len - 1] == '\r')
+        len--;
+    cs->line[len] = '\0';
+    return 1;
+}
+
+/* Split cs->line at commas with RFC 4180 quotes, in place. The number of fields (only the first
+ * FFACE_PLOT_MAX_MATRIX + 2 are kept), or -1 for a quote that is not closed properly. */
+static long split(struct csv *cs)
+{
+    size_t n = 0;
+    char *p = cs->line;
+    for (;;) {
+        char *start = p, *out = p;
+        if (*p == '"') {
+            for (p++;; p++) {
+                if (!*p)
+                    return -1;
+                if (*p == '"' && p[1] != '"')
+                    break;
+                if (*p == '"')
+                    p++;   /* "" stands for one quote */
+                *out++ = *p;
+            }
+            p++;
+            if (*p && *p != ',')
+                return -1;
+        } else {
+            p += strcspn(p, ",");
+            out = p;
+        }
+        char sep = *p;
+        *out = '\0';
+        if (n < FFACE_PLOT_MAX_MATRIX + 2)
+            cs->fields[n] = start;
+        n++;
+        if (!sep)
+            return (long)n;
+        p++;
+    }
+}
+
+/* The next non-blank record: 1 and its field count in *nf, 0 at end of file, or a status. */
+static int next_record(struct csv *cs, long *nf)
+{
+    int got;
+    do {
+        got = read_line(cs);
+        cs->lineno++;
+    } while (got == 1 && cs->line[strspn(cs->line, " \t")] == '\0');
+    if (got == -FFACE_EPARSE)
+        return csv_fail(cs, FFACE_EPARSE, "%s", "binary data (a NUL byte)");
+    if (got < 0)
+        return csv_fail(cs, -got, "%s", got == -FFACE_EIO ? "read error" : "out of memory");
+    if (got == 0)
+        return 0;
+    *nf = split(cs);
+    if (*nf < 0)
+        return csv_fail(cs, FFACE_EPARSE, "%s", "unterminated quoted field");
+    return 1;
+}
+
+static int read_header(struct csv *cs, fface_plot_matrix *m)
+{
+    long nf = 0;
+    int got = next_record(cs, &nf);
+    if (got == 0)
+        return csv_fail(cs, FFACE_EPARSE, "%s", "empty file: expected a header row of column names");
+    if (got != 1)
+        return got;
+    if (nf < 2)
+        return csv_fail(cs, FFACE_EPARSE, "%s", "the header has no column name: expected a corner cell, then the names");
+    if (nf > FFACE_PLOT_MAX_MATRIX + 1)
+        return csv_fail(cs, FFACE_ERANGE, "more than %s columns", "2000");
+    size_t nc = (size_t)nf - 1;
+    if (!(m->col_labels = calloc(nc, sizeof *m->col_labels)))
+        return csv_fail(cs, FFACE_ENOMEM, "%s", "out of memory");
+    m->ncol_labels = nc;
+    for (size_t j = 0; j < nc; j++) {
+        if (!cs->fields[j + 1][0])
+            return csv_fail(cs, FFACE_EPARSE, "%s", "a column has an empty name");
+        if (!(m->col_labels[j] = fface_strdup(cs->fields[j + 1])))
+            return csv_fail(cs, FFACE_ENOMEM, "%s", "out of memory");
+    }
+    return FFACE_OK;
+}
+
+/* Grow the row arrays to hold row `need`. */
+static int grow_rows(struct csv *cs, fface_plot_matrix *m, double **vals, size_t *cap, size_t need)
+{
+    if (need < *cap)
+        return FFACE_OK;
+    size_t ncap = *cap ? 2 * *cap : 16, nc = m->ncol_labels;
+    double *nv = realloc(*vals, ncap * nc * sizeof **vals);
+    if (nv)
+        *vals = nv;
+    char **nl = realloc(m->row_labels, ncap * sizeof *nl);
+    if (nl)
+        m->row_labels = nl;
+    if (!nv || !nl)
+        return csv_fail(cs, FFACE_ENOMEM, "%s", "out of memory");
+    *cap = ncap;
+    return FFACE_OK;
+}
+
+static int read_row(struct csv *cs, fface_plot_matrix *m, long nf, double *vals)
+{
+    size_t nc = m->ncol_labels;
+    if (nf != (long)nc + 1) {
+        char want[32];
+        snprintf(want, sizeof want, "%zu", nc + 1);
+        return csv_fail(cs, FFACE_EPARSE, "row has the wrong number of fields: expected %s (a name, then one value per column)",
+                        want);
+    }
+    if (!cs->fields[0][0])
+        return csv_fail(cs, FFACE_EPARSE, "%s", "row has an empty name");
+    for (size_t j = 0; j < nc; j++) {
+        const char *f = cs->fields[j + 1];
+        char *end;
+        errno = 0;
+        double v = strtod(f, &end);
+        if (!*f || *end || errno == ERANGE || !isfinite(v))
+            return csv_fail(cs, FFACE_EPARSE, "'%.100s' is not a finite number", f);
+        vals[j] = v;
+    }
+    if (!(m->row_labels[m->nrow_labels] = fface_strdup(cs->fields[0])))
+        return csv_fail(cs, FFACE_ENOMEM, "%s", "out of memory");
+    m->nrow_labels++;
+    return FFACE_OK;
+}
+
+static int read_rows(struct csv *cs, fface_plot_matrix *m, double **vals)
+{
+    size_t cap = 0;
+    long nf = 0;
+    int got, rc;
+    while ((got = next_record(cs, &nf)) == 1) {
+        if (m->nrow_labels == FFACE_PLOT_MAX_MATRIX)
+            return csv_fail(cs, FFACE_ERANGE, "more than %s rows", "2000");
+        if ((rc = grow_rows(cs, m, vals, &cap, m->nrow_labels)) != FFACE_OK ||
+            (rc = read_row(cs, m, nf, *vals + m->nrow_labels * m->ncol_labels)) != FFACE_OK)
+            return rc;
+    }
+    if (got != 0)
+        return got;
+    if (m->nrow_labels == 0)
+        return csv_fail(cs, FFACE_EPARSE, "%s", "no data row after the header");
+    return FFACE_OK;
+}
+
+int fface_plot_matrix_read_csv(FILE *fp, const char *name, fface_plot_matrix **out, fface_error *err)
+{
+    *out = NULL;
+    fface_plot_matrix *m = calloc(1, sizeof *m);
+    struct csv cs = {fp, name ? name : "<stream>", NULL, 0, 0, malloc((FFACE_PLOT_MAX_MATRIX + 2) * sizeof(char *)), err};
+    double *vals = NULL;
+    int rc = m && cs.fields ? read_header(&cs, m) : fface_error_set(err, FFACE_ENOMEM, cs.name, 0, 0, "out of memory");
+    if (rc == FFACE_OK)
+        rc = read_rows(&cs, m, &vals);
+    if (rc == FFACE_OK && !(m->m = gsl_matrix_alloc(m->nrow_labels, m->ncol_labels)))
+        rc = fface_error_set(err, FFACE_ENOMEM, cs.name, 0, 0, "out of memory");
+    if (rc == FFACE_OK)
+        for (size_t i = 0; i < m->nrow_labels; i++)
+            for (size_t j = 0; j < m->ncol_labels; j++)
+                gsl_matrix_set(m->m, i, j, vals[i * m->ncol_labels + j]);
+    free(vals);
+    free(cs.line);
+    free(cs.fields);
+    if (rc != FFACE_OK) {
+        fface_plot_matrix_free(m);
+        return rc;
+    }
+    *out = m;
+    return FFACE_OK;
+}
+
+int fface_plot_matrix_load(const char *path, fface_plot_matrix **out, fface_error *err)
+{
+    *out = NULL;
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+    int rc = fface_plot_matrix_read_csv(fp, path, out, err);
+    fclose(fp);
+    return rc;
+}
