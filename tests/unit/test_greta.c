@@ -238,6 +238,26 @@ static void test_au_declared_twice(void **state)
     unlink(aus);
 }
 
+/* The 2007 layout wraps declarations and expressions in <declaration> / <implementation>; one file
+ * can hold both. */
+static void test_2007_layout(void **state)
+{
+    (void)state;
+    char both[256];
+    const char *text = "<facelibrary><declaration/><declaration><actiondeclaration name='AU1'>"
+                       "<fap num='31' value='80'/></actiondeclaration></declaration>"
+                       "<implementation><expression instance='brow'><action name='AU1' intensity='0.25'/>"
+                       "</expression><expression instance='none'/></implementation><implementation/></facelibrary>";
+    fface_greta_sources src = {.faces = tmp(text, both, sizeof both), .aus = both};
+    fface_library *lib;
+    fface_error err;
+    assert_int_equal(fface_greta_import(&src, &lib, &err), FFACE_OK);
+    assert_int_equal(lib->n, 2);
+    assert_close(fap(lib, "brow", 31), 20, 0);   /* 80 * 0.25 */
+    fface_library_free(lib);
+    unlink(both);
+}
+
 /* The real Greta 2.0 libraries. Every <expression> of facelibrary.xml comes out, and three of them
  * carry the values worked out by hand from aulibrary.xml:
  *  joy = AU6 + AU12 (intensity 1): AU6 gives 21,22: 100; 39,40: -100; 41,42: 400. AU12 gives 4: -74,
@@ -319,6 +339,7 @@ int main(void)
         cmocka_unit_test(test_fallback_libraries),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_au_declared_twice),
+        cmocka_unit_test(test_2007_layout),
         cmocka_unit_test(test_greta_corpus),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
