@@ -72,7 +72,7 @@ static double run_direct(const fface_complex *ctx, const fface_library *lib, con
         fface_complex_workspace *ws = fface_complex_workspace_alloc(ctx);
         fface_complex_result *res = fface_complex_result_alloc();
 #ifdef FFACE_HAVE_OPENMP
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 2)
 #endif
         for (size_t i = 0; i < lib->n; i++)
             for (size_t j = 0; j < lib->n; j++)
@@ -104,7 +104,7 @@ static double run_profiles(const fface_complex *ctx, const fface_library *lib, c
         for (size_t i = 0; i < lib->n; i++)
             fface_complex_profile_compute(ctx, &lib->expr[i], o, ws, &prof[i], NULL);
 #ifdef FFACE_HAVE_OPENMP
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 2)
 #endif
         for (size_t i = 0; i < lib->n; i++)
             for (size_t j = 0; j < lib->n; j++)
