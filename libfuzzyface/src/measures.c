@@ -118,8 +118,13 @@ static double ratio_integral(double i0, double i1, double u0, double u1)
     if (fabs(e) < 1e-3)   /* series in e: the closed form below would cancel */
         return (i0 * (1 - e / 2 + e * e / 3 - e * e * e / 4 + e * e * e * e / 5) +
                 di * (0.5 - e / 3 + e * e / 4 - e * e * e / 5 + e * e * e * e / 6)) / u0;
-    /* Divisions before products: lengths near DBL_MAX must not overflow. */
-    return di / du + (i0 - di * (u0 / du)) * (log(u1 / u0) / du);
+    /* Divisions before products: lengths near DBL_MAX must not overflow. k = 0 when the ratio is
+     * constant (A against itself): skip the logarithm then, which may be infinite. */
+    double k = i0 - di * (u0 / du);
+    if (k == 0)
+        return di / du;
+    double q = u1 / u0, ln = q > 0 && isfinite(q) ? log(q) : log(u1) - log(u0);   /* q under/overflows */
+    return di / du + k * (ln / du);
 }
 
 struct cuts {
