@@ -332,7 +332,7 @@ static void put_name(sim_run *r, const char *name)
 static void put_number(sim_run *r, double x)
 {
     char buf[64];
-    int len = snprintf(buf, sizeof buf, "%.*f", r->precision, x);
+    int len = fface_similarity_format(x, r->precision, buf, sizeof buf);
     put(r, buf, (size_t)len);
 }
 

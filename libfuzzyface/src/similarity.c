@@ -5,6 +5,7 @@
 #include "fuzzyface/similarity.h"
 
 #include <errno.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -445,6 +446,40 @@ double fface_similarity_truncate(double x, int decimals)
     if (fabs(y - r) <= 1e-9 * fmax(1.0, fabs(y)))
         return r / scale;
     return floor(y) / scale;
+}
+
+/* ---- Formatting ---- */
+
+int fface_similarity_format(double x, int decimals, char *buf, size_t n)
+{
+    static const double scale[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+    if (decimals < 0)
+        decimals = 0;
+    double m = fabs(x) * (decimals <= 8 ? scale[decimals] : 0);
+    /* Below 1e9 the product is within 2e-7 of the exact |x| * 10^d, so unless the fraction is that
+     * close to 1/2 the rounding of the exact value (what printf does) is the rounding of m. */
+    if (decimals > 8 || !(m < 1e9) || n < 32 || fabs(m - floor(m) - 0.5) < 1e-6)
+        return snprintf(buf, n, "%.*f", decimals, x);
+    uint64_t q = (uint64_t)m + (m - floor(m) > 0.5);
+    uint64_t unit = (uint64_t)scale[decimals];
+    char *p = buf;
+    if (signbit(x))
+        *p++ = '-';
+    char digits[24];
+    int nd = 0;
+    for (uint64_t ip = q / unit; nd == 0 || ip > 0; ip /= 10)
+        digits[nd++] = (char)('0' + ip % 10);
+    while (nd > 0)
+        *p++ = digits[--nd];
+    if (decimals > 0) {
+        uint64_t frac = q % unit;
+        *p++ = '.';
+        for (int i = decimals - 1; i >= 0; i--, frac /= 10)
+            p[i] = (char)('0' + frac % 10);
+        p += decimals;
+    }
+    *p = '\0';
+    return (int)(p - buf);
 }
 
 /* ---- Nearest neighbours ---- */

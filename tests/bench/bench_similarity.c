@@ -114,8 +114,10 @@ static int on_row(const fface_sim_row *row, void *user)
         len = (size_t)snprintf(s->buf, s->cap, "%s", s->lib->expr[row->row].name);
     for (size_t j = 0; j < row->ncols; j++) {
         s->checksum += row->sim[j];
-        if (s->fp)
-            len += (size_t)snprintf(s->buf + len, s->cap - len, ",%.4f", row->sim[j]);
+        if (s->fp) {
+            s->buf[len++] = ',';
+            len += (size_t)fface_similarity_format(row->sim[j], 4, s->buf + len, s->cap - len);
+        }
     }
     if (s->fp) {
         s->buf[len++] = '\n';

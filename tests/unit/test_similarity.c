@@ -603,6 +603,41 @@ static void test_nearest(void **state)
     assert_int_equal(fface_similarity_nearest(sim, 1, 4, 0, idx), 0);
 }
 
+/* The fast path must print exactly what printf prints, ties and all. */
+static void test_format_matches_printf(void **state)
+{
+    (void)state;
+    char want[64], got[64];
+    static const double special[] = {0, -0.0, 1, 0.5, 0.125, 0.00005, 0.99995, 0.41565656565656567, 2.5,
+                                     -0.00001, 1e-300, 123456.789, 1e10, 0.1 + 0.2};
+    for (size_t i = 0; i < sizeof special / sizeof special[0]; i++)
+        for (int d = 0; d <= 10; d++) {
+            int lw = snprintf(want, sizeof want, "%.*f", d, special[i]);
+            int lg = fface_similarity_format(special[i], d, got, sizeof got);
+            if (lw != lg || strcmp(want, got) != 0)
+                fail_msg("%.17g with %d decimals: '%s', printf '%s'", special[i], d, got, want);
+        }
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 7);
+    for (int i = 0; i < 200000; i++) {
+        double x = gsl_rng_uniform(rng);
+        if (i % 4 == 1)
+            x = floor(x * 1e4) / 1e4 + 0.00005;   /* near the ties of 4 decimals */
+        else if (i % 4 == 2)
+            x = (x - 0.5) * 2000;
+        int d = (int)(i % 9);
+        snprintf(want, sizeof want, "%.*f", d, x);
+        fface_similarity_format(x, d, got, sizeof got);
+        if (strcmp(want, got) != 0)
+            fail_msg("%.17g with %d decimals: '%s', printf '%s'", x, d, got, want);
+    }
+    gsl_rng_free(rng);
+    /* A short buffer goes through snprintf, which truncates. */
+    char small[4];
+    assert_int_equal(fface_similarity_format(0.4157, 4, small, sizeof small), 6);
+    assert_string_equal(small, "0.4");
+}
+
 /* ---- Options ---- */
 
 static void test_fapset_parse(void **state)
@@ -748,6 +783,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_matrix_matches_pairs, lib_setup, lib_teardown),
         cmocka_unit_test_setup_teardown(test_matrix_stops_and_fails, lib_setup, lib_teardown),
         cmocka_unit_test(test_nearest),
+        cmocka_unit_test(test_format_matches_printf),
         cmocka_unit_test(test_fapset_parse),
         cmocka_unit_test(test_unused_list),
         cmocka_unit_test(test_set_measure),

@@ -117,6 +117,12 @@ size_t fface_similarity_nearest(const double *sim, size_t n, size_t k, size_t ex
  * 0.3 gives 0.3, not 0.2999. */
 double fface_similarity_truncate(double x, int decimals);
 
+/* Write x with `decimals` digits after the point into buf (size n): the same characters as
+ * snprintf("%.*f"), correctly rounded, several times faster for the values of a similarity table
+ * (|x| * 10^decimals below 1e9; others, and values within 1e-6 of a rounding tie, go through
+ * snprintf). Returns the length, as snprintf does. */
+int fface_similarity_format(double x, int decimals, char *buf, size_t n);
+
 #ifdef __cplusplus
 }
 #endif
