@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_statistics_double.h>
 
 #include "plot_internal.h"
@@ -398,19 +399,23 @@ static int check_distances(const gsl_matrix *d, const gsl_permutation *order, ff
     return FFACE_OK;
 }
 
-/* The closest pair of live clusters; strict comparison keeps the first (smallest) pair on ties. */
+/* The closest pair of live clusters; strict comparison keeps the first (smallest) pair on ties.
+ * The first live pair is the starting point, so distances that overflowed to infinity still give
+ * a pair of live clusters. */
 static void closest_pair(const gsl_matrix *d, const unsigned char *live, size_t *bi, size_t *bj)
 {
-    double best = INFINITY;
+    double best = 0;
+    int found = 0;
     size_t n = d->size1;
     for (size_t i = 0; i < n; i++) {
         if (!live[i])
             continue;
         for (size_t j = i + 1; j < n; j++)
-            if (live[j] && gsl_matrix_get(d, i, j) < best) {
+            if (live[j] && (!found || gsl_matrix_get(d, i, j) < best)) {
                 best = gsl_matrix_get(d, i, j);
                 *bi = i;
                 *bj = j;
+                found = 1;
             }
     }
 }
@@ -482,24 +487,29 @@ static int check_values(const gsl_matrix *m, fface_error *err)
     return FFACE_OK;
 }
 
-/* Euclidean distances between the rows of m (by_rows) or between its columns. */
+/* Euclidean distances between the rows of m (by_rows) or between its columns. gsl_blas_dnrm2
+ * scales as it sums, so large values do not overflow before the square root. */
 static gsl_matrix *profile_distances(const gsl_matrix *m, int by_rows)
 {
     size_t n = by_rows ? m->size1 : m->size2, len = by_rows ? m->size2 : m->size1;
     gsl_matrix *d = gsl_matrix_calloc(n, n);
-    if (!d)
+    gsl_vector *diff = gsl_vector_alloc(len);
+    if (!d || !diff) {
+        gsl_matrix_free(d);
+        gsl_vector_free(diff);
         return NULL;
+    }
     for (size_t a = 0; a < n; a++)
         for (size_t b = a + 1; b < n; b++) {
-            double sum = 0;
-            for (size_t k = 0; k < len; k++) {
-                double diff = by_rows ? gsl_matrix_get(m, a, k) - gsl_matrix_get(m, b, k)
-                                      : gsl_matrix_get(m, k, a) - gsl_matrix_get(m, k, b);
-                sum += diff * diff;
-            }
-            gsl_matrix_set(d, a, b, sqrt(sum));
-            gsl_matrix_set(d, b, a, sqrt(sum));
+            gsl_vector_const_view va = by_rows ? gsl_matrix_const_row(m, a) : gsl_matrix_const_column(m, a);
+            gsl_vector_const_view vb = by_rows ? gsl_matrix_const_row(m, b) : gsl_matrix_const_column(m, b);
+            gsl_vector_memcpy(diff, &va.vector);
+            gsl_vector_sub(diff, &vb.vector);
+            double dist = gsl_blas_dnrm2(diff);
+            gsl_matrix_set(d, a, b, dist);
+            gsl_matrix_set(d, b, a, dist);
         }
+    gsl_vector_free(diff);
     return d;
 }
 
@@ -521,7 +531,8 @@ static int order_symmetric(const gsl_matrix *m, gsl_permutation *rows, gsl_permu
         return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "no memory for %zu x %zu distances", n, n);
     for (size_t i = 0; i < n; i++)
         for (size_t j = i + 1; j < n; j++) {
-            double v = top - 0.5 * (gsl_matrix_get(m, i, j) + gsl_matrix_get(m, j, i));
+            /* Halves first: m_ij + m_ji could overflow. */
+            double v = top - (0.5 * gsl_matrix_get(m, i, j) + 0.5 * gsl_matrix_get(m, j, i));
             gsl_matrix_set(d, i, j, v);
             gsl_matrix_set(d, j, i, v);
         }

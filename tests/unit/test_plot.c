@@ -346,6 +346,37 @@ static void test_cluster_matches_definition(void **state)
     gsl_rng_free(r);
 }
 
+/* Distances that overflow (found by fuzzing: a value of 1e163 squared is infinite) still give a
+ * permutation, and rows of huge values are still ordered by their (scaled) Euclidean distance. */
+static void test_cluster_infinite(void **state)
+{
+    (void)state;
+    gsl_matrix *d = gsl_matrix_alloc(3, 3);
+    gsl_matrix_set_all(d, INFINITY);
+    gsl_permutation *p = gsl_permutation_alloc(3);
+    double h[2];
+    assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+    for (size_t i = 0; i < 3; i++)
+        assert_int_equal(gsl_permutation_get(p, i), i);
+    assert_true(isinf(h[0]) && isinf(h[1]));
+    gsl_matrix_free(d);
+
+    gsl_matrix *m = gsl_matrix_alloc(3, 2);
+    const double v[3][2] = {{1e163, 0}, {0, 0}, {1.5e163, 0}};
+    for (size_t i = 0; i < 3; i++)
+        for (size_t j = 0; j < 2; j++)
+            gsl_matrix_set(m, i, j, v[i][j]);
+    gsl_permutation *c = gsl_permutation_alloc(2);
+    assert_int_equal(fface_plot_heatmap_order(m, 0, p, c, NULL), FFACE_OK);
+    /* Rows 0 and 2 are 5e162 apart, row 1 is 1e163 from row 0: {0, 2} then 1. */
+    assert_int_equal(gsl_permutation_get(p, 0), 0);
+    assert_int_equal(gsl_permutation_get(p, 1), 2);
+    assert_int_equal(gsl_permutation_get(p, 2), 1);
+    gsl_matrix_free(m);
+    gsl_permutation_free(p);
+    gsl_permutation_free(c);
+}
+
 static void test_cluster_errors(void **state)
 {
     (void)state;
@@ -854,6 +885,7 @@ int main(void)
         cmocka_unit_test(test_set_rows_match_exact_areas),
         cmocka_unit_test(test_cluster_by_hand),
         cmocka_unit_test(test_cluster_matches_definition),
+        cmocka_unit_test(test_cluster_infinite),
         cmocka_unit_test(test_cluster_errors),
         cmocka_unit_test(test_heatmap_order),
         cmocka_unit_test(test_heatmap_script),
