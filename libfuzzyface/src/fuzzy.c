@@ -27,6 +27,9 @@ int fface_set_validate(const fface_set *s, fface_error *err)
         const fface_point *q = &s->p[i];
         if (!isfinite(q->x) || !isfinite(q->mu))
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "point %u is not finite", i + 1);
+        if (fabs(q->x) > FFACE_SET_MAX_X)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "point %u: x = %.17g is beyond +-1e300",
+                                   i + 1, q->x);
         if (q->mu < 0 || q->mu > 1)
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
                                    "point %u: membership %.17g is outside [0, 1]", i + 1, q->mu);
@@ -62,6 +65,8 @@ int fface_set_trapezoid(fface_set *s, double a, double b, double c, double d, do
     if (!(a <= b && b <= c && c <= d))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
                                "trapezoid needs a <= b <= c <= d, got %.17g %.17g %.17g %.17g", a, b, c, d);
+    if (fabs(a) > FFACE_SET_MAX_X || fabs(d) > FFACE_SET_MAX_X)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "abscissae beyond +-1e300 (%.17g, %.17g)", a, d);
     if (!(h > 0 && h <= 1))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "height must be in (0, 1], got %.17g", h);
     s->n = 4;
@@ -240,7 +245,7 @@ int fface_set_scale(fface_set *s, double factor)
         /* A negative factor reverses the order of the abscissae: write the points back to front. */
         const fface_point *q = &s->p[factor < 0 ? n - 1 - i : i];
         t.p[i] = (fface_point){q->x * factor, q->mu};
-        if (!isfinite(t.p[i].x))
+        if (!(fabs(t.p[i].x) <= FFACE_SET_MAX_X))
             return FFACE_EINVAL;
         if (t.p[i].x == 0)
             t.p[i].x = 0;   /* no -0 from a mirror */
@@ -256,7 +261,7 @@ int fface_set_shift(fface_set *s, double dx)
     fface_set t = *s;
     for (unsigned i = 0; i < s->n; i++) {
         t.p[i].x = s->p[i].x + dx;
-        if (!isfinite(t.p[i].x))
+        if (!(fabs(t.p[i].x) <= FFACE_SET_MAX_X))
             return FFACE_EINVAL;
     }
     *s = t;
@@ -586,7 +591,7 @@ void fface_set_areas(const fface_set *a, const fface_set *b, double *inter, doub
         if (inter)
             *inter = i;
         if (uni)
-            *uni = trapezoid_area(a->p) + trapezoid_area(b->p) - i;
+            *uni = trapezoid_area(a->p) + (trapezoid_area(b->p) - i);
         return;
     }
     sweep(a, b, inter, uni, NULL);

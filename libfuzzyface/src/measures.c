@@ -29,7 +29,7 @@ double fface_resemblance(const fface_set *a, const fface_set *b)
     double inter, uni;
     if (is_trapezoid(a) & is_trapezoid(b)) {   /* the hot path, inlined */
         inter = trapezoid_intersection(a->p, b->p);
-        uni = trapezoid_area(a->p) + trapezoid_area(b->p) - inter;
+        uni = trapezoid_area(a->p) + (trapezoid_area(b->p) - inter);
     } else {
         fface_set_areas(a, b, &inter, &uni);
     }
@@ -60,9 +60,9 @@ double fface_inclusion(const fface_set *a, const fface_set *b)
 /* Since |a - b| = max(a, b) - min(a, b), M(|A-B|) = M(A) + M(B) - 2 M(A∩B). */
 double fface_hamming(const fface_set *a, const fface_set *b)
 {
-    double total = fface_set_area(a) + fface_set_area(b);
-    if (total > 0)
-        return clamp_unit(2 * fface_set_area_min(a, b) / total);
+    double mean = 0.5 * fface_set_area(a) + 0.5 * fface_set_area(b);
+    if (mean > 0)
+        return clamp_unit(fface_set_area_min(a, b) / mean);
     return clamp_unit(2 * fface_consistency(a, b) / (fface_set_height(a) + fface_set_height(b)));
 }
 

@@ -3,8 +3,8 @@
  * no leak, no undefined behaviour" it checks properties of what was accepted:
  *   - a parsed set is valid, and format + parse gives back exactly the same points;
  *   - its area, the areas of min and max with itself and with a fixed trapezoid, and every measure
- *     are finite, the measures in [0, 1] (consistency = height against itself, 1 for the others),
- *     M(A∩B) + M(A∪B) = M(A) + M(B);
+ *     are finite (abscissae are within +-1e300), the measures in [0, 1] (consistency = height
+ *     against itself, 1 for the others), M(A∩B) + M(A∪B) = M(A) + M(B);
  *   - a parsed OWA spec formats back to a spec that parses to the same operator, and its weights for
  *     a few lengths sum to 1 with an orness in [0, 1].
  * A broken property aborts, which libFuzzer reports as a crash.
@@ -46,15 +46,14 @@ static void check_set(const fface_set *s)
     for (int k = 0; k < 2; k++) {
         double inter = fface_set_area_min(s, others[k]), uni = fface_set_area_max(s, others[k]);
         double mo = fface_set_area(others[k]);
-        /* Huge abscissae overflow the areas to inf; the identity holds only when they are finite. */
-        if (isfinite(uni) && isfinite(m + mo))
-            CHECK(close_enough(inter + uni, m + mo));
+        /* Abscissae within +-1e300 keep every area and sum finite. */
+        CHECK(isfinite(inter) && isfinite(uni) && inter >= 0 && inter <= uni);
+        CHECK(close_enough(inter + uni, m + mo));
         for (size_t i = 0; i < fface_measure_count(); i++) {
             const fface_measure *x = fface_measure_at(i);
             double v = x->fn(s, others[k]);
-            if (isfinite(uni) && isfinite(m + mo))
-                CHECK(v >= 0 && v <= 1);
-            if (k == 0 && isfinite(m))
+            CHECK(v >= 0 && v <= 1);
+            if (k == 0)
                 CHECK(close_enough(v, x->fn == fface_consistency ? fface_set_height(s) : 1));
         }
     }

@@ -68,6 +68,12 @@ static void test_constructors_reject_bad_arguments(void **state)
     assert_non_null(strstr(err.message, "interval"));
     assert_int_equal(fface_set_interval(&s, -INFINITY, 1, &err), FFACE_EINVAL);
     assert_int_equal(fface_set_singleton(&s, NAN, &err), FFACE_EINVAL);
+    assert_int_equal(fface_set_trapezoid(&s, -1e301, 0, 1, 2, 1, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "beyond +-1e300"));
+    assert_int_equal(fface_set_singleton(&s, 2e300, &err), FFACE_EINVAL);
+    assert_int_equal(fface_set_trapezoid(&s, -1e300, 0, 1, 1e300, 1, &err), FFACE_OK);
+    assert_true(isfinite(fface_set_area(&s)));
+    fface_set_singleton(&s, 9, NULL);
     assert_true(fface_set_equal(&s, &before));   /* failures leave the set alone */
 }
 
@@ -84,9 +90,10 @@ static void test_polyline_validation(void **state)
     fface_point many[13] = {{0, 1}};
     assert_int_equal(fface_set_polyline(&s, many, 13, &err), FFACE_EINVAL);
     fface_point cases[][2] = {{{0, 0.5}, {NAN, 0.5}}, {{0, 0.5}, {1, INFINITY}}, {{0, -0.1}, {1, 0.5}},
-                              {{0, 0.5}, {1, 1.25}}, {{1, 0.5}, {0, 0.5}}, {{0, 0}, {1, 0}}};
+                              {{0, 0.5}, {1, 1.25}}, {{1, 0.5}, {0, 0.5}}, {{0, 0}, {1, 0}},
+                              {{0, 0.5}, {1.5e300, 0.5}}};
     const char *why[] = {"not finite", "not finite", "outside [0, 1]", "outside [0, 1]", "less than the previous",
-                         "empty set"};
+                         "empty set", "beyond +-1e300"};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         assert_int_equal(fface_set_polyline(&s, cases[i], 2, &err), FFACE_EINVAL);
         assert_non_null(strstr(err.message, why[i]));
@@ -171,6 +178,8 @@ static void test_parse_errors(void **state)
     expect_parse_error("triangle  0 2 1", FFACE_EINVAL, 11, "a <= b <= c");
     expect_parse_error("Rectangle 4 2", FFACE_EINVAL, 11, "a <= b");
     expect_parse_error("Trapezoid 0 1 2 3 1.5", FFACE_EINVAL, 11, "height");
+    expect_parse_error("Trapezoid 0 1 2 1e301", FFACE_EINVAL, 11, "beyond +-1e300");
+    expect_parse_error("Discrete 0 1 -2e300 1", FFACE_EINVAL, 10, "beyond +-1e300");
     expect_parse_error("Discrete 0 0 1 2", FFACE_EINVAL, 10, "outside [0, 1]");
     expect_parse_error("Discrete 1 1 0 1", FFACE_EINVAL, 10, "less than the previous");
     expect_parse_error("Discrete 0 0 1 0", FFACE_EINVAL, 10, "empty set");
@@ -325,10 +334,11 @@ static void test_scale_and_shift(void **state)
     t = s;
     assert_int_equal(fface_set_scale(&s, NAN), FFACE_EINVAL);
     assert_int_equal(fface_set_scale(&s, 1e308), FFACE_EINVAL);   /* 18e308 overflows */
+    assert_int_equal(fface_set_scale(&s, 1e299), FFACE_EINVAL);   /* 1.8e300: beyond the limit */
     assert_int_equal(fface_set_shift(&s, INFINITY), FFACE_EINVAL);
     assert_true(fface_set_equal(&s, &t));
-    fface_set big = parse_ok("Singleton 1e308");
-    assert_int_equal(fface_set_shift(&big, 1e308), FFACE_EINVAL);
+    fface_set big = parse_ok("Singleton 1e300");
+    assert_int_equal(fface_set_shift(&big, 1e300), FFACE_EINVAL);
     assert_int_equal(fface_set_scale(&s, 0), FFACE_OK);
     assert_true(fface_set_area(&s) == 0 && fface_set_membership(&s, 0) == 0.5);
     assert_false(signbit(s.p[0].x));

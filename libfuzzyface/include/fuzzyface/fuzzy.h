@@ -20,6 +20,9 @@ extern "C" {
 #endif
 
 #define FFACE_SET_MAX_POINTS 12
+/* Abscissae are limited to [-1e300, 1e300] so that every area, and every sum of areas the measures
+ * form, stays finite. */
+#define FFACE_SET_MAX_X 1e300
 
 typedef struct fface_point {
     double x, mu;
@@ -30,13 +33,15 @@ typedef struct fface_set {
     fface_point p[FFACE_SET_MAX_POINTS];
 } fface_set;
 
-/* Constructors: validate their arguments (finite, a <= b <= c <= d, 0 < h <= 1) and return FFACE_OK,
+/* Constructors: validate their arguments (finite, |x| <= FFACE_SET_MAX_X, a <= b <= c <= d,
+ * 0 < h <= 1) and return FFACE_OK,
  * or FFACE_EINVAL with a message in err (err may be NULL) and s left unchanged. */
 int fface_set_trapezoid(fface_set *s, double a, double b, double c, double d, double h, fface_error *err);
 int fface_set_triangle(fface_set *s, double a, double b, double c, double h, fface_error *err);
 int fface_set_interval(fface_set *s, double a, double b, fface_error *err);
 int fface_set_singleton(fface_set *s, double x, fface_error *err);
-/* n points (1..FFACE_SET_MAX_POINTS), finite, x non-decreasing, mu in [0, 1], some mu > 0. */
+/* n points (1..FFACE_SET_MAX_POINTS), finite, |x| <= FFACE_SET_MAX_X, x non-decreasing,
+ * mu in [0, 1], some mu > 0. */
 int fface_set_polyline(fface_set *s, const fface_point *pts, size_t n, fface_error *err);
 
 /* Parse FLL term syntax, case-insensitive, numbers separated by blanks:
@@ -74,7 +79,8 @@ void fface_set_core(const fface_set *s, double *lo, double *hi);
 int fface_set_alpha_cut(const fface_set *s, double alpha, double *lo, double *hi);
 
 /* x -> x * factor (factor < 0 mirrors the set, factor 0 collapses it to a spike at 0); x -> x + dx.
- * FFACE_EINVAL (s unchanged) when the argument or a resulting abscissa is not finite. */
+ * FFACE_EINVAL (s unchanged) when the argument is not finite or a resulting abscissa is beyond
+ * FFACE_SET_MAX_X. */
 int fface_set_scale(fface_set *s, double factor);
 int fface_set_shift(fface_set *s, double dx);
 
