@@ -6,7 +6,8 @@
 #
 # Usage: scripts/notebooks.sh [--check] [--bin FUZZYFACE]
 #   --check   regenerate into a temporary folder and compare every data file (csv, json, txt, gp,
-#             md; not the images) with the committed notebooks-output/; exit 1 on any difference
+#             md; not the images; numbers to 10 significant digits) with the committed
+#             notebooks-output/; exit 1 on any difference
 #   --bin     the fuzzyface binary (default: $FFACE_BIN, else build/tools/fuzzyface)
 # Images need gnuplot (apt-get install gnuplot-nox); --check does not draw them.
 # SPDX-License-Identifier: GPL-3.0-or-later
@@ -18,7 +19,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     --check) check=1 ;;
     --bin) ff=$2; shift ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "notebooks.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
@@ -145,6 +146,12 @@ Result: [JSON](figure6-fake-sadness.json), explanation: [text](figure6-fake-sadn
 EOF
 } >README.md
 
+# Numbers compared to 10 significant digits: the last bits of a double follow the order of
+# summation, which optimisations of the code may change without changing any result.
+normalize() {
+  perl -pe 's/(-?\d+\.\d{10,}(?:[eE][-+]?\d+)?)/sprintf("%.10g", $1)/ge' "$1"
+}
+
 if [ "$check" = 1 ]; then
   status=0
   committed="$here/notebooks-output"
@@ -153,7 +160,7 @@ if [ "$check" = 1 ]; then
     name=$(basename "$f")
     if [ ! -e "$committed/$name" ]; then
       echo "notebooks.sh --check: $name is generated but not committed" >&2; status=1
-    elif ! diff -u "$committed/$name" "$f" >&2; then
+    elif ! diff -u <(normalize "$committed/$name") <(normalize "$f") >&2; then
       echo "notebooks.sh --check: notebooks-output/$name differs from what the code produces" >&2; status=1
     fi
   done

@@ -101,7 +101,7 @@ static int parse_terminal(const char *s, fface_plot_terminal *t)
     return 0;
 }
 
-/* Options valid for each kind: one letter per option that only some kinds take. */
+/* Whether option opt applies to this kind (the common options apply to all). */
 static int option_allowed(const char *kind, int opt)
 {
     switch (opt) {
@@ -332,6 +332,58 @@ static void keep_script(const plot_input *in, fface_plot_opts *o, const char *im
     free(gp);
 }
 
+static void report_missing_gnuplot(void)
+{
+    const char *env = getenv("GNUPLOT");
+    int set = env && *env;
+    cli_error("gnuplot not found (%s%s); install it (Debian: apt-get install gnuplot-nox) or set GNUPLOT",
+              set ? "GNUPLOT=" : "looked on PATH", set ? env : "");
+}
+
+/* Write the script that draws into image to a fresh temporary file; its name goes to script
+ * (a "/tmp/fuzzyface-plot-XXXXXX" buffer). CLI_OK or CLI_FAIL (message printed, nothing left). */
+static int temp_script(const plot_input *in, const fface_plot_opts *o, char *script)
+{
+    int fd = mkstemp(script);
+    FILE *fp = fd >= 0 ? fdopen(fd, "w") : NULL;
+    if (!fp) {
+        cli_error("cannot create a temporary script: %s", strerror(errno));
+        if (fd >= 0) {
+            close(fd);
+            unlink(script);
+        }
+        return CLI_FAIL;
+    }
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = plot_input_write(in, fp, o, &err);
+    if (fclose(fp) != 0 && rc == FFACE_OK)
+        rc = fface_error_set(&err, FFACE_EIO, NULL, 0, 0, "cannot write the temporary script %s", script);
+    if (rc != FFACE_OK) {
+        unlink(script);
+        return cli_report(&err);
+    }
+    return CLI_OK;
+}
+
+/* Run gnuplot on script; CLI_OK when it exited 0 and image is not empty. Its messages are passed
+ * on (as warnings after a success, as errors after a failure). */
+static int draw(const char *gnuplot, const char *script, const char *image, const char *target)
+{
+    FILE *errors = NULL;
+    int gp = run_gnuplot(gnuplot, script, &errors);
+    struct stat st;
+    int ok = gp == 0 && stat(image, &st) == 0 && st.st_size > 0;
+    if (errors) {
+        relay(errors, !ok);
+        fclose(errors);
+    }
+    if (!ok)
+        cli_error("%s failed (%s) on the script for %s", gnuplot,
+                  gp < 0 ? "did not run to the end" : gp == 0 ? "no image came out" : "non-zero exit status", target);
+    return ok ? CLI_OK : CLI_FAIL;
+}
+
 static int render(const plot_args *pa, const plot_input *in)
 {
     fface_plot_opts o;
@@ -342,9 +394,7 @@ static int render(const plot_args *pa, const plot_input *in)
         return cli_usage_error("plot", "%s", err.message);
     char gnuplot[4096];
     if (find_gnuplot(gnuplot, sizeof gnuplot) != 0) {
-        cli_error("gnuplot not found (%s%s); install it (Debian: apt-get install gnuplot-nox) or set GNUPLOT",
-                  getenv("GNUPLOT") && *getenv("GNUPLOT") ? "GNUPLOT=" : "looked on PATH",
-                  getenv("GNUPLOT") && *getenv("GNUPLOT") ? getenv("GNUPLOT") : "");
+        report_missing_gnuplot();
         keep_script(in, &o, pa->output);
         return CLI_FAIL;
     }
@@ -356,52 +406,25 @@ static int render(const plot_args *pa, const plot_input *in)
         return CLI_FAIL;
     }
     snprintf(tmp_image, n, "%s.tmpXXXXXX", pa->output);
-    int fd_img = mkstemp(tmp_image);
-    if (fd_img < 0) {
+    int fd = mkstemp(tmp_image);
+    if (fd < 0) {
         cli_error("%s: cannot create output: %s", pa->output, strerror(errno));
         free(tmp_image);
         return CLI_FAIL;
     }
-    close(fd_img);
-    int status = CLI_FAIL, fd = mkstemp(script);
-    FILE *fp = fd >= 0 ? fdopen(fd, "w") : NULL;
-    if (!fp) {
-        cli_error("cannot create a temporary script: %s", strerror(errno));
-        if (fd >= 0)
-            close(fd);
-        goto out;
-    }
+    close(fd);
     o.output = tmp_image;
-    int rc = plot_input_write(in, fp, &o, &err);
-    if (fclose(fp) != 0 && rc == FFACE_OK)
-        rc = fface_error_set(&err, FFACE_EIO, NULL, 0, 0, "cannot write the temporary script %s", script);
-    if (rc != FFACE_OK) {
-        cli_report(&err);
-        goto out;
-    }
-    FILE *errors = NULL;
-    int gp = run_gnuplot(gnuplot, script, &errors);
-    struct stat st;
-    if (gp == 0 && stat(tmp_image, &st) == 0 && st.st_size > 0) {
-        if (errors)
-            relay(errors, 0);
-        if (rename(tmp_image, pa->output) == 0)
-            status = CLI_OK;
-        else
-            cli_error("%s: cannot write output: %s", pa->output, strerror(errno));
-    } else {
-        if (errors)
-            relay(errors, 1);
-        cli_error("%s failed (%s) on the script for %s", gnuplot,
-                  gp < 0 ? "did not run to the end" : gp == 0 ? "no image came out" : "non-zero exit status",
-                  pa->output);
-        keep_script(in, &o, pa->output);
-    }
-    if (errors)
-        fclose(errors);
-out:
-    if (fd >= 0)
+    int status = temp_script(in, &o, script);
+    if (status == CLI_OK) {
+        status = draw(gnuplot, script, tmp_image, pa->output);
         unlink(script);
+        if (status != CLI_OK)
+            keep_script(in, &o, pa->output);
+        else if (rename(tmp_image, pa->output) != 0) {
+            cli_error("%s: cannot write output: %s", pa->output, strerror(errno));
+            status = CLI_FAIL;
+        }
+    }
     if (status != CLI_OK)
         unlink(tmp_image);
     free(tmp_image);
