@@ -155,6 +155,15 @@ if command -v gnuplot >/dev/null 2>&1; then
       expect_stdout "^set title 'masked: disappointment \(felt\) under joy \(fake\)'" &&
       expect_stdout "'F1 brows          felt " && expect_stdout "'F4 lower eyelids  neutral "
   fi
+  # Hostile names stay text: a quote and a line break in a name cannot end gnuplot's string.
+  cat >"$WORK/hostile.json" <<JSON
+{"type": "masked", "felt": "x'\n; system(\"touch $WORK/PWNED\") ; '", "fake": "joy",
+ "areas": [{"area": "brows", "source": "felt"}]}
+JSON
+  expect_status 0 "$FF" plot areas "$WORK/hostile.json" -o "$WORK/it's.png" && expect_png "$WORK/it's.png" 980 560
+  expect_no_file "$WORK/PWNED"
+  expect_status 0 "$FF" plot areas "$WORK/hostile.json" --script-only &&
+    expect_stdout "title 'felt: x'' ; system\(\"touch .*/PWNED\"\) ; '''"
   # The golden scripts themselves run: `gnuplot F.gp > F.png`.
   for g in "$GOLDEN"/plot-*.gp; do
     case $g in *-3-48.gp) continue ;; esac   # terminal none: no image on stdout
