@@ -30,8 +30,14 @@ expect_stdout '^  F1 brows +neutral'
 # the other types
 expect_status 0 "$FF" complex qualified --felt sadness --with joy
 golden complex-qualified.txt
+expect_status 0 "$FF" complex qualified --felt sadness --with joy --explain
+golden complex-qualified-explain.txt
 expect_status 0 "$FF" complex modulated anger --factor 0.5
 golden complex-modulated.txt
+expect_status 0 "$FF" complex modulated anger --factor 0.5 --explain
+expect_stdout '^anger modulated by 0.5: every FAP of anger scaled by 0.5 \(de-intensified\)$'
+expect_stdout '^  F3 eyes +neutral +\(silent\)$'
+expect_stdout '^result: anger-modulated-0.5, 14 FAPs$'
 expect_status 0 "$FF" complex masked --felt disappointment --fake joy --winner-take-all --explain
 golden complex-figure5-wta.txt
 
