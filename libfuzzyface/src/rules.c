@@ -7,6 +7,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -176,6 +177,7 @@ void fface_engine_workspace_free(fface_engine_workspace *ws)
     free(ws->rule_fired);
     free(ws->stack);
     free(ws->heap);
+    free(ws->mcache);
     free(ws->scratch);
     free(ws);
 }
@@ -201,11 +203,12 @@ fface_engine_workspace *fface_engine_workspace_alloc(const fface_engine *e)
     ws->rule_fired = alloc0(e->nrules, sizeof *ws->rule_fired);
     ws->stack = alloc0(e->max_depth, sizeof *ws->stack);
     ws->heap = alloc0(e->max_block_rules, sizeof *ws->heap);
+    ws->mcache = alloc0(e->nslots, sizeof *ws->mcache);
     bool ok = ws->act && ws->nact && ws->in && ws->value && ws->previous && ws->rule_degree && ws->rule_fired &&
-              ws->stack && ws->heap;
+              ws->stack && ws->heap && ws->mcache;
     for (size_t j = 0; ok && j < no; j++) {
         ok = (ws->act[j] = alloc0(e->outputs[j].max_activated, sizeof **ws->act)) != NULL;
-        size_t s = rules_exact_scratch_size(&e->outputs[j]);
+        size_t s = rules_scratch_size(&e->outputs[j]);
         if (s > scratch)
             scratch = s;
     }
@@ -264,7 +267,7 @@ static double proposition(const fface_engine *e, const fface_engine_workspace *w
     } else if (pr->output) {
         result = output_degree(e, ws, pr->var, (size_t)pr->term);
     } else {
-        result = rules_term_membership(&v->terms[pr->term], ws->in[pr->var], ws->in, e->ninputs);
+        result = ws->mcache[pr->slot];
     }
     while (h > 0)
         result = rules_hedge(pr->hedges[--h], result);
@@ -274,6 +277,8 @@ static double proposition(const fface_engine *e, const fface_engine_workspace *w
 static double antecedent(const fface_engine *e, fface_engine_workspace *ws, const rules_rule *r,
                          const rules_block *b)
 {
+    if (r->nnodes == 1)
+        return proposition(e, ws, &r->nodes[0].prop);
     double *st = ws->stack;
     size_t sp = 0;
     for (size_t i = 0; i < r->nnodes; i++) {
@@ -355,10 +360,30 @@ static size_t heap_pop(const fface_engine_workspace *ws, bool hi, size_t *h, siz
     return top;
 }
 
+/* Highest 1 / Lowest 1: after pushes only, the queue's top is the first rule (in file order) of
+ * the extreme degree, since a pushed rule climbs past a parent only when strictly before it. So
+ * one scan gives the rule the queue would, ties included. */
+static void activate_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
+{
+    bool hi = b->activation == ACT_HIGHEST;
+    size_t best = SIZE_MAX;
+    for (size_t i = 0; i < b->nrules; i++) {
+        size_t ri = b->first_rule + i;
+        if (rules_is_gt(activate_rule(e, ws, ri, b), 0.0) && (best == SIZE_MAX || before(ws, hi, best, ri)))
+            best = ri;
+    }
+    if (best != SIZE_MAX)
+        trigger(e, ws, best, b);
+}
+
 static void activate_ranked(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
     bool hi = b->activation == ACT_HIGHEST;
     size_t len = 0;
+    if (b->act_count == 1) {
+        activate_one(e, ws, b);
+        return;
+    }
     for (size_t i = 0; i < b->nrules; i++) {
         size_t ri = b->first_rule + i;
         if (rules_is_gt(activate_rule(e, ws, ri, b), 0.0)) {
@@ -423,7 +448,9 @@ static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, 
     if (isfinite(ws->value[j]))
         ws->previous[j] = ws->value[j];
     double result;
-    if (ws->nact[j] > 0)
+    if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE)
+        result = rules_weighted(v, ws->act[j], ws->nact[j], ws->in, e->ninputs);
+    else if (ws->nact[j] > 0)
         result = rules_defuzzify(v, ws->act[j], ws->nact[j], ws->in, e->ninputs, ws->scratch, ws->nscratch);
     else if (v->lock_previous && !isnan(ws->previous[j]))
         result = ws->previous[j];
@@ -444,6 +471,11 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
     for (size_t i = 0; i < e->ninputs; i++) {
         const rules_var *v = &e->inputs[i];
         ws->in[i] = v->lock_range ? bound(inputs[i], v->min, v->max) : inputs[i];
+    }
+    /* every membership an antecedent reads, once */
+    for (size_t s = 0; s < e->nslots; s++) {
+        size_t i = e->slot_var[s];
+        ws->mcache[s] = rules_membership_fast(&e->inputs[i].terms[e->slot_term[s]], ws->in[i], ws->in, e->ninputs);
     }
     for (size_t j = 0; j < e->noutputs; j++)
         ws->nact[j] = 0;

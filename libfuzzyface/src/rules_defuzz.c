@@ -36,6 +36,168 @@ static double agg_at(const aggregate *g, double x)
     return rules_aggregate_membership(g->out, g->act, g->nact, x, g->inputs, g->ninputs);
 }
 
+/* ---- precomputed sample grids ------------------------------------------------------------ */
+
+#define GRID_MAX_VALUES 2000000
+
+void rules_grid_free(rules_var *out)
+{
+    free(out->grid_x);
+    free(out->grid_mu);
+    free(out->grid_lo);
+    free(out->grid_hi);
+    out->grid_x = out->grid_mu = NULL;
+    out->grid_lo = out->grid_hi = NULL;
+}
+
+int rules_grid_build(rules_var *out)
+{
+    defuzz_kind k = out->defuzz;
+    if (k != DEFUZZ_CENTROID && k != DEFUZZ_MEAN_OF_MAXIMUM && k != DEFUZZ_SMALLEST_OF_MAXIMUM &&
+        k != DEFUZZ_LARGEST_OF_MAXIMUM)
+        return FFACE_OK;
+    size_t n = (size_t)out->resolution, nt = out->nterms;
+    for (size_t t = 0; t < nt; t++)
+        if (out->terms[t].kind == TERM_LINEAR)
+            return FFACE_OK;
+    if (nt == 0 || n * (nt + 1) > GRID_MAX_VALUES)
+        return FFACE_OK;
+    out->grid_x = malloc(n * sizeof *out->grid_x);
+    out->grid_mu = malloc(n * nt * sizeof *out->grid_mu);
+    out->grid_lo = malloc(nt * sizeof *out->grid_lo);
+    out->grid_hi = malloc(nt * sizeof *out->grid_hi);
+    if (!out->grid_x || !out->grid_mu || !out->grid_lo || !out->grid_hi) {
+        rules_grid_free(out);
+        return FFACE_ENOMEM;
+    }
+    /* the same sample points as the sampling loops below, hence the same memberships */
+    const double dx = (out->max - out->min) / out->resolution;
+    for (size_t i = 0; i < n; i++)
+        out->grid_x[i] = out->min + ((int)i + 0.5) * dx;
+    for (size_t t = 0; t < nt; t++) {
+        double *mu = out->grid_mu + t * n;
+        size_t lo = n, hi = 0;
+        for (size_t i = 0; i < n; i++) {
+            mu[i] = rules_term_membership(&out->terms[t], out->grid_x[i], NULL, 0);
+            if (mu[i] != 0.0) {
+                lo = lo < i ? lo : i;
+                hi = i + 1;
+            }
+        }
+        out->grid_lo[t] = lo < hi ? lo : 0;
+        out->grid_hi[t] = hi;
+    }
+    return FFACE_OK;
+}
+
+/* The aggregate on grid points [lo, hi) into agg: for each activated term in firing order,
+ * agg = aggregation(agg, implication(membership, degree)), the fold of rules_aggregate_membership
+ * taken term by term (the same operations on the same values per point, hence bit-identical), so
+ * that the choice of norms is made once per term, not once per point. */
+static void grid_aggregate(const aggregate *g, size_t lo, size_t hi, double *agg)
+{
+    const rules_var *out = g->out;
+    const size_t n = (size_t)out->resolution;
+    const norm_kind s = out->aggregation;
+    for (size_t i = lo; i < hi; i++)
+        agg[i] = 0.0;
+    for (size_t k = 0; k < g->nact; k++) {
+        const double *mu = out->grid_mu + g->act[k].term * n, d = g->act[k].degree;
+        const norm_kind t = g->act[k].implication;
+        if (s == SNORM_MAXIMUM && t == TNORM_MINIMUM) {
+            for (size_t i = lo; i < hi; i++)
+                agg[i] = rules_op_max(agg[i], rules_op_min(mu[i], d));
+        } else if (s == SNORM_MAXIMUM && t == TNORM_ALGEBRAIC_PRODUCT) {
+            for (size_t i = lo; i < hi; i++)
+                agg[i] = rules_op_max(agg[i], mu[i] * d);
+        } else if (s == SNORM_ALGEBRAIC_SUM && t == TNORM_MINIMUM) {
+            for (size_t i = lo; i < hi; i++) {
+                double m = rules_op_min(mu[i], d);
+                agg[i] = agg[i] + m - (agg[i] * m);
+            }
+        } else {
+            for (size_t i = lo; i < hi; i++)
+                agg[i] = rules_norm(s, agg[i], rules_norm(t, mu[i], d));
+        }
+    }
+}
+
+/* Where the aggregate can be non-zero: the hull of the activated terms' supports, provided every
+ * implication of 0 is exactly 0 (then the aggregate is 0 outside, every S-norm giving S(0, 0) = 0),
+ * else the whole grid. Adding a zero leaves a sum unchanged bit for bit (the sums start at +0 and
+ * x + (-x) is +0), so the Centroid may skip the samples outside. */
+static void grid_hull(const aggregate *g, size_t *lo, size_t *hi)
+{
+    const rules_var *out = g->out;
+    size_t n = (size_t)out->resolution, a = n, b = 0;
+    for (size_t k = 0; k < g->nact; k++) {
+        if (rules_norm(g->act[k].implication, 0.0, g->act[k].degree) != 0.0) {
+            *lo = 0;
+            *hi = n;
+            return;
+        }
+        size_t t = g->act[k].term;
+        if (out->grid_hi[t] > out->grid_lo[t]) {
+            a = out->grid_lo[t] < a ? out->grid_lo[t] : a;
+            b = out->grid_hi[t] > b ? out->grid_hi[t] : b;
+        }
+    }
+    *lo = a < b ? a : 0;
+    *hi = a < b ? b : 0;
+}
+
+static double centroid_grid(const aggregate *g, double *agg)
+{
+    const double *x = g->out->grid_x;
+    size_t lo, hi;
+    grid_hull(g, &lo, &hi);
+    grid_aggregate(g, lo, hi, agg);
+    double area = 0, xcentroid = 0;
+    for (size_t i = lo; i < hi; i++) {
+        xcentroid += agg[i] * x[i];
+        area += agg[i];
+    }
+    return xcentroid / area;
+}
+
+static double maximum_grid(const aggregate *g, defuzz_kind k, double *agg)
+{
+    const rules_var *out = g->out;
+    const size_t n = (size_t)out->resolution;
+    const double *xs = out->grid_x;
+    double ymax = -1.0, xsmallest = out->min, xlargest = out->max;
+    bool same_plateau = false;
+    grid_aggregate(g, 0, n, agg);
+    for (size_t i = 0; i < n; i++) {
+        double x = xs[i], y = agg[i];
+        if (k == DEFUZZ_SMALLEST_OF_MAXIMUM) {
+            if (rules_is_gt(y, ymax)) {
+                xsmallest = x;
+                ymax = y;
+            }
+        } else if (k == DEFUZZ_LARGEST_OF_MAXIMUM) {
+            if (rules_is_ge(y, ymax)) {
+                xlargest = x;
+                ymax = y;
+            }
+        } else if (rules_is_gt(y, ymax)) {
+            ymax = y;
+            xsmallest = x;
+            xlargest = x;
+            same_plateau = true;
+        } else if (same_plateau && rules_is_eq(y, ymax)) {
+            xlargest = x;
+        } else if (rules_is_lt(y, ymax)) {
+            same_plateau = false;
+        }
+    }
+    if (k == DEFUZZ_SMALLEST_OF_MAXIMUM)
+        return xsmallest;
+    if (k == DEFUZZ_LARGEST_OF_MAXIMUM)
+        return xlargest;
+    return 0.5 * (xlargest + xsmallest);
+}
+
 static double centroid(const aggregate *g, double min, double max, int resolution)
 {
     const double dx = (max - min) / resolution;
@@ -103,22 +265,6 @@ static double maximum_defuzz(const aggregate *g, defuzz_kind k, double min, doub
     if (k == DEFUZZ_LARGEST_OF_MAXIMUM)
         return xlargest;
     return 0.5 * (xlargest + xsmallest);
-}
-
-static double weighted(const aggregate *g, bool average)
-{
-    const rules_var *out = g->out;
-    double sum = 0.0, weights = 0.0;
-    for (size_t i = 0; i < g->nact; i++) {
-        const rules_term *t = &out->terms[g->act[i].term];
-        double w = g->act[i].degree;
-        double z = out->wtype == WEIGHTED_TAKAGI_SUGENO
-                       ? rules_term_membership(t, w, g->inputs, g->ninputs)
-                       : rules_term_tsukamoto(t, w, out->min, out->max, g->inputs, g->ninputs);
-        sum += w * z;
-        weights += w;
-    }
-    return average ? sum / weights : sum;
 }
 
 /* ---- exact centroid ----------------------------------------------------------------------- */
@@ -209,8 +355,10 @@ static bool clip_crossing(const aggregate *g, size_t j, double u, double w, doub
     return true;
 }
 
-size_t rules_exact_scratch_size(const rules_var *out)
+size_t rules_scratch_size(const rules_var *out)
 {
+    if (out->grid_x)
+        return (size_t)out->resolution;
     if (out->defuzz != DEFUZZ_CENTROID_EXACT)
         return 0;
     size_t maxv = 0;
@@ -269,14 +417,15 @@ double rules_defuzzify(const rules_var *out, const rules_activated *act, size_t 
     double min = out->min, max = out->max;
     switch (out->defuzz) {
     case DEFUZZ_WEIGHTED_AVERAGE:
-        return weighted(&g, true);
     case DEFUZZ_WEIGHTED_SUM:
-        return weighted(&g, false);
+        return rules_weighted(out, act, nact, inputs, ninputs);
     default:
         break;
     }
     if (!isfinite(min + max))
         return NAN;
+    if (out->grid_x)
+        return out->defuzz == DEFUZZ_CENTROID ? centroid_grid(&g, scratch) : maximum_grid(&g, out->defuzz, scratch);
     switch (out->defuzz) {
     case DEFUZZ_CENTROID: return centroid(&g, min, max, out->resolution);
     case DEFUZZ_BISECTOR: return bisector(&g, min, max, out->resolution);

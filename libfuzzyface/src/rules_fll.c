@@ -231,7 +231,7 @@ static int parse_norm(parser *p, long col, bool tnorm, norm_kind *k)
 
 static int parse_resolution(parser *p, const token *t, int *res)
 {
-    double v;
+    double v = 0;
     if (parse_number(p, t, &v) || !(v >= 1 && v <= 1e8 && v == floor(v)))
         return perr(p, FFACE_EPARSE, t->col, "expected a resolution (an integer from 1 to 100000000), found '%.*s'",
                     (int)t->n, t->s);
@@ -287,7 +287,7 @@ static int parse_defuzzifier(parser *p, long col, rules_var *v)
 
 static int parse_count(parser *p, const token *t, int *n)
 {
-    double v;
+    double v = 0;
     if (parse_number(p, t, &v) || !(v >= 0 && v <= 1e9 && v == floor(v)))
         return perr(p, FFACE_EPARSE, t->col, "expected a number of rules, found '%.*s'", (int)t->n, t->s);
     *n = (int)v;
@@ -725,6 +725,7 @@ static int parse_text(parser *p, const char *text, size_t len)
 
 static void free_var(rules_var *v)
 {
+    rules_grid_free(v);
     free(v->name);
     free(v->description);
     for (size_t t = 0; t < v->nterms; t++) {
@@ -751,6 +752,8 @@ void rules_engine_destroy(fface_engine *e)
         free(e->rules[r].nodes);
         free(e->rules[r].concl);
     }
+    free(e->slot_var);
+    free(e->slot_term);
     free(e->inputs);
     free(e->outputs);
     free(e->blocks);
@@ -1013,6 +1016,8 @@ static int finish_output(parser *p, rules_var *v)
     if (integral && !(v->has_range && v->min < v->max))
         return perr(p, FFACE_EINVAL, v->column, "output '%s': %s needs a range with minimum < maximum", v->name,
                     rules_defuzz_name(v->defuzz));
+    if (rules_grid_build(v))
+        return nomem(p);
     if (v->defuzz != DEFUZZ_CENTROID_EXACT)
         return FFACE_OK;
     if (v->aggregation != SNORM_MAXIMUM)
@@ -1065,6 +1070,36 @@ static int finish_linear(parser *p, const rules_var *v)
     return FFACE_OK;
 }
 
+/* Number the distinct (input, term) pairs the antecedents read: their memberships are computed
+ * once per evaluation. */
+static int assign_slots(parser *p)
+{
+    fface_engine *e = p->e;
+    size_t cap = 0;
+    for (size_t r = 0; r < e->nrules; r++)
+        cap += e->rules[r].nnodes;
+    e->slot_var = malloc((cap ? cap : 1) * sizeof *e->slot_var);
+    e->slot_term = malloc((cap ? cap : 1) * sizeof *e->slot_term);
+    if (!e->slot_var || !e->slot_term)
+        return nomem(p);
+    for (size_t r = 0; r < e->nrules; r++)
+        for (size_t n = 0; n < e->rules[r].nnodes; n++) {
+            rules_prop *pr = &e->rules[r].nodes[n].prop;
+            if (e->rules[r].nodes[n].kind != NODE_PROP || pr->output || pr->term < 0)
+                continue;
+            size_t s = 0;
+            while (s < e->nslots && !(e->slot_var[s] == pr->var && e->slot_term[s] == (size_t)pr->term))
+                s++;
+            if (s == e->nslots) {
+                e->slot_var[s] = pr->var;
+                e->slot_term[s] = (size_t)pr->term;
+                e->nslots++;
+            }
+            pr->slot = s;
+        }
+    return FFACE_OK;
+}
+
 static int finish(parser *p)
 {
     fface_engine *e = p->e;
@@ -1082,5 +1117,5 @@ static int finish(parser *p)
     for (size_t b = 0; b < e->nblocks; b++)
         if (e->blocks[b].nrules > e->max_block_rules)
             e->max_block_rules = e->blocks[b].nrules;
-    return rc;
+    return rc ? rc : assign_slots(p);
 }

@@ -5,6 +5,7 @@
 #ifndef FFACE_RULES_INTERNAL_H
 #define FFACE_RULES_INTERNAL_H
 
+#include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -80,6 +81,12 @@ typedef struct rules_var {
     double default_value;
     bool lock_previous;
     size_t max_activated; /* conclusions on this output over all rules: bound of the aggregate */
+    /* Sampled defuzzifiers: the sample points min + (i + 0.5) dx and every term's membership there,
+     * computed once (they do not depend on the inputs), and per term the index range [lo, hi)
+     * outside which that membership is 0. NULL when not applicable (see rules_grid_build). */
+    double *grid_x;
+    double *grid_mu;
+    size_t *grid_lo, *grid_hi;
 } rules_var;
 
 /* A proposition "var is hedges term" of a rule. */
@@ -87,6 +94,7 @@ typedef struct rules_prop {
     size_t var;                  /* index among the inputs, or among the outputs when output */
     bool output;
     long term;                   /* -1 for "any" */
+    size_t slot;                 /* input propositions: index of the membership in the cache */
     hedge_kind hedges[RULES_MAX_HEDGES];
     size_t nhedges;
 } rules_prop;
@@ -136,6 +144,8 @@ struct fface_engine {
     rules_rule *rules;
     size_t nrules;
     size_t max_depth;        /* deepest antecedent */
+    size_t nslots;           /* distinct (input, term) pairs the antecedents read */
+    size_t *slot_var, *slot_term;
     size_t max_block_rules;  /* most rules in one block */
 };
 
@@ -157,34 +167,196 @@ struct fface_engine_workspace {
     bool *rule_fired;        /* whether it fired (contributed to the outputs) */
     double *stack;           /* antecedent evaluation */
     size_t *heap;            /* Highest / Lowest activation */
-    double *scratch;         /* exact centroid breakpoints */
+    double *mcache;          /* membership of each slot's input in its term, this evaluation */
+    double *scratch;         /* sampled aggregates, exact centroid breakpoints */
     size_t nscratch;
 };
 
+/* ---- fuzzylite's comparisons and norms, inline: they sit in every inner loop ---------------- */
+
+/* fuzzylite's Op::isEq and friends: equal when within macheps; NaN equals NaN. */
+static inline bool rules_is_eq(double a, double b)
+{
+    return a == b || fabs(a - b) < RULES_MACHEPS || (isnan(a) && isnan(b));
+}
+static inline bool rules_is_lt(double a, double b) { return !rules_is_eq(a, b) && a < b; }
+static inline bool rules_is_le(double a, double b) { return rules_is_eq(a, b) || a < b; }
+static inline bool rules_is_gt(double a, double b) { return !rules_is_eq(a, b) && a > b; }
+static inline bool rules_is_ge(double a, double b) { return rules_is_eq(a, b) || a > b; }
+
+/* Op::min / Op::max ignore a NaN operand. */
+static inline double rules_op_min(double a, double b)
+{
+    if (isnan(a))
+        return b;
+    if (isnan(b))
+        return a;
+    return a < b ? a : b;
+}
+
+static inline double rules_op_max(double a, double b)
+{
+    if (isnan(a))
+        return b;
+    if (isnan(b))
+        return a;
+    return a > b ? a : b;
+}
+
+/* Every T-norm and S-norm, written with fuzzylite's operation order (so results agree bit for bit). */
+static inline double rules_norm(norm_kind k, double a, double b)
+{
+    switch (k) {
+    case TNORM_MINIMUM: return rules_op_min(a, b);
+    case TNORM_ALGEBRAIC_PRODUCT: return a * b;
+    case TNORM_BOUNDED_DIFFERENCE: return rules_op_max(0.0, a + b - 1.0);
+    case TNORM_DRASTIC_PRODUCT:
+        return rules_is_eq(rules_op_max(a, b), 1.0) ? rules_op_min(a, b) : 0.0;
+    case TNORM_EINSTEIN_PRODUCT: return (a * b) / (2.0 - (a + b - a * b));
+    case TNORM_HAMACHER_PRODUCT:
+        return rules_is_eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b);
+    case TNORM_NILPOTENT_MINIMUM:
+        return rules_is_gt(a + b, 1.0) ? rules_op_min(a, b) : 0.0;
+    case SNORM_MAXIMUM: return rules_op_max(a, b);
+    case SNORM_ALGEBRAIC_SUM: return a + b - (a * b);
+    case SNORM_BOUNDED_SUM: return rules_op_min(1.0, a + b);
+    case SNORM_DRASTIC_SUM:
+        return rules_is_eq(rules_op_min(a, b), 0.0) ? rules_op_max(a, b) : 1.0;
+    case SNORM_EINSTEIN_SUM: return (a + b) / (1.0 + a * b);
+    case SNORM_HAMACHER_SUM:
+        return rules_is_eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
+    case SNORM_NILPOTENT_MAXIMUM:
+        return rules_is_lt(a + b, 1.0) ? rules_op_max(a, b) : 1.0;
+    case SNORM_NORMALIZED_SUM: return (a + b) / rules_op_max(1.0, a + b);
+    case SNORM_UNBOUNDED_SUM: return a + b;
+    default: return NAN;
+    }
+}
+
 /* rules_terms.c */
 double rules_term_membership(const rules_term *t, double x, const double *inputs, size_t ninputs);
+
+/* The piecewise-linear membership functions (inline: rule bases evaluate them most). */
+static inline double rules_triangle(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
+    if (rules_is_lt(x, a) || rules_is_gt(x, c))
+        return h * 0.0;
+    if (rules_is_eq(x, b))
+        return h * 1.0;
+    if (rules_is_lt(x, b)) {
+        if (a == -INFINITY)
+            return h * 1.0;
+        return h * (x - a) / (b - a);
+    }
+    if (c == INFINITY)
+        return h * 1.0;
+    return h * (c - x) / (c - b);
+}
+
+static inline double rules_trapezoid(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], d = t->p[3], h = t->height;
+    if (rules_is_lt(x, a) || rules_is_gt(x, d))
+        return h * 0.0;
+    if (rules_is_lt(x, b)) {
+        if (a == -INFINITY)
+            return h * 1.0;
+        return h * rules_op_min(1.0, (x - a) / (b - a));
+    }
+    if (rules_is_le(x, c))
+        return h * 1.0;
+    if (rules_is_lt(x, d)) {
+        if (d == INFINITY)
+            return h * 1.0;
+        return h * (d - x) / (d - c);
+    }
+    if (d == INFINITY)
+        return h * 1.0;
+    return h * 0.0;
+}
+
+static inline double rules_ramp(const rules_term *t, double x)
+{
+    double s = t->p[0], e = t->p[1], h = t->height;
+    if (rules_is_eq(s, e))
+        return h * 0.0;
+    if (rules_is_lt(s, e)) {
+        if (rules_is_le(x, s))
+            return h * 0.0;
+        if (rules_is_ge(x, e))
+            return h * 1.0;
+        return h * (x - s) / (e - s);
+    }
+    if (rules_is_ge(x, s))
+        return h * 0.0;
+    if (rules_is_le(x, e))
+        return h * 1.0;
+    return h * (s - x) / (s - e);
+}
+
+static inline double rules_rectangle(const rules_term *t, double x)
+{
+    return rules_is_ge(x, t->p[0]) && rules_is_le(x, t->p[1]) ? t->height * 1.0 : t->height * 0.0;
+}
+
+/* rules_term_membership with the piecewise-linear classes inline (the hot ones in rule bases). */
+static inline double rules_membership_fast(const rules_term *t, double x, const double *inputs, size_t ninputs)
+{
+    if (!isnan(x)) {
+        switch (t->kind) {
+        case TERM_TRIANGLE: return rules_triangle(t, x);
+        case TERM_TRAPEZOID: return rules_trapezoid(t, x);
+        case TERM_RECTANGLE: return rules_rectangle(t, x);
+        case TERM_RAMP: return rules_ramp(t, x);
+        case TERM_CONSTANT: return t->p[0];
+        default: break;
+        }
+    }
+    return rules_term_membership(t, x, inputs, ninputs);
+}
+
+
 double rules_term_tsukamoto(const rules_term *t, double w, double min, double max, const double *inputs,
                             size_t ninputs);
-double rules_norm(norm_kind k, double a, double b);
 double rules_hedge(hedge_kind h, double x);
-bool rules_is_eq(double a, double b);
-bool rules_is_lt(double a, double b);
-bool rules_is_le(double a, double b);
-bool rules_is_gt(double a, double b);
-bool rules_is_ge(double a, double b);
-double rules_op_min(double a, double b);
-double rules_op_max(double a, double b);
 /* Whether the term is piecewise linear (the exact centroid handles it), and its breakpoints. */
 bool rules_term_piecewise_linear(const rules_term *t);
 size_t rules_term_vertex_count(const rules_term *t);
 size_t rules_term_vertices(const rules_term *t, double *out);
+
+/* WeightedAverage / WeightedSum over the activated terms (fuzzylite's order): z is the term's
+ * membership of the degree (TakagiSugeno) or its Tsukamoto inverse (Tsukamoto, Automatic). */
+static inline double rules_weighted(const rules_var *out, const rules_activated *act, size_t nact,
+                                    const double *inputs, size_t ninputs)
+{
+    double sum = 0.0, weights = 0.0;
+    for (size_t i = 0; i < nact; i++) {
+        const rules_term *t = &out->terms[act[i].term];
+        double w = act[i].degree;
+        /* a Constant is its value either way (membership and Tsukamoto's inverse alike) */
+        double z = t->kind == TERM_CONSTANT ? t->p[0]
+                   : out->wtype == WEIGHTED_TAKAGI_SUGENO
+                       ? rules_term_membership(t, w, inputs, ninputs)
+                       : rules_term_tsukamoto(t, w, out->min, out->max, inputs, ninputs);
+        sum += w * z;
+        weights += w;
+    }
+    return out->defuzz == DEFUZZ_WEIGHTED_AVERAGE ? sum / weights : sum;
+}
 
 /* rules_defuzz.c */
 double rules_aggregate_membership(const rules_var *out, const rules_activated *act, size_t nact, double x,
                                   const double *inputs, size_t ninputs);
 double rules_defuzzify(const rules_var *out, const rules_activated *act, size_t nact, const double *inputs,
                        size_t ninputs, double *scratch, size_t nscratch);
-size_t rules_exact_scratch_size(const rules_var *out);
+/* Scratch doubles rules_defuzzify needs for out (sampled aggregates, exact centroid). */
+size_t rules_scratch_size(const rules_var *out);
+/* Precompute out's sample grid when its defuzzifier samples the range at fixed points (Centroid,
+ * MeanOfMaximum, SmallestOfMaximum, LargestOfMaximum), no term depends on the inputs (Linear) and
+ * the table stays below 2,000,000 values. Returns FFACE_ENOMEM on allocation failure, else OK. */
+int rules_grid_build(rules_var *out);
+void rules_grid_free(rules_var *out);
 
 /* rules_names.c-like tables (rules_terms.c) */
 const char *rules_term_class(term_kind k);

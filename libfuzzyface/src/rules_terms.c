@@ -7,97 +7,10 @@
 
 #include <math.h>
 
-/* fuzzylite's Op::isEq and friends: equal when within macheps; NaN equals NaN. */
-bool rules_is_eq(double a, double b)
-{
-    return a == b || fabs(a - b) < RULES_MACHEPS || (isnan(a) && isnan(b));
-}
-bool rules_is_lt(double a, double b) { return !rules_is_eq(a, b) && a < b; }
-bool rules_is_le(double a, double b) { return rules_is_eq(a, b) || a < b; }
-bool rules_is_gt(double a, double b) { return !rules_is_eq(a, b) && a > b; }
-bool rules_is_ge(double a, double b) { return rules_is_eq(a, b) || a > b; }
-
-/* Op::min / Op::max ignore a NaN operand. */
-double rules_op_min(double a, double b)
-{
-    if (isnan(a))
-        return b;
-    if (isnan(b))
-        return a;
-    return a < b ? a : b;
-}
-
-double rules_op_max(double a, double b)
-{
-    if (isnan(a))
-        return b;
-    if (isnan(b))
-        return a;
-    return a > b ? a : b;
-}
-
 /* Op::scale: the linear map of [fromMin, fromMax] onto [toMin, toMax]. */
 static double scale(double x, double from_min, double from_max, double to_min, double to_max)
 {
     return (to_max - to_min) / (from_max - from_min) * (x - from_min) + to_min;
-}
-
-static double triangle(const rules_term *t, double x)
-{
-    double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
-    if (rules_is_lt(x, a) || rules_is_gt(x, c))
-        return h * 0.0;
-    if (rules_is_eq(x, b))
-        return h * 1.0;
-    if (rules_is_lt(x, b)) {
-        if (a == -INFINITY)
-            return h * 1.0;
-        return h * (x - a) / (b - a);
-    }
-    if (c == INFINITY)
-        return h * 1.0;
-    return h * (c - x) / (c - b);
-}
-
-static double trapezoid(const rules_term *t, double x)
-{
-    double a = t->p[0], b = t->p[1], c = t->p[2], d = t->p[3], h = t->height;
-    if (rules_is_lt(x, a) || rules_is_gt(x, d))
-        return h * 0.0;
-    if (rules_is_lt(x, b)) {
-        if (a == -INFINITY)
-            return h * 1.0;
-        return h * rules_op_min(1.0, (x - a) / (b - a));
-    }
-    if (rules_is_le(x, c))
-        return h * 1.0;
-    if (rules_is_lt(x, d)) {
-        if (d == INFINITY)
-            return h * 1.0;
-        return h * (d - x) / (d - c);
-    }
-    if (d == INFINITY)
-        return h * 1.0;
-    return h * 0.0;
-}
-
-static double ramp(const rules_term *t, double x)
-{
-    double s = t->p[0], e = t->p[1], h = t->height;
-    if (rules_is_eq(s, e))
-        return h * 0.0;
-    if (rules_is_lt(s, e)) {
-        if (rules_is_le(x, s))
-            return h * 0.0;
-        if (rules_is_ge(x, e))
-            return h * 1.0;
-        return h * (x - s) / (e - s);
-    }
-    if (rules_is_ge(x, s))
-        return h * 0.0;
-    if (rules_is_le(x, e))
-        return h * 1.0;
-    return h * (s - x) / (s - e);
 }
 
 static double discrete(const rules_term *t, double x)
@@ -247,11 +160,10 @@ double rules_term_membership(const rules_term *t, double x, const double *inputs
     if (isnan(x))
         return NAN;
     switch (t->kind) {
-    case TERM_TRIANGLE: return triangle(t, x);
-    case TERM_TRAPEZOID: return trapezoid(t, x);
-    case TERM_RECTANGLE:
-        return rules_is_ge(x, t->p[0]) && rules_is_le(x, t->p[1]) ? t->height * 1.0 : t->height * 0.0;
-    case TERM_RAMP: return ramp(t, x);
+    case TERM_TRIANGLE: return rules_triangle(t, x);
+    case TERM_TRAPEZOID: return rules_trapezoid(t, x);
+    case TERM_RECTANGLE: return rules_rectangle(t, x);
+    case TERM_RAMP: return rules_ramp(t, x);
     case TERM_DISCRETE: return discrete(t, x);
     case TERM_SSHAPE: return s_shape(t->p[0], t->p[1], t->height, x);
     case TERM_ZSHAPE: return z_shape(t->p[0], t->p[1], t->height, x);
@@ -296,35 +208,6 @@ double rules_term_tsukamoto(const rules_term *t, double w, double min, double ma
         return (p[0] - p[1]) / rules_term_membership(t, w, inputs, ninputs) + 2 * p[1] - p[0];
     default:
         return rules_term_membership(t, w, inputs, ninputs);
-    }
-}
-
-double rules_norm(norm_kind k, double a, double b)
-{
-    switch (k) {
-    case TNORM_MINIMUM: return rules_op_min(a, b);
-    case TNORM_ALGEBRAIC_PRODUCT: return a * b;
-    case TNORM_BOUNDED_DIFFERENCE: return rules_op_max(0.0, a + b - 1.0);
-    case TNORM_DRASTIC_PRODUCT:
-        return rules_is_eq(rules_op_max(a, b), 1.0) ? rules_op_min(a, b) : 0.0;
-    case TNORM_EINSTEIN_PRODUCT: return (a * b) / (2.0 - (a + b - a * b));
-    case TNORM_HAMACHER_PRODUCT:
-        return rules_is_eq(a + b, 0.0) ? 0.0 : (a * b) / (a + b - a * b);
-    case TNORM_NILPOTENT_MINIMUM:
-        return rules_is_gt(a + b, 1.0) ? rules_op_min(a, b) : 0.0;
-    case SNORM_MAXIMUM: return rules_op_max(a, b);
-    case SNORM_ALGEBRAIC_SUM: return a + b - (a * b);
-    case SNORM_BOUNDED_SUM: return rules_op_min(1.0, a + b);
-    case SNORM_DRASTIC_SUM:
-        return rules_is_eq(rules_op_min(a, b), 0.0) ? rules_op_max(a, b) : 1.0;
-    case SNORM_EINSTEIN_SUM: return (a + b) / (1.0 + a * b);
-    case SNORM_HAMACHER_SUM:
-        return rules_is_eq(a * b, 1.0) ? 1.0 : (a + b - 2.0 * a * b) / (1.0 - a * b);
-    case SNORM_NILPOTENT_MAXIMUM:
-        return rules_is_lt(a + b, 1.0) ? rules_op_max(a, b) : 1.0;
-    case SNORM_NORMALIZED_SUM: return (a + b) / rules_op_max(1.0, a + b);
-    case SNORM_UNBOUNDED_SUM: return a + b;
-    default: return NAN;
     }
 }
 
