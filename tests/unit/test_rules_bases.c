@@ -154,7 +154,7 @@ static void test_largest_magnitude_wins(void **state)
     check_largest_wins("rules/sfr_felt.fll", felt_table);
 }
 
-/* A tie between two basic expressions: one of the two rows wins, whole (never a mix). */
+/* A tie between two basic expressions: the rule written first (anger) wins, whole (never a mix). */
 static void test_tie_takes_one_row(void **state)
 {
     (void)state;
@@ -167,7 +167,7 @@ static void test_tie_takes_one_row(void **state)
             assert_int_equal(fired, -1);
             fired = r;
         }
-    assert_true(fired == 0 || fired == 5);
+    assert_int_equal(fired, 0);
     for (int j = 0; j < 8; j++)
         assert_true(out[j] == (fake_table[fired][j] == '+' ? 0.5 : -0.5));
     close_base(&b);
