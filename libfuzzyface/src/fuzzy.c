@@ -586,15 +586,15 @@ static void sweep(const fface_set *a, const fface_set *b, double *inter, double 
 
 void fface_set_areas(const fface_set *a, const fface_set *b, double *inter, double *uni)
 {
-    if (is_trapezoid(a) && is_trapezoid(b)) {
-        double i = trapezoid_intersection(a->p, b->p);
-        if (inter)
-            *inter = i;
-        if (uni)
-            *uni = trapezoid_area(a->p) + (trapezoid_area(b->p) - i);
-        return;
-    }
-    sweep(a, b, inter, uni, NULL);
+    double i, u;
+    if (is_trapezoid(a) & is_trapezoid(b))
+        trapezoid_areas(a->p, b->p, &i, &u);
+    else
+        sweep(a, b, &i, &u, NULL);
+    if (inter)
+        *inter = i;
+    if (uni)
+        *uni = u;
 }
 
 double fface_set_area_min(const fface_set *a, const fface_set *b)

@@ -80,4 +80,14 @@ static inline double trapezoid_area(const fface_point *p)
     return 0.5 * p[1].mu * ((p[3].x - p[0].x) + (p[2].x - p[1].x));
 }
 
+/* Both areas of two trapezoids. Rounding can put the closed form an ulp above the smaller area;
+ * the clamp keeps M(A∩B) <= min(M(A), M(B)) <= M(A∪B), and so S(A, A) = 1 exactly. */
+static inline void trapezoid_areas(const fface_point *A, const fface_point *B, double *inter, double *uni)
+{
+    double ma = trapezoid_area(A), mb = trapezoid_area(B);
+    double i = min2(trapezoid_intersection(A, B), min2(ma, mb));
+    *inter = i;
+    *uni = ma + (mb - i);   /* in this order no sum overflows */
+}
+
 #endif

@@ -27,12 +27,10 @@ double fface_consistency(const fface_set *a, const fface_set *b)
 double fface_resemblance(const fface_set *a, const fface_set *b)
 {
     double inter, uni;
-    if (is_trapezoid(a) & is_trapezoid(b)) {   /* the hot path, inlined */
-        inter = trapezoid_intersection(a->p, b->p);
-        uni = trapezoid_area(a->p) + (trapezoid_area(b->p) - inter);
-    } else {
+    if (is_trapezoid(a) & is_trapezoid(b))   /* the hot path, inlined */
+        trapezoid_areas(a->p, b->p, &inter, &uni);
+    else
         fface_set_areas(a, b, &inter, &uni);
-    }
     if (uni > 0)
         return clamp_unit(inter / uni);
     return clamp_unit(fface_consistency(a, b) / fmax(fface_set_height(a), fface_set_height(b)));
