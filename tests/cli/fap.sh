@@ -106,6 +106,19 @@ expect_stdout "^4 1477 1477 11818$"
 expect_status 0 sh -c "\"$FF\" fap convert - --from fap -o - --to csv <$EX/visemes.fap"
 golden fap-convert-visemes.csv
 
+# ---- valgrind: no leaks or memory errors, on success and on the error paths ----
+cache="${FFACE_BUILD:-/nonexistent}/CMakeCache.txt"
+if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
+  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
+  expect_status 0 "${VG[@]}" "$FF" fap info $EX/smile.fap && golden fap-info-smile.txt
+  expect_status 1 "${VG[@]}" "$FF" fap info "$B/few.fap"
+  expect_status 1 "${VG[@]}" "$FF" fap validate "$B/binary.fap" "$B/truncated.fap"
+  expect_status 0 "${VG[@]}" "$FF" fap convert $EX/smile.fap --fps 50 -o "$WORK/vg.csv"
+  expect_status 0 "${VG[@]}" "$FF" fap convert "$WORK/vg.csv" -o "$WORK/vg.fap"
+else
+  echo "skipped the valgrind checks: valgrind absent or an instrumented build"
+fi
+
 # ---- the shared corpus, when present ----
 if [ -e "${FFACE_CORPUS:-/nonexistent}/fap/xface-joy.fap" ]; then
   expect_status 0 "$FF" fap info "$FFACE_CORPUS/fap/xface-joy.fap"
