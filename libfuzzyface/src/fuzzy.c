@@ -125,29 +125,37 @@ int fface_set_equal(const fface_set *a, const fface_set *b)
 /* ---- Membership ---- */
 
 /* The values of s at x: the left and right limits and the largest value at x itself (which differs
- * from both limits only at a spike). */
-static void values_at(const fface_set *s, double x, double *left, double *right, double *peak)
+ * from both limits only at a spike). *j is where the search for x starts (0, or the index left by
+ * the previous call for a smaller x), so a sweep over increasing abscissae is linear. */
+static void values_from(const fface_set *s, double x, unsigned *j, double *left, double *right, double *peak)
 {
     const fface_point *p = s->p;
-    unsigned n = s->n, j = 0;
-    while (j < n && p[j].x < x)
-        j++;
-    if (j == n || (j == 0 && p[0].x > x)) {
+    unsigned n = s->n, k = *j;
+    while (k < n && p[k].x < x)
+        k++;
+    *j = k;
+    if (k == n || (k == 0 && p[0].x > x)) {
         *left = *right = *peak = 0;
         return;
     }
-    if (p[j].x > x) {
-        double t = (x - p[j - 1].x) / (p[j].x - p[j - 1].x);
-        *left = *right = *peak = p[j - 1].mu + (p[j].mu - p[j - 1].mu) * t;
+    if (p[k].x > x) {
+        double t = (x - p[k - 1].x) / (p[k].x - p[k - 1].x);
+        *left = *right = *peak = p[k - 1].mu + (p[k].mu - p[k - 1].mu) * t;
         return;
     }
-    unsigned m = j;
-    double top = p[j].mu;
-    while (m + 1 < n && p[m + 1].x == x)
-        top = max2(top, p[++m].mu);
-    *left = j > 0 ? p[j].mu : 0;
-    *right = m + 1 < n ? p[m].mu : 0;
+    unsigned e = k;
+    double top = p[k].mu;
+    while (e + 1 < n && p[e + 1].x == x)
+        top = max2(top, p[++e].mu);
+    *left = k > 0 ? p[k].mu : 0;
+    *right = e + 1 < n ? p[e].mu : 0;
     *peak = top;
+}
+
+static void values_at(const fface_set *s, double x, double *left, double *right, double *peak)
+{
+    unsigned j = 0;
+    values_from(s, x, &j, left, right, peak);
 }
 
 double fface_set_membership(const fface_set *s, double x)
@@ -526,27 +534,9 @@ static unsigned merge_abscissae(const fface_set *a, const fface_set *b, double *
 static void sample_sides(const fface_set *s, const double *u, unsigned m, double *left, double *right,
                          double *peak)
 {
-    const fface_point *p = s->p;
-    unsigned n = s->n, j = 0;
-    for (unsigned k = 0; k < m; k++) {
-        double x = u[k];
-        while (j < n && p[j].x < x)
-            j++;
-        if (j == n || (j == 0 && p[0].x > x)) {
-            left[k] = right[k] = peak[k] = 0;
-        } else if (p[j].x > x) {
-            double t = (x - p[j - 1].x) / (p[j].x - p[j - 1].x);
-            left[k] = right[k] = peak[k] = p[j - 1].mu + (p[j].mu - p[j - 1].mu) * t;
-        } else {
-            unsigned e = j;
-            double top = p[j].mu;
-            while (e + 1 < n && p[e + 1].x == x)
-                top = max2(top, p[++e].mu);
-            left[k] = j > 0 ? p[j].mu : 0;
-            right[k] = e + 1 < n ? p[e].mu : 0;
-            peak[k] = top;
-        }
-    }
+    unsigned j = 0;
+    for (unsigned k = 0; k < m; k++)
+        values_from(s, u[k], &j, &left[k], &right[k], &peak[k]);
 }
 
 /* The general path: M(A∩B), M(A∪B) and sup min(A,B) for any two polylines. */
