@@ -12,6 +12,34 @@
 
 static const double values[4] = {0.9, 0.2, 0.6, 0.4};
 
+/* Allocation counting, to show that aggregation never allocates: the program's malloc, calloc and
+ * realloc count and pass on to glibc's. Not under AddressSanitizer, which owns malloc. */
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define COUNT_ALLOCATIONS 1
+extern void *__libc_malloc(size_t n);
+extern void *__libc_calloc(size_t n, size_t size);
+extern void *__libc_realloc(void *p, size_t n);
+static size_t allocations;
+
+void *malloc(size_t n)
+{
+    allocations++;
+    return __libc_malloc(n);
+}
+
+void *calloc(size_t n, size_t size)
+{
+    allocations++;
+    return __libc_calloc(n, size);
+}
+
+void *realloc(void *p, size_t n)
+{
+    allocations++;
+    return __libc_realloc(p, n);
+}
+#endif
+
 static fface_owa spec(const char *text)
 {
     fface_owa o;
@@ -349,6 +377,47 @@ static void test_weighted_owa(void **state)
     fface_owa_workspace_free(ws);
 }
 
+/* Every kind, plain and weighted, short and long vectors (insertion sort and GSL's heapsort), first
+ * calls included (the max-entropy weights use the workspace's solver): no allocation. */
+static void test_apply_never_allocates(void **state)
+{
+    (void)state;
+#ifdef COUNT_ALLOCATIONS
+    enum { N = 64 };
+    double v[N], p[N], r;
+    for (int i = 0; i < N; i++) {
+        v[i] = (i * 37 % N) / (double)N;
+        p[i] = 1 + i % 3;
+    }
+    const char *kinds[] = {"mean", "max", "min", "quantifier:2", "orness:0.3", "orness:0.8"};
+    fface_owa ops[6];
+    for (int k = 0; k < 6; k++)
+        ops[k] = spec(kinds[k]);
+    /* First, that the counter works (valgrind, for one, replaces these functions): an allocating
+     * call must count. */
+    double w[4];
+    size_t before = allocations;
+    assert_int_equal(fface_owa_maxent_weights(4, 0.3, w, NULL), FFACE_OK);
+    if (allocations == before) {
+        print_message("allocation counting is not active here (valgrind?)\n");
+        skip();
+    }
+    fface_owa_workspace *ws = fface_owa_workspace_alloc(N);
+    assert_non_null(ws);
+    before = allocations;
+    for (int k = 0; k < 6; k++)
+        for (size_t n = 1; n <= N; n += 9) {
+            assert_int_equal(fface_owa_apply(&ops[k], v, n, ws, &r), FFACE_OK);
+            assert_int_equal(fface_owa_apply_weighted(&ops[k], v, p, n, ws, &r), FFACE_OK);
+        }
+    size_t during = allocations - before;
+    fface_owa_workspace_free(ws);
+    assert_int_equal(during, 0);
+#else
+    skip();
+#endif
+}
+
 /* More than 32 values takes GSL's sort: the same answers as the definitions. */
 static void test_long_vectors(void **state)
 {
@@ -412,6 +481,7 @@ int main(void)
         cmocka_unit_test(test_workspace_cache_follows_the_operator),
         cmocka_unit_test(test_weighted_owa),
         cmocka_unit_test(test_long_vectors),
+        cmocka_unit_test(test_apply_never_allocates),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
