@@ -29,11 +29,33 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* CPU time of the whole process (all threads): on a shared machine, pairs per CPU-second say what
+ * the code costs when wall time says how busy the machine was. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static double maxrss_mb(void)
 {
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     return (double)ru.ru_maxrss / 1024.0;   /* Linux: kilobytes */
+}
+
+/* The 1-minute load average: figures on a shared machine mean little without it. */
+static double load_average(void)
+{
+    double l = -1;
+    FILE *fp = fopen("/proc/loadavg", "r");
+    if (fp) {
+        if (fscanf(fp, "%lf", &l) != 1)
+            l = -1;
+        fclose(fp);
+    }
+    return l;
 }
 
 static void die(const char *what)
@@ -127,14 +149,16 @@ static int on_row(const fface_sim_row *row, void *user)
     return FFACE_OK;
 }
 
+/* Wall time of one matrix; its CPU time in *cpu. */
 static double run(const fface_library *lib, const fface_expr **ptr, size_t nrows, const fface_simopts *o, int threads,
-                  sink *s)
+                  sink *s, double *cpu)
 {
     fface_error err;
-    double t0 = now();
+    double t0 = now(), c0 = cpu_now();
     int status = fface_similarity_matrix(ptr, nrows, ptr, lib->n, o, NULL, threads, on_row, s, &err);
     if (status != FFACE_OK)
         die(err.message);
+    *cpu = cpu_now() - c0;
     return now() - t0;
 }
 
@@ -199,15 +223,17 @@ int main(int argc, char **argv)
     for (size_t i = 0; i < N; i++)
         avg_faps += lib->expr[i].n;
     avg_faps /= (double)N;
-    printf("library: %zu expressions, %.1f active FAPs on average, built in %.2f s, maxrss %.1f MB\n", N, avg_faps,
-           t_build, rss_lib);
+    printf("library: %zu expressions, %.1f active FAPs on average, built in %.2f s, maxrss %.1f MB; "
+           "load average %.2f, %d threads\n", N, avg_faps, t_build, rss_lib, load_average(), nthreads);
 
     sink quiet = {NULL, lib, NULL, 0, 0};
-    double t_base = run(lib, ptr, (size_t)baseline_rows, &o, 1, &quiet);
+    double c_base, c_full;
+    double t_base = run(lib, ptr, (size_t)baseline_rows, &o, 1, &quiet, &c_base);
     double base_pairs = (double)baseline_rows * (double)N;
     double base_fp = fap_pairs(masks, (size_t)baseline_rows, N);
-    printf("baseline, 1 thread, %ld rows x %zu: %.3f s, %.0f pairs/s, %.0f FAP-pairs/s (%.1f FAPs per pair)\n",
-           baseline_rows, N, t_base, base_pairs / t_base, base_fp / t_base, base_fp / base_pairs);
+    printf("baseline, 1 thread, %ld rows x %zu: %.3f s (CPU %.3f s), %.0f pairs/s, %.0f FAP-pairs/s "
+           "(%.1f FAPs per pair)\n", baseline_rows, N, t_base, c_base, base_pairs / t_base, base_fp / t_base,
+           base_fp / base_pairs);
 
     char tmpl[] = "/tmp/bench_similarity_XXXXXX";
     FILE *fp = NULL;
@@ -220,7 +246,7 @@ int main(int argc, char **argv)
     if (!fp)
         die("cannot open the output file");
     sink file = {fp, lib, malloc(N * 8 + 64), N * 8 + 64, 0};
-    double t_full = run(lib, ptr, N, &o, nthreads, &file);
+    double t_full = run(lib, ptr, N, &o, nthreads, &file, &c_full);
     long size = ftell(fp);
     if (fclose(fp) != 0)
         die("write error");
@@ -233,7 +259,10 @@ int main(int argc, char **argv)
            "%.0f FAP-pairs/s\n", nthreads, N, N, (double)size / 1e6, t_full, rate, fp_all / t_full);
     printf("speed-up over the 1-thread baseline: %.2fx; extrapolated 1-thread time %.1f s\n", rate / base_rate,
            pairs / base_rate);
+    printf("CPU: %.1f s, %.0f pairs per CPU-second (baseline %.0f), %.2f cores busy on average\n", c_full,
+           pairs / c_full, base_pairs / c_base, c_full / t_full);
     printf("peak memory (maxrss): %.1f MB (library alone %.1f MB)\n", maxrss_mb(), rss_lib);
+    printf("load average at the end: %.2f\n", load_average());
     printf("checksum %.6f (mean similarity %.6f)\n", file.checksum, file.checksum / pairs);
 
     free(file.buf);
