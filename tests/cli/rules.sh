@@ -74,6 +74,11 @@ expect_status 0 "$FF" rules eval rules/compose.fll --data "$WORK/cells.fld" && g
 expect_status 0 "$FF" rules eval rules/compose.fll --data - --decimals 3 <"$WORK/cells.fld" -o "$WORK/cells3.fld"
 golden rules-eval-compose-3.fld "$WORK/cells3.fld"
 
+# the examples of docs/rules.md
+printf '0.7 0.7\n0.05 0.7\n0.05 0.05\n0.2 0.2\n0.2000021 0\n' >"$WORK/cells-doc.fld"
+expect_status 0 "$FF" rules eval rules/compose.fll --data "$WORK/cells-doc.fld" && golden rules-eval-compose-doc.fld
+expect_status 0 "$FF" rules explain rules/compose.fll -i felt=0.2 -i fake=-0.5 && golden rules-explain-compose.txt
+
 # ---- explain ----
 expect_status 0 "$FF" rules explain rules/sfr_fake.fll "${SIMS[@]}" && golden rules-explain-fake.txt
 expect_status 0 "$FF" rules explain rules/compose.fll -i felt=0.2 -i fake=-0.5 --format json
