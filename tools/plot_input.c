@@ -253,36 +253,35 @@ static int load_heatmap(const plot_args *pa, plot_input *in)
 
 /* ---- FAP curves ---- */
 
-static int fap_series(plot_input *in, const int *faps, size_t nfaps, const char *path)
+/* Append the curves of faps in animation k (points: 2 * nframes per curve, x then y); labels
+ * name the file too when several are compared. */
+static int fap_series(plot_input *in, size_t k, const int *faps, size_t nfaps, const char *path, int name_file)
 {
-    const fface_fap_anim *an = in->anim;
-    in->series = calloc(nfaps, sizeof *in->series);
-    in->series_labels = calloc(nfaps, sizeof *in->series_labels);
-    in->points = malloc(2 * nfaps * (size_t)(an->nframes ? an->nframes : 1) * sizeof *in->points);
-    if (!in->series || !in->series_labels || !in->points) {
+    const fface_fap_anim *an = in->anim[k];
+    size_t nf = (size_t)(an->nframes ? an->nframes : 1);
+    if (!(in->points[k] = malloc(2 * nfaps * nf * sizeof *in->points[k]))) {
         cli_error("out of memory");
         return CLI_FAIL;
     }
-    double *p = in->points;
-    for (size_t i = 0; i < nfaps; i++) {
+    double *p = in->points[k];
+    for (size_t i = 0; i < nfaps; i++, p += 2 * nf) {
         fface_plot_series *s = &in->series[in->nseries];
         s->x = p;
-        s->y = p + an->nframes;
+        s->y = p + nf;
         for (long f = 0; f < an->nframes; f++)
             if (an->frames[f].active[faps[i]]) {
                 p[s->n] = (double)an->frames[f].number / an->header.fps;
-                p[an->nframes + (long)s->n] = an->frames[f].value[faps[i]];
+                p[nf + s->n] = an->frames[f].value[faps[i]];
                 s->n++;
             }
-        p += 2 * an->nframes;
         if (s->n == 0) {
             cli_error("%s: FAP %d is not set in any frame", path, faps[i]);
             return CLI_FAIL;
         }
         const fface_fap_info *info = fface_fap_by_number(faps[i]);
-        char label[160];
-        snprintf(label, sizeof label, "FAP %d %s (%s)", faps[i], info ? info->name : "",
-                 info ? fface_fapu_symbol(info->unit) : "");
+        char label[400];
+        snprintf(label, sizeof label, "%s%sFAP %d %s (%s)", name_file ? base_name(path) : "", name_file ? ": " : "",
+                 faps[i], info ? info->name : "", info ? fface_fapu_symbol(info->unit) : "");
         if (!(in->series_labels[in->nseries] = dup(label))) {
             cli_error("out of memory");
             return CLI_FAIL;
@@ -328,28 +327,49 @@ static int default_curves(const fface_fap_anim *an, const char *path, int *faps,
     return CLI_OK;
 }
 
-static int load_fap(const plot_args *pa, plot_input *in)
+static int load_anims(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 1, 1, "one FILE.fap");
-    if (rc)
-        return rc;
     fface_error err;
     fface_error_clear(&err);
-    if (fface_fap_anim_load(pa->args[0], &in->anim, &err) != FFACE_OK)
-        return cli_report(&err);
+    for (int i = 0; i < pa->nargs; i++) {
+        if (fface_fap_anim_load(pa->args[i], &in->anim[i], &err) != FFACE_OK)
+            return cli_report(&err);
+        in->nanim++;
+    }
+    return CLI_OK;
+}
+
+static int load_fap(const plot_args *pa, plot_input *in)
+{
+    int rc = nargs_ok(pa, 1, PLOT_MAX_FAP_FILES, "one to 8 .fap files");
+    if (rc || (rc = load_anims(pa, in)) != CLI_OK)
+        return rc;
     int faps[FFACE_NFAPS];
     size_t n = pa->nfaps;
     memcpy(faps, pa->faps, sizeof faps);
-    if (n == 0 && (rc = default_curves(in->anim, pa->args[0], faps, &n)) != CLI_OK)
+    /* Without --faps the first file chooses, so every file shows the same FAPs. */
+    if (n == 0 && (rc = default_curves(in->anim[0], pa->args[0], faps, &n)) != CLI_OK)
         return rc;
     for (size_t i = 0; i < n; i++)
         if (faps[i] < 3) {
             cli_error("FAP %d holds viseme or expression codes, not a value over time", faps[i]);
             return CLI_FAIL;
         }
+    in->series = calloc(n * in->nanim, sizeof *in->series);
+    in->series_labels = calloc(n * in->nanim, sizeof *in->series_labels);
+    if (!in->series || !in->series_labels) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    for (size_t k = 0; k < in->nanim; k++)
+        if ((rc = fap_series(in, k, faps, n, pa->args[k], in->nanim > 1)) != CLI_OK)
+            return rc;
     /* The file's name, not the header's NAME: players often write a temporary Windows path there. */
-    snprintf(in->title, sizeof in->title, "FAP curves of %s (%g fps)", base_name(pa->args[0]), in->anim->header.fps);
-    return fap_series(in, faps, n, pa->args[0]);
+    if (in->nanim == 1)
+        snprintf(in->title, sizeof in->title, "FAP curves of %s (%g fps)", base_name(pa->args[0]), in->anim[0]->header.fps);
+    else
+        snprintf(in->title, sizeof in->title, "FAP curves of %zu files", in->nanim);
+    return CLI_OK;
 }
 
 /* ---- Rule bases ---- */
@@ -539,10 +559,12 @@ void plot_input_free(plot_input *in)
     free_strings(in->col_labels, in->ncol_labels);
     gsl_permutation_free(in->rows);
     gsl_permutation_free(in->cols);
-    fface_fap_anim_free(in->anim);
+    for (size_t k = 0; k < in->nanim; k++) {
+        fface_fap_anim_free(in->anim[k]);
+        free(in->points[k]);
+    }
     fface_engine_free(in->engine);
     free(in->series);
-    free(in->points);
     free_strings(in->series_labels, in->nseries);
     free(in->areas);
     free_strings(in->area_names, in->nareas);

@@ -39,6 +39,8 @@ int plot_kind_known(const char *kind);
 /* Parse "31,32,48-50" into faps (ascending, no repeats). 0 on a malformed list. */
 int plot_parse_faps(const char *text, int *faps, size_t *n);
 
+#define PLOT_MAX_FAP_FILES 8   /* .fap files compared in one figure (before / after...) */
+
 typedef enum { PLOT_MEMBERSHIP, PLOT_HEATMAP, PLOT_RULES, PLOT_FAP, PLOT_AREAS } plot_kind;
 
 /* Everything one kind needs to write its script. */
@@ -59,11 +61,12 @@ typedef struct plot_input {
     gsl_permutation *rows, *cols;
     double lo, hi;
     char value_label[256];
-    /* fap */
-    fface_fap_anim *anim;
+    /* fap: one animation per file, nfaps curves of each */
+    fface_fap_anim *anim[PLOT_MAX_FAP_FILES];
+    double *points[PLOT_MAX_FAP_FILES];
+    size_t nanim;
     fface_plot_series *series;
     size_t nseries;
-    double *points;
     char **series_labels;
     /* rules */
     fface_engine *engine;

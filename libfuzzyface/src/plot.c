@@ -708,7 +708,7 @@ int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_se
     int rc = check_series(series, n, err);
     if (rc)
         return rc;
-    fface_plot_put_header(fp, opts, "curves", 900, 480);
+    fface_plot_put_header(fp, opts, "curves", 900, 540);
     for (size_t i = 0; i < n; i++) {
         fprintf(fp, "$s%zu << EOD\n", i + 1);
         for (size_t k = 0; k < series[i].n; k++)
@@ -728,7 +728,7 @@ int fface_plot_curves(FILE *fp, const fface_plot_opts *opts, const fface_plot_se
         fface_plot_put_quoted(fp, ylabel);
         fputc('\n', fp);
     }
-    fputs("set grid xtics ytics lc rgb '#dddddd'\nset key outside right top Left reverse\nset offsets 0, 0, graph 0.05, graph 0.05\n", fp);
+    fputs("set grid xtics ytics lc rgb '#dddddd'\nset key below Left reverse samplen 3 height 1\nset offsets 0, 0, graph 0.05, graph 0.05\n", fp);
     fputs("plot ", fp);
     for (size_t i = 0; i < n; i++) {
         fprintf(fp, "%s$s%zu using 1:2 with lines lw 2 lc rgb '%s' title ", i ? ", \\\n     " : "", i + 1,

@@ -47,11 +47,20 @@ checks=$((checks + 1))
 grep -q "^set xtics ('anger' 0, 'joy, broad' 1, 'sadness' 2, 'disappointment' 3)$" "$GOLDEN/plot-heatmap-noclust.gp" ||
   fail "--no-cluster does not keep the input order"
 
+# Several .fap files on the same axes (before / after): labels name the file.
+expect_status 0 "$FF" plot fap "$D/plot-anim.fap" "$SRC/datasets/examples/nod-greta.fap" --faps 48 --script-only &&
+  expect_stdout "title 'plot-anim.fap: FAP 48 head_pitch \(AU\)'" && expect_stdout "title 'nod-greta.fap: FAP 48 head_pitch \(AU\)'" &&
+  expect_stdout "^set title 'FAP curves of 2 files'"
+expect_status 1 "$FF" plot fap "$D/plot-anim.fap" "$SRC/datasets/examples/nod-greta.fap" --faps 49 --script-only &&
+  expect_stderr "nod-greta.fap: FAP 49 is not set in any frame"
+expect_status 2 "$FF" plot fap $(for i in 1 2 3 4 5 6 7 8 9; do echo "$D/plot-anim.fap"; done) --script-only &&
+  expect_stderr "one to 8 .fap files"
+
 # -o NAME.gp: the script draws NAME.<terminal>.
 expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --script-only -o "$WORK/nod.gp" &&
   { checks=$((checks + 1)); grep -q "^set output '$WORK/nod.png'$" "$WORK/nod.gp" || fail "nod.gp does not draw nod.png"; }
 expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --script-only --terminal svg -o "$WORK/nod2.gp" &&
-  { checks=$((checks + 1)); grep -q "^set terminal svg size 900,480 " "$WORK/nod2.gp" &&
+  { checks=$((checks + 1)); grep -q "^set terminal svg size 900,540 " "$WORK/nod2.gp" &&
     grep -q "^set output '$WORK/nod2.svg'$" "$WORK/nod2.gp" || fail "--terminal svg"; }
 
 # ---- bad inputs: file:line messages, exit 1, no output file ----
@@ -138,7 +147,7 @@ if command -v gnuplot >/dev/null 2>&1; then
   expect_status 0 "$FF" plot membership "$D/plot-lib.xml" frown -o "$WORK/m1.png" && expect_png "$WORK/m1.png" 660 560
   expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/h.png" && expect_png "$WORK/h.png" 560 372
   expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --size 500,400 -o "$WORK/hl.png" && expect_png "$WORK/hl.png" 500 400
-  expect_status 0 "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/f.png" && expect_png "$WORK/f.png" 900 480
+  expect_status 0 "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/f.png" && expect_png "$WORK/f.png" 900 540
   expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.png" && expect_png "$WORK/a.png" 980 560
   if [ -e "$GOLDEN/plot-rules.gp" ]; then
     expect_status 0 "$FF" plot rules "$D/plot-rules.fll" -o "$WORK/r.png" && { checks=$((checks + 1)); is_png "$WORK/r.png" || fail "rules: no PNG"; }

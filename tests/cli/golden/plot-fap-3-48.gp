@@ -18,7 +18,7 @@ set title 'FAP curves of plot-anim.fap (25 fps)' font ',12'
 set xlabel 'time (s)'
 set ylabel 'value (FAPU)'
 set grid xtics ytics lc rgb '#dddddd'
-set key outside right top Left reverse
+set key below Left reverse samplen 3 height 1
 set offsets 0, 0, graph 0.05, graph 0.05
 plot $s1 using 1:2 with lines lw 2 lc rgb '#0072b2' title 'FAP 3 open_jaw (MNS)', \
      $s2 using 1:2 with lines lw 2 lc rgb '#d55e00' title 'FAP 48 head_pitch (AU)'
