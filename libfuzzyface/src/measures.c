@@ -133,6 +133,9 @@ static void lengths(const struct cuts *c, double alpha, double *inter, double *u
 {
     double la = end_at(&c->la, alpha), ha = end_at(&c->ha, alpha);
     double lb = end_at(&c->lb, alpha), hb = end_at(&c->hb, alpha);
+    /* At the top of a piece between two levels an ulp apart the ends can cross by rounding. */
+    ha = fmax(ha, la);
+    hb = fmax(hb, lb);
     *inter = fmax(0, fmin(ha, hb) - fmax(la, lb));
     /* The hull of overlapping cuts, else both lengths: never a sum that could overflow needlessly. */
     *uni = *inter > 0 ? fmax(ha, hb) - fmin(la, lb) : (ha - la) + (hb - lb);
