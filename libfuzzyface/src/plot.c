@@ -348,7 +348,7 @@ int fface_plot_membership(FILE *fp, const fface_plot_opts *opts, const fface_exp
     int cols = (int)ceil(sqrt((double)n));
     int rows = (int)((n + (size_t)cols - 1) / (size_t)cols);
     int w, h;
-    fface_plot_size(opts, 330 * cols, 250 * rows + 60, &w, &h);
+    fface_plot_size(opts, cols > 1 ? 330 * cols : 440, 250 * rows + 60, &w, &h);
     fface_plot_put_header(fp, opts, "membership", w, h);
     for (size_t i = 0; i < n; i++)
         put_set_block(fp, list[i], &sa[i], b ? &sb[i] : NULL);
