@@ -4,7 +4,6 @@
 #include <getopt.h>
 #include <jansson.h>
 #include <string.h>
-#include <strings.h>
 
 #include "cli.h"
 #include "number.h"

@@ -406,6 +406,8 @@ static int build_shape(const struct shape *sh, const double *v, int count, fface
 
 int fface_set_parse(const char *text, fface_set *s, fface_error *err)
 {
+    if (!text)
+        text = "";
     const char *w = text;
     while (is_blank(*w))
         w++;

@@ -142,7 +142,7 @@ static void expect_parse_error(const char *text, int code, long column, const ch
     fface_error err;
     int status = fface_set_parse(text, &s, &err);
     if (status != code || err.column != column || !strstr(err.message, words))
-        fail_msg("'%s': status %d column %ld message '%s'; expected %d at %ld with '%s'", text, status,
+        fail_msg("'%s': status %d column %ld message '%s'; expected %d at %ld with '%s'", text ? text : "(null)", status,
                  err.column, err.message, code, column, words);
     assert_int_equal(err.line, 1);
 }
@@ -151,6 +151,7 @@ static void test_parse_errors(void **state)
 {
     (void)state;
     expect_parse_error("", FFACE_EPARSE, 1, "empty");
+    expect_parse_error(NULL, FFACE_EPARSE, 1, "empty");
     expect_parse_error("   \t", FFACE_EPARSE, 5, "empty");
     expect_parse_error("Gaussian 0 1", FFACE_EPARSE, 1, "unknown set type 'Gaussian'");
     expect_parse_error("trapez 0 1 2 3", FFACE_EPARSE, 1, "unknown set type");
