@@ -485,8 +485,18 @@ static void test_accessors(void **state)
 #endif
 #endif
 
+#if defined(__has_include)
+#if __has_include(<valgrind/valgrind.h>)
+#include <valgrind/valgrind.h>
+#endif
+#endif
+#ifndef RUNNING_ON_VALGRIND
+#define RUNNING_ON_VALGRIND 0
+#endif
+
 #ifdef FFACE_COUNT_ALLOCS
-/* glibc's own allocator entry points; our definitions of malloc/calloc/realloc count calls. */
+/* glibc's own allocator entry points; our definitions of malloc/calloc/realloc count calls
+ * (valgrind and the sanitizers replace the allocator themselves: the test skips there). */
 extern void *__libc_malloc(size_t n);
 extern void *__libc_calloc(size_t n, size_t m);
 extern void *__libc_realloc(void *p, size_t n);
@@ -515,6 +525,10 @@ static void test_eval_does_not_allocate(void **state)
     print_message("skipped: allocation counting is off under AddressSanitizer\n");
     skip();
 #else
+    if (RUNNING_ON_VALGRIND) {
+        print_message("skipped: allocation counting is off under valgrind\n");
+        skip();
+    }
     char text[2048];
     snprintf(text, sizeof text, ts_fll, "true", "Highest 2");
     fface_engine *e = parse(text);
