@@ -270,6 +270,11 @@ static void test_exact_centroid(void **state)
     double a = 0.5, out = NAN;
     assert_int_equal(fface_engine_eval(e, &a, &out, ws, NULL), FFACE_OK);
     assert_close(out, 16.0 / 9.0, 1e-14);
+    /* the aggregate itself: the triangle clipped at 0.5 */
+    assert_close(fface_engine_output_membership(ws, 0, 0.25), 0.25, 1e-15);
+    assert_close(fface_engine_output_membership(ws, 0, 2), 0.5, 1e-15);
+    assert_close(fface_engine_output_membership(ws, 0, 3.7), 0.1, 1e-15);
+    assert_true(isnan(fface_engine_output_membership(ws, 1, 2)));
     fface_engine_workspace_free(ws);
     fface_engine_free(e);
     /* two rules, Maximum of clipped (Minimum) or scaled (AlgebraicProduct) terms, against GSL */
