@@ -35,9 +35,7 @@ expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" --no-cluster --range -1,
 expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --script-only && golden plot-fap.gp
 expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --faps 3,48 --script-only --terminal none && golden plot-fap-3-48.gp
 expect_status 0 "$FF" plot areas "$D/plot-areas.json" --script-only && golden plot-areas.gp
-if [ -e "$SRC/rules/sfr_felt.fll" ] || [ -e "$D/plot-rules.fll" ]; then
-  expect_status 0 "$FF" plot rules "$D/plot-rules.fll" --samples 11 --script-only && golden plot-rules.gp
-fi
+expect_status 0 "$FF" plot rules "$D/plot-rules.fll" --samples 11 --script-only && golden plot-rules.gp
 
 # What the golden scripts say, checked by content: the fixed orders and values.
 checks=$((checks + 1))
@@ -93,6 +91,14 @@ expect_status 1 "$FF" plot heatmap "$WORK/bin.csv" -o "$WORK/bin.png"
 expect_status 1 "$FF" plot heatmap "$WORK/none.csv" -o "$WORK/bin.png" && expect_stderr "cannot open"
 expect_status 1 "$FF" plot fap "$D/plot-anim.fap" --faps 31 -o "$WORK/bad.png" && expect_stderr "FAP 31 is not set in any frame"
 expect_status 1 "$FF" plot fap "$D/plot-matrix.csv" -o "$WORK/bad.png" && expect_stderr "plot-matrix.csv:1"
+expect_status 1 "$FF" plot rules "$WORK/none.fll" -o "$WORK/bad.png" && expect_stderr "none.fll"
+printf 'Engine: x\nInputVariable: a\n  range: 1 0\n' >"$WORK/bad.fll"
+expect_status 1 "$FF" plot rules "$WORK/bad.fll" -o "$WORK/bad.png" && expect_stderr "bad.fll:3:"
+printf 'Engine: empty\n' >"$WORK/empty.fll"
+expect_status 1 "$FF" plot rules "$WORK/empty.fll" -o "$WORK/bad.png" && expect_stderr "empty.fll: the engine has no variable to draw"
+expect_no_file "$WORK/bad.png"
+expect_status 2 "$FF" plot rules "$D/plot-rules.fll" --samples 1 --script-only && expect_stderr "--samples"
+expect_status 2 "$FF" plot membership "$D/plot-lib.xml" smile --samples 5 --script-only && expect_stderr "does not apply"
 bad_json() {   # bad_json NAME CONTENT PATTERN
   printf '%s' "$2" >"$WORK/$1.json"
   expect_status 1 "$FF" plot areas "$WORK/$1.json" -o "$WORK/$1.png" && expect_stderr "$3"
@@ -149,9 +155,8 @@ if command -v gnuplot >/dev/null 2>&1; then
   expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --size 500,400 -o "$WORK/hl.png" && expect_png "$WORK/hl.png" 500 400
   expect_status 0 "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/f.png" && expect_png "$WORK/f.png" 900 540
   expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.png" && expect_png "$WORK/a.png" 980 560
-  if [ -e "$GOLDEN/plot-rules.gp" ]; then
-    expect_status 0 "$FF" plot rules "$D/plot-rules.fll" -o "$WORK/r.png" && { checks=$((checks + 1)); is_png "$WORK/r.png" || fail "rules: no PNG"; }
-  fi
+  expect_status 0 "$FF" plot rules "$D/plot-rules.fll" -o "$WORK/r.png" && expect_png "$WORK/r.png" 640 280
+  expect_status 0 "$FF" plot rules "$SRC/rules/sfr_felt.fll" --size 800,600 -o "$WORK/r2.png" && expect_png "$WORK/r2.png" 800 600
   expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --faps 3,48 --size 400,300 -o "$WORK/f.svg" &&
     { checks=$((checks + 1)); grep -q '<svg' "$WORK/f.svg" && grep -q 'width="400"' "$WORK/f.svg" || fail "f.svg is not a 400-wide SVG"; }
   expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.pdf" &&
