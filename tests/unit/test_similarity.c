@@ -168,6 +168,52 @@ static void test_each_owa_by_hand(void **state)
     fface_expr_free(&b);
 }
 
+/* Every measure with every OWA: the per-FAP degrees of test_each_measure_by_hand, sorted
+ * decreasingly, dotted with the weights each OWA has for 3 values (derived in
+ * test_each_owa_by_hand: mean 1/3 each; max (1,0,0); min (0,0,1); quantifier:2 (1/9,3/9,5/9);
+ * orness 5/7 (4/7,2/7,1/7); explicit (0.5,0.3,0.2)). */
+static void test_every_measure_with_every_owa(void **state)
+{
+    (void)state;
+    static const char *const owas[] = {"mean", "max", "min", "quantifier:2", "orness:0.7142857142857143",
+                                       "weights:0.5,0.3,0.2"};
+    static const double w[6][3] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {1, 0, 0}, {0, 0, 1},
+                                   {1.0 / 9, 3.0 / 9, 5.0 / 9}, {4.0 / 7, 2.0 / 7, 1.0 / 7}, {0.5, 0.3, 0.2}};
+    const char *measures[] = {"resemblance", "satisfiability", "inclusion", "consistency", "hamming", "alphacut",
+                              "greta2007"};
+    const double deg[7][3] = {
+        {R19, R31, R59},
+        {0.5, 1, 0.28125},
+        {0.5, 0.75, 0.28125},
+        {1, 1, 0.75},
+        {0.5, 6.0 / 7, 0.28125},
+        {1 - log(2), 0.5 + log(3) / 4, 0.75 - 1.5 * log(1.5)},
+        {0.5, 1, 0},   /* test_greta2007_by_hand */
+    };
+    fface_expr a, b;
+    make_pair(&a, &b);
+    for (int m = 0; m < 7; m++) {
+        double v[3] = {deg[m][0], deg[m][1], deg[m][2]};
+        for (int i = 0; i < 3; i++)   /* sort decreasingly */
+            for (int j = i + 1; j < 3; j++)
+                if (v[j] > v[i]) {
+                    double t = v[i];
+                    v[i] = v[j];
+                    v[j] = t;
+                }
+        for (int k = 0; k < 6; k++) {
+            fface_simopts o;
+            opts_with(&o, measures[m], owas[k]);
+            double want = w[k][0] * v[0] + w[k][1] * v[1] + w[k][2] * v[2];
+            double got = sim_of(&a, &b, &o);
+            if (fabs(got - want) > 1e-10)
+                fail_msg("%s with %s: %.17g, by hand %.17g", measures[m], owas[k], got, want);
+        }
+    }
+    fface_expr_free(&a);
+    fface_expr_free(&b);
+}
+
 /* greta2007: membership of B's crisp value (0 when absent, the core centre of a given set) in A's set.
  * FAP 19: mu_(-1,1,3,5)(0) = 1/2; FAP 31: mu_(0,2,4,6)(3) = 1 (B's core [2,4]); FAP 59:
  * mu_(0,2,4,6)(0) = 0. Mean 1/2. */
@@ -773,6 +819,7 @@ int main(void)
         cmocka_unit_test(test_per_fap_degrees),
         cmocka_unit_test(test_each_measure_by_hand),
         cmocka_unit_test(test_each_owa_by_hand),
+        cmocka_unit_test(test_every_measure_with_every_owa),
         cmocka_unit_test(test_greta2007_by_hand),
         cmocka_unit_test(test_per_area_breakdown),
         cmocka_unit_test(test_skip_neutral),
