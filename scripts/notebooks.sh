@@ -107,8 +107,9 @@ beside it (\`NAME.gp\`, data inline): \`gnuplot NAME.gp\` redraws \`NAME.png\`.
 
 ![similarity heatmap](similarity-heatmap.png)
 
-The heatmap orders the expressions by average-linkage clustering, so similar ones sit together;
-disappointment's nearest expression is $(nearest disappointment).
+The heatmap orders the expressions by average-linkage clustering (the dendrogram on the left
+shows the merges, at distance 1 - similarity), so similar ones sit together; disappointment's
+nearest expression is $(nearest disappointment).
 
 ## Disappointment against sadness and joy
 

@@ -244,7 +244,12 @@ static int load_heatmap(const plot_args *pa, plot_input *in)
     int symmetric = nr == nc && labels_equal(in->row_labels, in->col_labels, nr);
     fface_error err;
     fface_error_clear(&err);
-    if (fface_plot_heatmap_order(in->m, symmetric, in->rows, in->cols, &err) != FFACE_OK) {
+    in->row_tree = nr > 1 ? malloc((nr - 1) * sizeof *in->row_tree) : NULL;
+    if (nr > 1 && !in->row_tree) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    if (fface_plot_heatmap_order(in->m, symmetric, in->rows, in->cols, in->row_tree, &err) != FFACE_OK) {
         fface_error_set(&err, err.code, path, 0, 0, "%.400s", err.message);
         return cli_report(&err);
     }
@@ -531,9 +536,11 @@ static int write_kind(const plot_input *in, FILE *fp, const fface_plot_opts *o, 
     case PLOT_MEMBERSHIP:
         return fface_plot_membership(fp, o, in->a, in->b, in->faps, in->nfaps, &in->fz, err);
     case PLOT_HEATMAP:
-        return fface_plot_heatmap(fp, o, in->m, (const char *const *)in->row_labels,
-                                  (const char *const *)in->col_labels, in->rows, in->cols, in->lo, in->hi,
-                                  in->value_label, err);
+    {
+        fface_plot_heatmap_data hd = {in->m, (const char *const *)in->row_labels, (const char *const *)in->col_labels,
+                                      in->rows, in->cols, in->row_tree, in->lo, in->hi, in->value_label};
+        return fface_plot_heatmap(fp, o, &hd, err);
+    }
     case PLOT_FAP:
         return fface_plot_curves(fp, o, in->series, in->nseries, "time (s)", "value (FAPU)", err);
     case PLOT_RULES:
@@ -559,6 +566,7 @@ void plot_input_free(plot_input *in)
     free_strings(in->col_labels, in->ncol_labels);
     gsl_permutation_free(in->rows);
     gsl_permutation_free(in->cols);
+    free(in->row_tree);
     for (size_t k = 0; k < in->nanim; k++) {
         fface_fap_anim_free(in->anim[k]);
         free(in->points[k]);

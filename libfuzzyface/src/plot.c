@@ -420,7 +420,7 @@ static void closest_pair(const gsl_matrix *d, const unsigned char *live, size_t 
     }
 }
 
-int fface_plot_cluster(const gsl_matrix *dist, gsl_permutation *order, double *heights,
+int fface_plot_cluster(const gsl_matrix *dist, gsl_permutation *order, fface_plot_merge *merges,
                        fface_error *err)
 {
     int rc = check_distances(dist, order, err);
@@ -429,8 +429,9 @@ int fface_plot_cluster(const gsl_matrix *dist, gsl_permutation *order, double *h
     size_t n = dist->size1;
     gsl_matrix *d = gsl_matrix_alloc(n, n);
     size_t *size = malloc(n * sizeof *size), *next = malloc(n * sizeof *next), *tail = malloc(n * sizeof *tail);
+    size_t *id = malloc(n * sizeof *id);
     unsigned char *live = malloc(n);
-    if (!d || !size || !next || !tail || !live) {
+    if (!d || !size || !next || !tail || !id || !live) {
         rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "no memory for a %zu x %zu clustering", n, n);
         goto done;
     }
@@ -443,13 +444,15 @@ int fface_plot_cluster(const gsl_matrix *dist, gsl_permutation *order, double *h
         size[i] = 1;
         next[i] = n;
         tail[i] = i;
+        id[i] = i;
         live[i] = 1;
     }
     for (size_t step = 0; step + 1 < n; step++) {
         size_t i = 0, j = 1;
         closest_pair(d, live, &i, &j);
-        if (heights)
-            heights[step] = gsl_matrix_get(d, i, j);
+        if (merges)
+            merges[step] = (fface_plot_merge){id[i], id[j], gsl_matrix_get(d, i, j), size[i] + size[j]};
+        id[i] = n + step;   /* the slot now holds merge `step` (scipy's numbering) */
         /* Lance–Williams update for average linkage: the mean of all leaf-to-leaf distances. */
         for (size_t k = 0; k < n; k++) {
             if (!live[k] || k == i || k == j)
@@ -472,6 +475,7 @@ done:
     free(size);
     free(next);
     free(tail);
+    free(id);
     free(live);
     return rc;
 }
@@ -514,7 +518,7 @@ static gsl_matrix *profile_distances(const gsl_matrix *m, int by_rows)
 }
 
 static int order_symmetric(const gsl_matrix *m, gsl_permutation *rows, gsl_permutation *cols,
-                           fface_error *err)
+                           fface_plot_merge *tree, fface_error *err)
 {
     size_t n = m->size1;
     if (m->size2 != n)
@@ -536,26 +540,27 @@ static int order_symmetric(const gsl_matrix *m, gsl_permutation *rows, gsl_permu
             gsl_matrix_set(d, i, j, v);
             gsl_matrix_set(d, j, i, v);
         }
-    int rc = fface_plot_cluster(d, rows, NULL, err);
+    int rc = fface_plot_cluster(d, rows, tree, err);
     gsl_matrix_free(d);
     if (rc == FFACE_OK)
         gsl_permutation_memcpy(cols, rows);
     return rc;
 }
 
-static int order_profiles(const gsl_matrix *m, int by_rows, gsl_permutation *p, fface_error *err)
+static int order_profiles(const gsl_matrix *m, int by_rows, gsl_permutation *p, fface_plot_merge *tree,
+                          fface_error *err)
 {
     gsl_matrix *d = profile_distances(m, by_rows);
     if (!d)
         return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "no memory for the distances of a %zu x %zu matrix",
                                m->size1, m->size2);
-    int rc = fface_plot_cluster(d, p, NULL, err);
+    int rc = fface_plot_cluster(d, p, tree, err);
     gsl_matrix_free(d);
     return rc;
 }
 
 int fface_plot_heatmap_order(const gsl_matrix *m, int symmetric, gsl_permutation *rows,
-                             gsl_permutation *cols, fface_error *err)
+                             gsl_permutation *cols, fface_plot_merge *row_tree, fface_error *err)
 {
     int rc = check_values(m, err);
     if (rc)
@@ -563,10 +568,10 @@ int fface_plot_heatmap_order(const gsl_matrix *m, int symmetric, gsl_permutation
     if (!rows || !cols)
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "no permutation to fill");
     if (symmetric)
-        return order_symmetric(m, rows, cols, err);
-    if ((rc = order_profiles(m, 1, rows, err)) != FFACE_OK)
+        return order_symmetric(m, rows, cols, row_tree, err);
+    if ((rc = order_profiles(m, 1, rows, row_tree, err)) != FFACE_OK)
         return rc;
-    return order_profiles(m, 0, cols, err);
+    return order_profiles(m, 0, cols, NULL, err);
 }
 
 /* ---- Heatmap ---- */
@@ -603,25 +608,37 @@ static int is_permutation(const gsl_permutation *p)
     return ok;
 }
 
-static int check_heatmap(const gsl_matrix *m, const char *const *rl, const char *const *cl,
-                         const gsl_permutation *rows, const gsl_permutation *cols, double lo, double hi,
-                         fface_error *err)
+/* The merges name clusters that exist: a and b below n + s at merge s. */
+static int tree_valid(const fface_plot_merge *t, size_t n)
 {
+    for (size_t s = 0; t && s + 1 < n; s++)
+        if (t[s].a >= n + s || t[s].b >= n + s || t[s].a == t[s].b)
+            return 0;
+    return 1;
+}
+
+static int check_heatmap(const fface_plot_heatmap_data *h, fface_error *err)
+{
+    if (!h)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "no heatmap data");
+    const gsl_matrix *m = h->m;
     int rc = check_values(m, err);
     if (rc)
         return rc;
-    if (!(lo < hi))
-        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "colour range [%g, %g] is empty", lo, hi);
-    if ((rows && rows->size != m->size1) || (cols && cols->size != m->size2))
+    if (!(h->lo < h->hi))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "colour range [%g, %g] is empty", h->lo, h->hi);
+    if ((h->rows && h->rows->size != m->size1) || (h->cols && h->cols->size != m->size2))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "order sizes do not match the %zu x %zu matrix",
                                m->size1, m->size2);
-    if (!is_permutation(rows) || !is_permutation(cols))
+    if (!is_permutation(h->rows) || !is_permutation(h->cols))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "a display order is not a permutation");
+    if (!tree_valid(h->row_tree, m->size1))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "the row tree names clusters that do not exist");
     for (size_t i = 0; i < m->size1; i++)
-        if (!rl || !rl[i])
+        if (!h->row_labels || !h->row_labels[i])
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "row %zu has no label", i);
     for (size_t j = 0; j < m->size2; j++)
-        if (!cl || !cl[j])
+        if (!h->col_labels || !h->col_labels[j])
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "column %zu has no label", j);
     return FFACE_OK;
 }
@@ -635,47 +652,132 @@ static size_t longest_label(const char *const *labels, size_t n)
     return best;
 }
 
-int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const gsl_matrix *m,
-                       const char *const *row_labels, const char *const *col_labels,
-                       const gsl_permutation *rows, const gsl_permutation *cols, double lo,
-                       double hi, const char *value_label, fface_error *err)
+/* The dendrogram as line segments: each merge joins its two clusters (at their heights and at
+ * the mean display row of their leaves) with a bracket at the merge height. Returns the largest
+ * height, or NaN (nothing written) when a height is not finite. */
+static double put_tree_block(FILE *fp, const fface_plot_merge *t, const gsl_permutation *rows, size_t n)
 {
-    int rc = check_heatmap(m, row_labels, col_labels, rows, cols, lo, hi, err);
-    if (rc)
-        return rc;
-    size_t nr = m->size1, nc = m->size2;
-    /* Room for the labels (about 7 px per character; column labels at 45 degrees) around cells
-     * of 48 px, and for the colour bar. */
-    int lab_r = (int)longest_label(row_labels, nr) * 7, lab_c = (int)longest_label(col_labels, nc) * 5;
-    int w = 200 + lab_r + 48 * (int)nc, h = 110 + lab_c + 48 * (int)nr;
-    fface_plot_put_header(fp, opts, "heatmap", w < 560 ? 560 : w, h < 360 ? 360 : h);
-    fputs("$map << EOD\n", fp);
-    for (size_t i = 0; i < nr; i++)
-        for (size_t j = 0; j < nc; j++)
-            fprintf(fp, NUM "%s", gsl_matrix_get(m, perm_at(rows, i), perm_at(cols, j)), j + 1 < nc ? " " : "\n");
-    fputs("EOD\n", fp);
-    fputs("set title ", fp);
-    fface_plot_put_quoted(fp, opts && opts->title ? opts->title : "Heatmap (clustered, average linkage)");
-    fputs(" font ',12'\n", fp);
-    put_tics(fp, "x", col_labels, cols, nc);
-    put_tics(fp, "y", row_labels, rows, nr);
-    fputs("set xtics rotate by 45 right scale 0\nset ytics scale 0\n", fp);
+    double *y = malloc((2 * n) * sizeof *y), *hgt = malloc((2 * n) * sizeof *hgt), top = 0;
+    if (!y || !hgt) {
+        free(y);
+        free(hgt);
+        return NAN;
+    }
+    for (size_t i = 0; i < n; i++) {
+        y[perm_at(rows, i)] = (double)i;
+        hgt[i] = 0;
+    }
+    for (size_t s = 0; s + 1 < n; s++) {
+        y[n + s] = 0.5 * (y[t[s].a] + y[t[s].b]);
+        hgt[n + s] = t[s].height;
+        top = isfinite(t[s].height) ? fmax(top, t[s].height) : NAN;
+    }
+    if (!isnan(top)) {
+        fputs("$tree << EOD\n", fp);
+        for (size_t s = 0; s + 1 < n; s++) {
+            double ya = y[t[s].a], yb = y[t[s].b], h = t[s].height;
+            fprintf(fp, NUM " " NUM "\n" NUM " " NUM "\n" NUM " " NUM "\n" NUM " " NUM "\n\n", hgt[t[s].a], ya, h, ya, h,
+                    yb, hgt[t[s].b], yb);
+        }
+        fputs("EOD\n", fp);
+    }
+    free(y);
+    free(hgt);
+    return top;
+}
+
+/* Pixel geometry of a heatmap: cells of 48 px, room for the labels (about 7 px per character;
+ * column labels at 45 degrees), the dendrogram and the colour bar. */
+struct heat_geom {
+    int w, h;                       /* default image size */
+    double tree0, tree1, x0, x1;    /* screen fractions: dendrogram and cells, left to right */
+    double y0, y1;                  /* cells, bottom to top */
+};
+
+static struct heat_geom heat_geometry(const fface_plot_heatmap_data *hd, int tree)
+{
+    size_t nr = hd->m->size1, nc = hd->m->size2;
+    double lab_r = 7.0 * (double)longest_label(hd->row_labels, nr) + 14;
+    double lab_c = 5.0 * (double)longest_label(hd->col_labels, nc) + 30;
+    double tree_w = tree ? 100 : 0, left = 20 + tree_w + lab_r, cells_w = 48.0 * (double)nc;
+    double cells_h = 48.0 * (double)nr, top = 50, bottom = lab_c + 10;
+    struct heat_geom g;
+    g.w = (int)fmax(560, left + cells_w + 130);
+    g.h = (int)fmax(360, top + cells_h + bottom);
+    /* Centre the drawing when the minimum size leaves room. */
+    double dx = 0.5 * (g.w - (left + cells_w + 130)), dy = 0.5 * (g.h - (top + cells_h + bottom));
+    g.tree0 = (20 + dx) / g.w;
+    g.tree1 = (20 + dx + tree_w) / g.w;
+    g.x0 = (left + dx) / g.w;
+    g.x1 = (left + dx + cells_w) / g.w;
+    g.y1 = 1 - (top + dy) / g.h;
+    g.y0 = 1 - (top + dy + cells_h) / g.h;
+    return g;
+}
+
+static void put_margins(FILE *fp, double l, double r, double b, double t)
+{
+    fprintf(fp, "set lmargin at screen " NUM "\nset rmargin at screen " NUM "\nset bmargin at screen " NUM
+                "\nset tmargin at screen " NUM "\n", l, r, b, t);
+}
+
+static void put_tree_plot(FILE *fp, const struct heat_geom *g, size_t nr, double top)
+{
+    put_margins(fp, g->tree0, g->tree1, g->y0, g->y1);
+    fputs("unset border\nunset xtics\nunset ytics\nunset key\n", fp);
+    /* Reversed x: the root on the left, the leaves next to their labels. */
+    fprintf(fp, "set xrange [" NUM ":0]\nset yrange [%zu.5:-0.5]\n", top > 0 ? top * 1.02 : 1.0, nr - 1);
+    fputs("plot $tree with lines lw 1.5 lc rgb '#555555' notitle\nset border\n", fp);
+}
+
+static void put_map_plot(FILE *fp, const fface_plot_heatmap_data *hd, const struct heat_geom *g)
+{
+    size_t nr = hd->m->size1, nc = hd->m->size2;
+    put_margins(fp, g->x0, g->x1, g->y0, g->y1);
+    put_tics(fp, "x", hd->col_labels, hd->cols, nc);
+    put_tics(fp, "y", hd->row_labels, hd->rows, nr);
+    fputs("set xtics rotate by 45 right scale 0 nomirror\nset ytics scale 0 nomirror\n", fp);
     fprintf(fp, "set xrange [-0.5:%zu.5]\nset yrange [%zu.5:-0.5]\n", nc - 1, nr - 1);
-    fprintf(fp, "set cbrange [" NUM ":" NUM "]\n", lo, hi);
-    if (value_label) {
+    fprintf(fp, "set cbrange [" NUM ":" NUM "]\n", hd->lo, hd->hi);
+    if (hd->value_label) {
         fputs("set cblabel ", fp);
-        fface_plot_put_quoted(fp, value_label);
+        fface_plot_put_quoted(fp, hd->value_label);
         fputc('\n', fp);
     }
-    fputs("set palette defined (0 '#fff7ec', 0.35 '#fdbb84', 0.7 '#d7301f', 1 '#7f0000')\n", fp);
-    fprintf(fp, "set size ratio " NUM "\nunset key\nset tics nomirror\n", (double)nr / (double)nc);
+    fputs("set palette defined (0 '#fff7ec', 0.35 '#fdbb84', 0.7 '#d7301f', 1 '#7f0000')\nunset key\n", fp);
     fputs("plot $map matrix with image pixels", fp);
     if (nr <= 20 && nc <= 20)
         /* Dark cells get white figures, light cells black ones. */
         fprintf(fp, ", \\\n     $map matrix using 1:2:(sprintf('%%.2f', $3)):($3 > " NUM
                     " ? 0xffffff : 0x000000) with labels tc rgb variable font ',8'",
-                lo + 0.6 * (hi - lo));
+                hd->lo + 0.6 * (hd->hi - hd->lo));
     fputc('\n', fp);
+}
+
+int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const fface_plot_heatmap_data *hd,
+                       fface_error *err)
+{
+    int rc = check_heatmap(hd, err);
+    if (rc)
+        return rc;
+    size_t nr = hd->m->size1, nc = hd->m->size2;
+    int tree = hd->row_tree && nr > 1;
+    struct heat_geom g = heat_geometry(hd, tree);
+    fface_plot_put_header(fp, opts, "heatmap", g.w, g.h);
+    fputs("$map << EOD\n", fp);
+    for (size_t i = 0; i < nr; i++)
+        for (size_t j = 0; j < nc; j++)
+            fprintf(fp, NUM "%s", gsl_matrix_get(hd->m, perm_at(hd->rows, i), perm_at(hd->cols, j)),
+                    j + 1 < nc ? " " : "\n");
+    fputs("EOD\n", fp);
+    double top = tree ? put_tree_block(fp, hd->row_tree, hd->rows, nr) : NAN;
+    fputs("set multiplot title ", fp);
+    fface_plot_put_quoted(fp, opts && opts->title ? opts->title : "Heatmap (clustered, average linkage)");
+    fputs(" font ',12'\n", fp);
+    if (!isnan(top))
+        put_tree_plot(fp, &g, nr, top);
+    put_map_plot(fp, hd, &g);
+    fputs("unset multiplot\n", fp);
     return fface_plot_finish(fp, err);
 }
 

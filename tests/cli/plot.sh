@@ -151,7 +151,7 @@ expect_png() {   # expect_png FILE W H
 if command -v gnuplot >/dev/null 2>&1; then
   expect_status 0 "$FF" plot membership "$D/plot-lib.xml" smile grin --size 640,520 -o "$WORK/m.png" && expect_png "$WORK/m.png" 640 520
   expect_status 0 "$FF" plot membership "$D/plot-lib.xml" frown -o "$WORK/m1.png" && expect_png "$WORK/m1.png" 660 560
-  expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/h.png" && expect_png "$WORK/h.png" 560 372
+  expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/h.png" && expect_png "$WORK/h.png" 560 360
   expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --size 500,400 -o "$WORK/hl.png" && expect_png "$WORK/hl.png" 500 400
   expect_status 0 "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/f.png" && expect_png "$WORK/f.png" 900 540
   expect_status 0 "$FF" plot areas "$D/plot-areas.json" -o "$WORK/a.png" && expect_png "$WORK/a.png" 980 560

@@ -39,12 +39,14 @@ static void check_orders(const fface_plot_matrix *m)
     int symmetric = nr == nc;
     for (size_t i = 0; symmetric && i < nr; i++)
         symmetric = strcmp(m->row_labels[i], m->col_labels[i]) == 0;
-    CHECK(fface_plot_heatmap_order(m->m, symmetric, r, c, NULL) == FFACE_OK);
+    fface_plot_merge tree[64];
+    CHECK(fface_plot_heatmap_order(m->m, symmetric, r, c, nr > 1 ? tree : NULL, NULL) == FFACE_OK);
     CHECK(is_permutation(r) && is_permutation(c));
     FILE *sink = fopen("/dev/null", "w");
     CHECK(sink);
-    CHECK(fface_plot_heatmap(sink, NULL, m->m, (const char *const *)m->row_labels,
-                             (const char *const *)m->col_labels, r, c, 0, 1, "v", NULL) == FFACE_OK);
+    fface_plot_heatmap_data hd = {m->m, (const char *const *)m->row_labels, (const char *const *)m->col_labels,
+                                  r, c, nr > 1 ? tree : NULL, 0, 1, "v"};
+    CHECK(fface_plot_heatmap(sink, NULL, &hd, NULL) == FFACE_OK);
     fclose(sink);
     gsl_permutation_free(r);
     gsl_permutation_free(c);

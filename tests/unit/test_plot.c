@@ -244,14 +244,23 @@ static void test_cluster_by_hand(void **state)
     const double pos[] = {5, 0, 6, 1};
     gsl_matrix *d = line_distances(pos, 4);
     gsl_permutation *p = gsl_permutation_alloc(4);
-    double h[3];
-    assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+    fface_plot_merge t[3];
+    assert_int_equal(fface_plot_cluster(d, p, t, NULL), FFACE_OK);
     const size_t want[] = {0, 2, 1, 3};
     for (size_t i = 0; i < 4; i++)
         assert_int_equal(gsl_permutation_get(p, i), want[i]);
-    assert_close(h[0], 1, 0);
-    assert_close(h[1], 1, 0);
-    assert_close(h[2], 5, 1e-15);
+    /* scipy's numbering: merge s makes cluster 4 + s. */
+    assert_int_equal(t[0].a, 0);
+    assert_int_equal(t[0].b, 2);
+    assert_int_equal(t[0].size, 2);
+    assert_close(t[0].height, 1, 0);
+    assert_int_equal(t[1].a, 1);
+    assert_int_equal(t[1].b, 3);
+    assert_close(t[1].height, 1, 0);
+    assert_int_equal(t[2].a, 4);
+    assert_int_equal(t[2].b, 5);
+    assert_int_equal(t[2].size, 4);
+    assert_close(t[2].height, 5, 1e-15);
     gsl_matrix_free(d);
     gsl_permutation_free(p);
 
@@ -260,12 +269,14 @@ static void test_cluster_by_hand(void **state)
     const double pos3[] = {10, 0, 1};
     d = line_distances(pos3, 3);
     p = gsl_permutation_alloc(3);
-    assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+    assert_int_equal(fface_plot_cluster(d, p, t, NULL), FFACE_OK);
     assert_int_equal(gsl_permutation_get(p, 0), 0);
     assert_int_equal(gsl_permutation_get(p, 1), 1);
     assert_int_equal(gsl_permutation_get(p, 2), 2);
-    assert_close(h[0], 1, 0);
-    assert_close(h[1], 9.5, 1e-15);
+    assert_close(t[0].height, 1, 0);
+    assert_int_equal(t[1].a, 0);
+    assert_int_equal(t[1].b, 3);
+    assert_close(t[1].height, 9.5, 1e-15);
     gsl_matrix_free(d);
     gsl_permutation_free(p);
 
@@ -329,16 +340,18 @@ static void test_cluster_matches_definition(void **state)
                 gsl_matrix_set(d, i, j, hypot(gsl_matrix_get(pts, i, 0) - gsl_matrix_get(pts, j, 0),
                                               gsl_matrix_get(pts, i, 1) - gsl_matrix_get(pts, j, 1)));
         gsl_permutation *p = gsl_permutation_alloc(n);
-        double h[16], hb[16];
+        double hb[16];
         int cl[16];
-        assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+        fface_plot_merge t[16];
+        assert_int_equal(fface_plot_cluster(d, p, t, NULL), FFACE_OK);
         assert_int_equal(gsl_permutation_valid(p), GSL_SUCCESS);
         brute_upgma(d, hb, cl);
         for (size_t s = 0; s + 1 < n; s++) {
-            assert_close(h[s], hb[s], 1e-12);
+            assert_close(t[s].height, hb[s], 1e-12);
             if (s > 0)
-                assert_true(h[s] >= h[s - 1] - 1e-12);   /* UPGMA is monotone */
+                assert_true(t[s].height >= t[s - 1].height - 1e-12);   /* UPGMA is monotone */
         }
+        assert_int_equal(t[n - 2].size, n);
         gsl_matrix_free(pts);
         gsl_matrix_free(d);
         gsl_permutation_free(p);
@@ -354,11 +367,11 @@ static void test_cluster_infinite(void **state)
     gsl_matrix *d = gsl_matrix_alloc(3, 3);
     gsl_matrix_set_all(d, INFINITY);
     gsl_permutation *p = gsl_permutation_alloc(3);
-    double h[2];
-    assert_int_equal(fface_plot_cluster(d, p, h, NULL), FFACE_OK);
+    fface_plot_merge t[2];
+    assert_int_equal(fface_plot_cluster(d, p, t, NULL), FFACE_OK);
     for (size_t i = 0; i < 3; i++)
         assert_int_equal(gsl_permutation_get(p, i), i);
-    assert_true(isinf(h[0]) && isinf(h[1]));
+    assert_true(isinf(t[0].height) && isinf(t[1].height));
     gsl_matrix_free(d);
 
     gsl_matrix *m = gsl_matrix_alloc(3, 2);
@@ -367,7 +380,7 @@ static void test_cluster_infinite(void **state)
         for (size_t j = 0; j < 2; j++)
             gsl_matrix_set(m, i, j, v[i][j]);
     gsl_permutation *c = gsl_permutation_alloc(2);
-    assert_int_equal(fface_plot_heatmap_order(m, 0, p, c, NULL), FFACE_OK);
+    assert_int_equal(fface_plot_heatmap_order(m, 0, p, c, NULL, NULL), FFACE_OK);
     /* Rows 0 and 2 are 5e162 apart, row 1 is 1e163 from row 0: {0, 2} then 1. */
     assert_int_equal(gsl_permutation_get(p, 0), 0);
     assert_int_equal(gsl_permutation_get(p, 1), 2);
@@ -416,7 +429,7 @@ static void test_heatmap_order(void **state)
         for (size_t j = 0; j < 4; j++)
             gsl_matrix_set(m, i, j, s[i][j]);
     gsl_permutation *r = gsl_permutation_alloc(4), *c = gsl_permutation_alloc(4);
-    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, NULL), FFACE_OK);
+    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, NULL, NULL), FFACE_OK);
     const size_t want[] = {0, 2, 1, 3};
     for (size_t i = 0; i < 4; i++) {
         assert_int_equal(gsl_permutation_get(r, i), want[i]);
@@ -425,7 +438,7 @@ static void test_heatmap_order(void **state)
     /* An asymmetric measure: the ordering uses the mean of s_ij and s_ji. */
     gsl_matrix_set(m, 0, 2, 0.7);
     gsl_matrix_set(m, 2, 0, 1.0);   /* the max becomes... still 1 on the diagonal */
-    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, NULL), FFACE_OK);
+    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, NULL, NULL), FFACE_OK);
     assert_int_equal(gsl_permutation_get(r, 1), 2);
     gsl_matrix_free(m);
 
@@ -436,7 +449,7 @@ static void test_heatmap_order(void **state)
         for (size_t j = 0; j < 3; j++)
             gsl_matrix_set(m, i, j, v[i][j]);
     gsl_permutation *r3 = gsl_permutation_alloc(3), *c3 = gsl_permutation_alloc(3);
-    assert_int_equal(fface_plot_heatmap_order(m, 0, r3, c3, NULL), FFACE_OK);
+    assert_int_equal(fface_plot_heatmap_order(m, 0, r3, c3, NULL, NULL), FFACE_OK);
     assert_int_equal(gsl_permutation_get(r3, 0), 0);
     assert_int_equal(gsl_permutation_get(r3, 1), 2);
     assert_int_equal(gsl_permutation_get(r3, 2), 1);
@@ -445,13 +458,13 @@ static void test_heatmap_order(void **state)
     fface_error err;
     gsl_matrix *rect = gsl_matrix_calloc(3, 2);
     gsl_permutation *c2 = gsl_permutation_alloc(2);
-    assert_int_equal(fface_plot_heatmap_order(rect, 1, r3, c2, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_heatmap_order(rect, 1, r3, c2, NULL, &err), FFACE_EINVAL);
     assert_non_null(strstr(err.message, "square"));
-    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, c2, &err), FFACE_OK);
-    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, NULL, &err), FFACE_EINVAL);
-    assert_int_equal(fface_plot_heatmap_order(rect, 0, r, c2, &err), FFACE_EINVAL);   /* rows size 4 != 3 */
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, c2, NULL, &err), FFACE_OK);
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r, c2, NULL, &err), FFACE_EINVAL);   /* rows size 4 != 3 */
     gsl_matrix_set(rect, 1, 1, NAN);
-    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, c2, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plot_heatmap_order(rect, 0, r3, c2, NULL, &err), FFACE_EINVAL);
     assert_non_null(strstr(err.message, "finite"));
     gsl_matrix_free(m);
     gsl_matrix_free(rect);
@@ -463,6 +476,13 @@ static void test_heatmap_order(void **state)
 }
 
 /* ---- heatmap script ---- */
+
+static int heat(FILE *fp, const fface_plot_heatmap_data *hd, fface_error *err)
+{
+    fface_plot_opts o;
+    fface_plot_opts_default(&o);
+    return fface_plot_heatmap(fp, &o, hd, err);
+}
 
 static void test_heatmap_script(void **state)
 {
@@ -478,10 +498,10 @@ static void test_heatmap_script(void **state)
     gsl_permutation_reverse(rows);   /* display row 1 first */
     gsl_permutation_init(cols);
     gsl_permutation_swap(cols, 0, 2);   /* c2 c1 c0 */
+    fface_plot_merge tree[1] = {{0, 1, 0.625, 2}};
+    fface_plot_heatmap_data hd = {m, rl, cl, rows, cols, tree, 0, 1, "similarity"};
     struct script sc;
-    fface_plot_opts o;
-    fface_plot_opts_default(&o);
-    assert_int_equal(fface_plot_heatmap(script_open(&sc), &o, m, rl, cl, rows, cols, 0, 1, "similarity", NULL), FFACE_OK);
+    assert_int_equal(heat(script_open(&sc), &hd, NULL), FFACE_OK);
     char *text = script_close(&sc);
     assert_non_null(strstr(text, "$map << EOD\n0 0.75 1\n0.125 0.5 0.25\nEOD\n"));
     assert_non_null(strstr(text, "set xtics ('c2' 0, 'c1' 1, 'c0' 2)\n"));
@@ -489,30 +509,54 @@ static void test_heatmap_script(void **state)
     assert_non_null(strstr(text, "set cbrange [0:1]\n"));
     assert_non_null(strstr(text, "set cblabel 'similarity'\n"));
     assert_non_null(strstr(text, "with labels"));
+    /* The dendrogram: leaf 0 (r0) is displayed in row 1, leaf 1 in row 0; one bracket at 0.625. */
+    assert_non_null(strstr(text, "$tree << EOD\n0 1\n0.625 1\n0.625 0\n0 0\n\nEOD\n"));
+    assert_non_null(strstr(text, "set xrange [0.6375:0]\n"));
     free(text);
 
-    /* No order: the given order. */
-    assert_int_equal(fface_plot_heatmap(script_open(&sc), &o, m, rl, cl, NULL, NULL, -1, 2, NULL, NULL), FFACE_OK);
+    /* No order, no tree: the given order, no dendrogram. */
+    hd = (fface_plot_heatmap_data){m, rl, cl, NULL, NULL, NULL, -1, 2, NULL};
+    assert_int_equal(heat(script_open(&sc), &hd, NULL), FFACE_OK);
     text = script_close(&sc);
     assert_non_null(strstr(text, "$map << EOD\n0.25 0.5 0.125\n1 0.75 0\nEOD\n"));
     assert_non_null(strstr(text, "set cbrange [-1:2]\n"));
     assert_null(strstr(text, "cblabel"));
+    assert_null(strstr(text, "$tree"));
+    free(text);
+
+    /* A tree with an infinite height (overflowed distances) is left out. */
+    fface_plot_merge inf_tree[1] = {{0, 1, INFINITY, 2}};
+    hd.row_tree = inf_tree;
+    assert_int_equal(heat(script_open(&sc), &hd, NULL), FFACE_OK);
+    text = script_close(&sc);
+    assert_null(strstr(text, "$tree"));
     free(text);
 
     fface_error err;
     FILE *fp = script_open(&sc);
-    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, NULL, NULL, 1, 1, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(heat(fp, NULL, &err), FFACE_EINVAL);
+    fface_plot_heatmap_data bad = {m, rl, cl, NULL, NULL, NULL, 1, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
     assert_non_null(strstr(err.message, "colour range"));
-    const char *bad[] = {"r0", NULL};
-    assert_int_equal(fface_plot_heatmap(fp, &o, m, bad, cl, NULL, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    const char *nolabel[] = {"r0", NULL};
+    bad = (fface_plot_heatmap_data){m, nolabel, cl, NULL, NULL, NULL, 0, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
     assert_non_null(strstr(err.message, "row 1 has no label"));
-    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, NULL, NULL, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
-    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, cols, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    bad = (fface_plot_heatmap_data){m, rl, NULL, NULL, NULL, NULL, 0, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
+    bad = (fface_plot_heatmap_data){m, rl, cl, cols, NULL, NULL, 0, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
+    fface_plot_merge wrong[1] = {{0, 2, 1, 2}};   /* cluster 2 does not exist yet */
+    bad = (fface_plot_heatmap_data){m, rl, cl, NULL, NULL, wrong, 0, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "row tree"));
     rows->data[1] = rows->data[0];   /* not a permutation any more */
-    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, rows, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    bad = (fface_plot_heatmap_data){m, rl, cl, rows, NULL, NULL, 0, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
     assert_non_null(strstr(err.message, "not a permutation"));
     gsl_matrix_set(m, 0, 0, INFINITY);
-    assert_int_equal(fface_plot_heatmap(fp, &o, m, rl, cl, NULL, NULL, 0, 1, NULL, &err), FFACE_EINVAL);
+    bad = (fface_plot_heatmap_data){m, rl, cl, NULL, NULL, NULL, 0, 1, NULL};
+    assert_int_equal(heat(fp, &bad, &err), FFACE_EINVAL);
     free(script_close(&sc));
     gsl_matrix_free(m);
 
@@ -521,13 +565,42 @@ static void test_heatmap_script(void **state)
     const char *many[21];
     for (int j = 0; j < 21; j++)
         many[j] = "x";
-    assert_int_equal(fface_plot_heatmap(script_open(&sc), &o, m, many, many, NULL, NULL, 0, 1, NULL, NULL), FFACE_OK);
+    hd = (fface_plot_heatmap_data){m, many, many, NULL, NULL, NULL, 0, 1, NULL};
+    assert_int_equal(heat(script_open(&sc), &hd, NULL), FFACE_OK);
     text = script_close(&sc);
     assert_null(strstr(text, "with labels"));
     free(text);
     gsl_matrix_free(m);
     gsl_permutation_free(rows);
     gsl_permutation_free(cols);
+}
+
+/* The heatmap order's tree agrees with the order: every merge joins clusters whose leaves are
+ * adjacent blocks of the display order. */
+static void test_heatmap_order_tree(void **state)
+{
+    (void)state;
+    const double s[4][4] = {{1, 0.1, 0.9, 0.2}, {0.1, 1, 0.15, 0.8}, {0.9, 0.15, 1, 0.1}, {0.2, 0.8, 0.1, 1}};
+    gsl_matrix *m = gsl_matrix_alloc(4, 4);
+    for (size_t i = 0; i < 4; i++)
+        for (size_t j = 0; j < 4; j++)
+            gsl_matrix_set(m, i, j, s[i][j]);
+    gsl_permutation *r = gsl_permutation_alloc(4), *c = gsl_permutation_alloc(4);
+    fface_plot_merge t[3];
+    assert_int_equal(fface_plot_heatmap_order(m, 1, r, c, t, NULL), FFACE_OK);
+    /* 1 - s: {0,2} at 0.1, {1,3} at 0.2, then the mean of 0.9 0.8 0.85 0.9 = 0.8625. */
+    assert_int_equal(t[0].a, 0);
+    assert_int_equal(t[0].b, 2);
+    assert_close(t[0].height, 0.1, 1e-15);
+    assert_int_equal(t[1].a, 1);
+    assert_int_equal(t[1].b, 3);
+    assert_close(t[1].height, 0.2, 1e-15);
+    assert_int_equal(t[2].a, 4);
+    assert_int_equal(t[2].b, 5);
+    assert_close(t[2].height, 0.8625, 1e-15);
+    gsl_matrix_free(m);
+    gsl_permutation_free(r);
+    gsl_permutation_free(c);
 }
 
 /* ---- curves ---- */
@@ -889,6 +962,7 @@ int main(void)
         cmocka_unit_test(test_cluster_errors),
         cmocka_unit_test(test_heatmap_order),
         cmocka_unit_test(test_heatmap_script),
+        cmocka_unit_test(test_heatmap_order_tree),
         cmocka_unit_test(test_curves),
         cmocka_unit_test(test_write_error),
         cmocka_unit_test(test_source_parse),
