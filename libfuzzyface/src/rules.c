@@ -299,6 +299,17 @@ static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri
     double degree = ws->rule_degree[ri];
     if (!rules_is_gt(degree, 0.0))
         return;
+    ws->rule_fired[ri] = true;
+    if (r->plain_conclusions) {
+        for (size_t c = 0; c < r->nconcl; c++) {
+            size_t j = r->concl[c].var;
+            rules_activated *a = &ws->act[j][ws->nact[j]++];
+            a->term = (size_t)r->concl[c].term;
+            a->degree = degree;
+            a->implication = b->implication;
+        }
+        return;
+    }
     /* As fuzzylite's Consequent::modify, a conclusion's hedges change the degree passed on to the
      * conclusions after it. */
     for (size_t c = 0; c < r->nconcl; c++) {
@@ -312,12 +323,13 @@ static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri
         a->degree = degree;
         a->implication = b->implication;
     }
-    ws->rule_fired[ri] = true;
 }
 
 static double activate_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
 {
     const rules_rule *r = &e->rules[ri];
+    if (r->simple_antecedent)
+        return ws->rule_degree[ri] = r->weight * (r->input_enabled ? ws->mcache[r->nodes[0].prop.slot] : 0.0);
     return ws->rule_degree[ri] = r->weight * antecedent(e, ws, r, b);
 }
 
@@ -477,12 +489,9 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
         size_t i = e->slot_var[s];
         ws->mcache[s] = rules_membership_fast(&e->inputs[i].terms[e->slot_term[s]], ws->in[i], ws->in, e->ninputs);
     }
-    for (size_t j = 0; j < e->noutputs; j++)
-        ws->nact[j] = 0;
-    for (size_t r = 0; r < e->nrules; r++) {
-        ws->rule_degree[r] = 0.0;
-        ws->rule_fired[r] = false;
-    }
+    memset(ws->nact, 0, e->noutputs * sizeof *ws->nact);
+    memset(ws->rule_degree, 0, e->nrules * sizeof *ws->rule_degree); /* all bits 0 is +0.0 */
+    memset(ws->rule_fired, 0, e->nrules * sizeof *ws->rule_fired);
     for (size_t b = 0; b < e->nblocks; b++)
         if (e->blocks[b].enabled)
             activate_block(e, ws, &e->blocks[b]);

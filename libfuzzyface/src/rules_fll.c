@@ -1117,5 +1117,17 @@ static int finish(parser *p)
     for (size_t b = 0; b < e->nblocks; b++)
         if (e->blocks[b].nrules > e->max_block_rules)
             e->max_block_rules = e->blocks[b].nrules;
-    return rc ? rc : assign_slots(p);
+    if (!rc)
+        rc = assign_slots(p);
+    for (size_t r = 0; r < e->nrules && !rc; r++) {
+        rules_rule *ru = &e->rules[r];
+        const rules_prop *pr = &ru->nodes[0].prop;
+        ru->simple_antecedent = ru->nnodes == 1 && !pr->output && pr->nhedges == 0 && pr->term >= 0;
+        ru->input_enabled = !pr->output && e->inputs[pr->var].enabled;
+        ru->plain_conclusions = true;
+        for (size_t c = 0; c < ru->nconcl; c++)
+            ru->plain_conclusions = ru->plain_conclusions && ru->concl[c].nhedges == 0 &&
+                                    e->outputs[ru->concl[c].var].enabled;
+    }
+    return rc;
 }

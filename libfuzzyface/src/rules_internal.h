@@ -117,6 +117,10 @@ typedef struct rules_rule {
     rules_prop *concl;   /* conclusions (always on outputs) */
     size_t nconcl;
     bool uses_and, uses_or;
+    /* Fast paths, set once parsed: the antecedent is one plain input proposition (its degree is
+     * a cached membership, or 0 when the input is disabled), and the conclusions have no hedges
+     * and enabled outputs. */
+    bool simple_antecedent, input_enabled, plain_conclusions;
 } rules_rule;
 
 typedef struct rules_block {
