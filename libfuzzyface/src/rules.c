@@ -284,7 +284,7 @@ static double antecedent(const fface_engine *e, fface_engine_workspace *ws, cons
     for (size_t i = 0; i < r->nnodes; i++) {
         const rules_node *n = &r->nodes[i];
         if (n->kind == NODE_PROP) {
-            st[sp++] = proposition(e, ws, &n->prop);
+            st[sp++] = r->plain_antecedent ? ws->mcache[n->prop.slot] : proposition(e, ws, &n->prop);
             continue;
         }
         double right = st[--sp], left = st[--sp];

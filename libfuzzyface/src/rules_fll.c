@@ -1124,6 +1124,13 @@ static int finish(parser *p)
         const rules_prop *pr = &ru->nodes[0].prop;
         ru->simple_antecedent = ru->nnodes == 1 && !pr->output && pr->nhedges == 0 && pr->term >= 0;
         ru->input_enabled = !pr->output && e->inputs[pr->var].enabled;
+        ru->plain_antecedent = true;
+        for (size_t n = 0; n < ru->nnodes; n++) {
+            const rules_prop *q = &ru->nodes[n].prop;
+            if (ru->nodes[n].kind == NODE_PROP)
+                ru->plain_antecedent = ru->plain_antecedent && !q->output && q->nhedges == 0 && q->term >= 0 &&
+                                       e->inputs[q->var].enabled;
+        }
         ru->plain_conclusions = true;
         for (size_t c = 0; c < ru->nconcl; c++)
             ru->plain_conclusions = ru->plain_conclusions && ru->concl[c].nhedges == 0 &&

@@ -121,6 +121,7 @@ typedef struct rules_rule {
      * a cached membership, or 0 when the input is disabled), and the conclusions have no hedges
      * and enabled outputs. */
     bool simple_antecedent, input_enabled, plain_conclusions;
+    bool plain_antecedent; /* every proposition reads an enabled input without hedges */
 } rules_rule;
 
 typedef struct rules_block {
