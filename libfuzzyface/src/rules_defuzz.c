@@ -146,13 +146,36 @@ static void grid_hull(const aggregate *g, size_t *lo, size_t *hi)
     *hi = a < b ? b : 0;
 }
 
+/* Whether every activated term is implied by Minimum into a Maximum aggregation. */
+static bool max_of_min(const aggregate *g)
+{
+    bool yes = g->out->aggregation == SNORM_MAXIMUM;
+    for (size_t k = 0; yes && k < g->nact; k++)
+        yes = g->act[k].implication == TNORM_MINIMUM;
+    return yes;
+}
+
 static double centroid_grid(const aggregate *g, double *agg)
 {
-    const double *x = g->out->grid_x;
+    const rules_var *out = g->out;
+    const double *x = out->grid_x;
+    const size_t n = (size_t)out->resolution;
     size_t lo, hi;
     grid_hull(g, &lo, &hi);
-    grid_aggregate(g, lo, hi, agg);
     double area = 0, xcentroid = 0;
+    if (max_of_min(g)) {
+        /* Mamdani's usual case, folded inside the sum loop: the few max/min per point overlap
+         * with the latency of the two running sums (which must stay in order) */
+        for (size_t i = lo; i < hi; i++) {
+            double y = 0.0;
+            for (size_t k = 0; k < g->nact; k++)
+                y = rules_op_max(y, rules_op_min(out->grid_mu[g->act[k].term * n + i], g->act[k].degree));
+            xcentroid += y * x[i];
+            area += y;
+        }
+        return xcentroid / area;
+    }
+    grid_aggregate(g, lo, hi, agg);
     for (size_t i = lo; i < hi; i++) {
         xcentroid += agg[i] * x[i];
         area += agg[i];
