@@ -30,6 +30,15 @@ static double now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* CPU time of the whole process (all threads): on a shared machine the wall-clock rate of a
+ * parallel run depends on the other load, the rate per CPU-second does not. */
+static double cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 /* 100 expressions: the library's own, then blends w*a + (1-w)*b of two random library expressions
  * (GSL RNG, fixed seed), so that similarity vectors and rule degrees vary as in real libraries. */
 static fface_library *make_library(const fface_library *base)
@@ -120,17 +129,29 @@ static double run_profiles(const fface_complex *ctx, const fface_library *lib, c
     return dt;
 }
 
-/* Repeat f until at least min_time seconds have passed; the rate in expressions per second. */
-#define RATE(call, min_time, rate_out)                                                                \
+/* Repeat call until at least min_time seconds have passed: expressions per wall-clock second, per
+ * CPU-second, and the CPUs the run had on average. */
+typedef struct rate {
+    double wall, cpu, cpus;
+} rate;
+
+#define RATE(call, min_time, out)                                                                 \
     do {                                                                                          \
-        double total = 0;                                                                         \
+        double total = 0, c0 = cpu_now();                                                         \
         long made = 0, c;                                                                         \
         while (total < (min_time)) {                                                              \
             total += (call);                                                                      \
             made += c;                                                                            \
         }                                                                                         \
-        (rate_out) = (double)made / total;                                                        \
+        double cpu = cpu_now() - c0;                                                              \
+        (out) = (rate){(double)made / total, (double)made / cpu, cpu / total};                   \
     } while (0)
+
+static void report(const char *label, int threads, rate r, rate base)
+{
+    printf("  %-9s %2d thread%s %10.0f /s wall  x%5.2f   %10.0f /CPU-s  (%.2f CPUs)\n", label, threads,
+           threads == 1 ? ": " : "s:", r.wall, r.wall / base.wall, r.cpu, r.cpus);
+}
 
 int main(int argc, char **argv)
 {
@@ -155,17 +176,18 @@ int main(int argc, char **argv)
         fface_complex_opts o;
         fface_complex_opts_default(&o);
         o.winner_take_all = wta;
-        double direct, directn, prof1, profn;
+        rate direct, directn, prof1, profn;
         RATE(run_direct(ctx, lib, &o, 1, &c), min_time, direct);
         RATE(run_direct(ctx, lib, &o, cores, &c), min_time, directn);
         RATE(run_profiles(ctx, lib, &o, 1, &c), min_time, prof1);
         RATE(run_profiles(ctx, lib, &o, cores, &c), min_time, profn);
-        printf("%s similarity vector:\n", wta ? "winner-take-all" : "full");
-        printf("  direct,   1 thread:   %12.0f expressions/s  (baseline)\n", direct);
-        printf("  direct,  %2d threads: %12.0f expressions/s  x%.2f\n", cores, directn, directn / direct);
-        printf("  profiles, 1 thread:   %12.0f expressions/s  x%.2f\n", prof1, prof1 / direct);
-        printf("  profiles, %2d threads: %12.0f expressions/s  x%.2f  (target 100000: %s)\n", cores, profn,
-               profn / direct, profn >= 100000 ? "met" : "NOT met");
+        printf("%s similarity vector (ratios to the first line, the baseline):\n", wta ? "winner-take-all" : "full");
+        report("direct", 1, direct, direct);
+        report("direct", cores, directn, direct);
+        report("profiles", 1, prof1, direct);
+        report("profiles", cores, profn, direct);
+        printf("  all cores, wall clock: %.0f complex expressions/s (target 100000: %s)\n", profn.wall,
+               profn.wall >= 100000 ? "met" : "NOT met");
     }
     fface_library_free(lib);
     fface_library_free(base);
