@@ -37,6 +37,16 @@ expect_status 0 "$FF" plot fap "$D/plot-anim.fap" --faps 3,48 --script-only --te
 expect_status 0 "$FF" plot areas "$D/plot-areas.json" --script-only && golden plot-areas.gp
 expect_status 0 "$FF" plot rules "$D/plot-rules.fll" --samples 11 --script-only && golden plot-rules.gp
 
+# Options that change what is computed, visible in the script.
+expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --measure consistency --owa max --script-only &&
+  expect_stdout "^set cblabel 'similarity \(consistency, max\)'$"
+# greta2007 gives FAP 12 a range of 0: crisp 60 and 90 become (58,59,61,62) and (88,89,91,92).
+expect_status 0 "$FF" plot membership "$D/plot-lib.xml" smile grin --faps 12 --ranges greta2007 --script-only &&
+  expect_stdout "^59 1 0 0$" && expect_stdout "^89 0 1 0$" && expect_stdout "S = 0.000"
+# Library ranges (FAP 12 spans -30..90, width 120) with divisor 30: 90 becomes (84,88,92,96).
+expect_status 0 "$FF" plot membership "$D/plot-lib.xml" grin --faps 12 --divisor 30 --script-only &&
+  expect_stdout "^84 0$" && expect_stdout "^88 1$" && expect_stdout "^96 0$"
+
 # What the golden scripts say, checked by content: the fixed orders and values.
 checks=$((checks + 1))
 grep -q "^set xtics ('anger' 0, 'sadness' 1, 'disappointment' 2, 'joy, broad' 3)$" "$GOLDEN/plot-heatmap-csv.gp" ||
