@@ -473,6 +473,7 @@ static int parse_term(parser *p, long col, rules_var *v)
     if (!(t->name = tok_dup(&p->tok[0])))
         return nomem(p);
     rc = read_term_params(p, t);
+    t->ramp_dir = rules_is_eq(t->p[0], t->p[1]) ? 0 : rules_is_lt(t->p[0], t->p[1]) ? 1 : -1;
     return rc ? rc : check_order(p, t);
 }
 

@@ -58,6 +58,7 @@ typedef struct rules_term {
     size_t np;        /* number of parameters read (excluding height) */
     double height;    /* 1 unless given */
     bool has_height;
+    int ramp_dir;     /* Ramp: fuzzylite's tests of start against end, made once: 0 equal, 1 rising, -1 falling */
     double *xy;       /* Discrete: x0 y0 x1 y1 ...; Linear: coefficients */
     size_t nxy;       /* number of doubles in xy */
     long line, column;
@@ -284,9 +285,9 @@ static inline double rules_trapezoid(const rules_term *t, double x)
 static inline double rules_ramp(const rules_term *t, double x)
 {
     double s = t->p[0], e = t->p[1], h = t->height;
-    if (rules_is_eq(s, e))
+    if (t->ramp_dir == 0)
         return h * 0.0;
-    if (rules_is_lt(s, e)) {
+    if (t->ramp_dir > 0) {
         if (rules_is_le(x, s))
             return h * 0.0;
         if (rules_is_ge(x, e))

@@ -108,7 +108,7 @@ static void test_membership_hand_values(void **state)
 static void test_tsukamoto_inverses(void **state)
 {
     (void)state;
-    rules_term ramp = {.kind = TERM_RAMP, .p = {0.2, 0.6}, .height = 1};
+    rules_term ramp = {.kind = TERM_RAMP, .p = {0.2, 0.6}, .height = 1, .ramp_dir = 1};
     assert_close(rules_term_tsukamoto(&ramp, 0.25, 0, 1, NULL, 0), 0.3, 1e-15);
     rules_term sig = {.kind = TERM_SIGMOID, .p = {0.5, 10}, .height = 1};
     double z = rules_term_tsukamoto(&sig, 0.3, 0, 1, NULL, 0);
