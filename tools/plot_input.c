@@ -20,7 +20,7 @@ void plot_args_default(plot_args *pa)
     pa->hi = 1;
 }
 
-static char *dup(const char *s)
+static char *str_dup(const char *s)
 {
     char *d = malloc(strlen(s) + 1);
     return d ? strcpy(d, s) : NULL;
@@ -160,8 +160,8 @@ static int library_matrix(const plot_args *pa, plot_input *in)
     }
     for (size_t i = 0; i < n; i++) {
         list[i] = &in->lib->expr[i];
-        in->row_labels[i] = dup(in->lib->expr[i].name);
-        in->col_labels[i] = dup(in->lib->expr[i].name);
+        in->row_labels[i] = str_dup(in->lib->expr[i].name);
+        in->col_labels[i] = str_dup(in->lib->expr[i].name);
     }
     struct matrix_fill fill = {in->m};
     /* One thread: a matrix small enough to read as a heatmap takes milliseconds, and OpenMP's
@@ -287,7 +287,7 @@ static int fap_series(plot_input *in, size_t k, const int *faps, size_t nfaps, c
         char label[400];
         snprintf(label, sizeof label, "%s%sFAP %d %s (%s)", name_file ? base_name(path) : "", name_file ? ": " : "",
                  faps[i], info ? info->name : "", info ? fface_fapu_symbol(info->unit) : "");
-        if (!(in->series_labels[in->nseries] = dup(label))) {
+        if (!(in->series_labels[in->nseries] = str_dup(label))) {
             cli_error("out of memory");
             return CLI_FAIL;
         }
@@ -422,7 +422,7 @@ static int json_area(const char *path, size_t i, json_t *o, plot_input *in)
         cli_error("%s: areas[%zu]: %s", path, i, err.message);
         return CLI_FAIL;
     }
-    if (!(in->area_names[i] = dup(json_string_value(name)))) {
+    if (!(in->area_names[i] = str_dup(json_string_value(name)))) {
         cli_error("out of memory");
         return CLI_FAIL;
     }
@@ -436,9 +436,9 @@ static int json_area(const char *path, size_t i, json_t *o, plot_input *in)
 static int json_names(json_t *root, plot_input *in)
 {
     json_t *felt = member(root, "felt", NULL), *fake = member(root, "fake", NULL), *type = json_object_get(root, "type");
-    if (json_is_string(felt) && json_string_length(felt) > 0 && !(in->felt = dup(json_string_value(felt))))
+    if (json_is_string(felt) && json_string_length(felt) > 0 && !(in->felt = str_dup(json_string_value(felt))))
         return CLI_FAIL;
-    if (json_is_string(fake) && json_string_length(fake) > 0 && !(in->fake = dup(json_string_value(fake))))
+    if (json_is_string(fake) && json_string_length(fake) > 0 && !(in->fake = str_dup(json_string_value(fake))))
         return CLI_FAIL;
     const char *t = json_is_string(type) ? json_string_value(type) : "complex";
     const char *f = in->felt ? in->felt : "?", *g = in->fake ? in->fake : "?";
