@@ -224,6 +224,44 @@ static void test_all_pairs_winner_take_all(void **state)
     assert_int_equal(checked, NB * NB * NA);
 }
 
+/* Every ordered pair of the library's expressions (basic or not), in both input modes: the areas
+ * follow from MODEL.md §4-5 applied to the similarity vectors. Largest magnitude wins and every rule
+ * concludes on every area, so an area's degree is the sign of the most similar basic expression's
+ * table entry times that similarity. */
+static void test_library_pairs_from_tables(void **state)
+{
+    fixture *fx = *state;
+    int checked = 0;
+    for (int wta = 0; wta < 2; wta++)
+        for (size_t i = 0; i < fx->lib->n; i++)
+            for (size_t j = 0; j < fx->lib->n; j++) {
+                fx->opts.winner_take_all = wta;
+                const fface_expr *felt = &fx->lib->expr[i], *fake = &fx->lib->expr[j];
+                assert_int_equal(fface_complex_masked(fx->ctx, felt, fake, &fx->opts, fx->ws, fx->res, NULL), 0);
+                size_t bf = 0, bg = 0;
+                for (size_t k = 1; k < NB; k++) {
+                    bf = fx->res->felt.sim[k] > fx->res->felt.sim[bf] ? k : bf;
+                    bg = fx->res->fake.sim[k] > fx->res->fake.sim[bg] ? k : bg;
+                }
+                double sf = fx->res->felt.sim[bf], sg = fx->res->fake.sim[bg];
+                if (fabs(sf - 0.2) < 1e-5 || fabs(sg - 0.2) < 1e-5)
+                    continue;   /* on the border of the table: the engine's 1e-6 tolerance decides */
+                for (int a = 0; a < NA; a++) {
+                    double f = (sfr_felt[bf][a] == '+' ? 1 : -1) * sf, g = (sfr_fake[bg][a] == '+' ? 1 : -1) * sg;
+                    int want = table5(f, g, 0.2);
+                    if (want == FFACE_SOURCE_UNDECIDED)
+                        want = FFACE_SOURCE_FAKE;
+                    assert_close(fx->res->area[a].felt_degree, f, 1e-12);
+                    assert_close(fx->res->area[a].fake_degree, g, 1e-12);
+                    if (fx->res->area[a].source != want)
+                        fail_msg("%s masked by %s, %s: %s, expected %s", felt->name, fake->name, area[a],
+                                 fface_source_name(fx->res->area[a].source), fface_source_name(want));
+                    checked++;
+                }
+            }
+    assert_true(checked >= 2 * 90 * NA);
+}
+
 /* Reliable features lack in fake expressions (paper §5.2): fake joy without the lower-eyelid
  * (orbicularis oculi) signal, fake sadness and fake fear without the brows. Both input modes. */
 static void test_fake_lacks_reliable_features(void **state)
@@ -676,6 +714,7 @@ int main(void)
         cmocka_unit_test(test_names),
         cmocka_unit_test_setup_teardown(test_context, setup, teardown),
         cmocka_unit_test_setup_teardown(test_all_pairs_winner_take_all, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_library_pairs_from_tables, setup, teardown),
         cmocka_unit_test_setup_teardown(test_fake_lacks_reliable_features, setup, teardown),
         cmocka_unit_test_setup_teardown(test_inhibited_keeps_leaks, setup, teardown),
         cmocka_unit_test_setup_teardown(test_figure5, setup, teardown),
