@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_STIMULI 1000000
+#define MAX_STIMULI 100000   /* 40 MB of stimuli: far beyond a perception study */
 
 typedef struct reader {
     fface_stimuli_spec *spec;

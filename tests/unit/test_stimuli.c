@@ -177,6 +177,17 @@ static void test_long_names_and_io(void **state)
     snprintf(doc, sizeof doc, "<stimuli><pairs type='masked' expressions='%s j'/></stimuli>", name);
     assert_int_equal(load(doc, &spec, &err), FFACE_ERANGE);
     assert_non_null(strstr(err.message, "generated id"));
+    /* 317 names make 100,172 ordered pairs: over the limit of 100,000 stimuli */
+    size_t cap = 317 * 8 + 200;
+    char *big = malloc(cap);
+    size_t len = (size_t)snprintf(big, cap, "<stimuli>\n<pairs type='masked' expressions='");
+    for (int i = 0; i < 317; i++)
+        len += (size_t)snprintf(big + len, cap - len, "e%d ", i);
+    snprintf(big + len, cap - len, "'/></stimuli>");
+    assert_int_equal(load(big, &spec, &err), FFACE_ERANGE);
+    assert_non_null(strstr(err.message, "more than 100000 stimuli"));
+    assert_int_equal(err.line, 2);
+    free(big);
     assert_int_equal(fface_stimuli_load("/nonexistent/spec.xml", &spec, &err), FFACE_EIO);
     assert_null(spec);
     assert_int_equal(fface_stimuli_load(NULL, &spec, &err), FFACE_EINVAL);

@@ -43,7 +43,7 @@ typedef struct fface_stimuli_spec {
  * "<type>-<first>-<second>") and <each> (id "<type>-<name>"), characters of generated ids outside
  * [A-Za-z0-9_.-] becoming '_'. Errors with file:line: FFACE_EIO, FFACE_EPARSE (not well-formed, a
  * DTD or entity declaration), FFACE_ESCHEMA, FFACE_EDUP (an id twice), FFACE_ERANGE (a name or id
- * too long, a factor <= 0, a threshold outside (0, 1), a bad envelope, more than 1,000,000
+ * too long, a factor <= 0, a threshold outside (0, 1), a bad envelope, more than 100,000
  * stimuli), FFACE_ENOMEM. *spec is the caller's (fface_stimuli_free); NULL on failure. */
 int fface_stimuli_load(const char *path, fface_stimuli_spec **spec, fface_error *err);
 /* The same from memory; name labels errors and resolves relative paths ("<memory>" if NULL). */
