@@ -58,9 +58,11 @@ double fface_inclusion(const fface_set *a, const fface_set *b)
 /* Since |a - b| = max(a, b) - min(a, b), M(|A-B|) = M(A) + M(B) - 2 M(A∩B). */
 double fface_hamming(const fface_set *a, const fface_set *b)
 {
-    double mean = 0.5 * fface_set_area(a) + 0.5 * fface_set_area(b);
-    if (mean > 0)
-        return clamp_unit(fface_set_area_min(a, b) / mean);
+    /* Areas are below 2e300 (abscissae within +-1e300): the sum cannot overflow, and doubling and
+     * adding keep every bit even for subnormal areas. */
+    double total = fface_set_area(a) + fface_set_area(b);
+    if (total > 0)
+        return clamp_unit(2 * fface_set_area_min(a, b) / total);
     return clamp_unit(2 * fface_consistency(a, b) / (fface_set_height(a) + fface_set_height(b)));
 }
 
