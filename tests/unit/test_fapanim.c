@@ -222,15 +222,15 @@ static void test_stats(void **state)
 
 /* ---- CSV ---- */
 
-static char *to_csv(const fface_fap_anim *a, int *rc)
+/* The caller owns the buffer variables: open_memstream keeps their addresses until fclose. */
+static int to_csv(const fface_fap_anim *a, char **out, size_t *len)
 {
-    char *out = NULL;
-    size_t len = 0;
-    FILE *fp = open_memstream(&out, &len);
+    *out = NULL;
+    FILE *fp = open_memstream(out, len);
     fface_error err;
-    *rc = fface_fap_anim_write_csv(a, fp, &err);
+    int rc = fface_fap_anim_write_csv(a, fp, &err);
     fclose(fp);
-    return out;
+    return rc;
 }
 
 static int from_csv(const char *text, fface_fap_anim **a, fface_error *err)
@@ -255,7 +255,9 @@ static void test_csv_write(void **state)
     a->frames[0].active[2] = 1;
     a->frames[0].expression = (fface_fap_expression){1, 63, 2, 0, 0, 1};
     int rc;
-    char *out = to_csv(a, &rc);
+    char *out;
+    size_t out_len;
+    rc = to_csv(a, &out, &out_len);
     assert_int_equal(rc, FFACE_OK);
     const char *head = "frame,viseme,expression,open_jaw,lower_t_midlip,";
     assert_memory_equal(out, head, strlen(head));
@@ -282,7 +284,9 @@ static void test_csv_round_trip(void **state)
                                          &a, &err), FFACE_OK);
     a->frames[2].value[3] = 1.0 / 3.0; /* a value that needs 17 digits */
     int rc;
-    char *out = to_csv(a, &rc);
+    char *out;
+    size_t out_len;
+    rc = to_csv(a, &out, &out_len);
     assert_int_equal(rc, FFACE_OK);
     assert_int_equal(from_csv(out, &b, &err), FFACE_OK);
     assert_string_equal(b->header.name, "from csv");
@@ -359,7 +363,9 @@ static void test_csv_write_rejects_unordered(void **state)
     fface_fap_anim *a = fface_fap_anim_alloc("u", 25, 2);
     a->frames[1].number = 0;
     int rc;
-    char *out = to_csv(a, &rc);
+    char *out;
+    size_t out_len;
+    rc = to_csv(a, &out, &out_len);
     assert_int_equal(rc, FFACE_EINVAL);
     assert_string_equal(out, ""); /* nothing written */
     free(out);
