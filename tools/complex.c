@@ -35,6 +35,7 @@ static const char usage_text[] =
     "                        seeded draw between felt and fake\n"
     "  --seed N              seed of that draw (default 1)\n"
     "  --threshold T         t of the composition table, in (0, 1) (default: compose.fll's, 0.2)\n"
+    CX_SIM_HELP
     "  --attack S --sustain S --release S --fps N\n"
     "                        fap: envelope durations in seconds (default 0.5, 1, 0.5) and frame rate\n"
     "                        (default 25)\n"

@@ -14,6 +14,21 @@ void cx_setup_init(cx_setup *s)
     memset(s, 0, sizeof *s);
     fface_complex_opts_default(&s->opts);
     fface_envelope_default(&s->envelope);
+    fface_simopts_default(&s->sim);
+    s->ranges = "library";
+    s->divisor = 15;
+}
+
+/* --measure and --owa are checked by the similarity and fuzzy modules' own parsers. */
+static int sim_option(const char *cmd, int code, const char *arg, cx_setup *s)
+{
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = code == CX_OPT_MEASURE ? fface_simopts_set_measure(&s->sim, arg, &err)
+                                    : fface_owa_parse(arg, &s->sim.owa, &err);
+    if (rc)
+        return cli_usage_error(cmd, "--%s: %s", code == CX_OPT_MEASURE ? "measure" : "owa", err.message);
+    return CLI_OK;
 }
 
 static int number(const char *cmd, const char *opt, const char *arg, double lo, double hi, double *v)
@@ -23,9 +38,19 @@ static int number(const char *cmd, const char *opt, const char *arg, double lo, 
     return CLI_OK;
 }
 
+/* Remember a similarity option for the results' provenance (their source line). */
+static void note(cx_setup *s, const char *opt, const char *arg)
+{
+    size_t n = strlen(s->provenance);
+    snprintf(s->provenance + n, sizeof s->provenance - n, " --%s %s", opt, arg);
+}
+
 int cx_parse_common(const char *cmd, int code, const char *arg, cx_setup *s)
 {
     long seed;
+    static const char *const sim_names[] = {"measure", "owa", "ranges", "divisor"};
+    if (code >= CX_OPT_MEASURE && code <= CX_OPT_DIVISOR)
+        note(s, sim_names[code - CX_OPT_MEASURE], arg);
     switch (code) {
     case CX_OPT_LIBRARY: s->library = arg; return CLI_OK;
     case CX_OPT_RULES: s->rules = arg; return CLI_OK;
@@ -57,6 +82,13 @@ int cx_parse_common(const char *cmd, int code, const char *arg, cx_setup *s)
         if (number(cmd, "--fps", arg, 0, 1000, &s->envelope.fps) != CLI_OK || !(s->envelope.fps > 0))
             return cli_usage_error(cmd, "--fps must be in (0, 1000]");
         return CLI_OK;
+    case CX_OPT_MEASURE:
+    case CX_OPT_OWA: return sim_option(cmd, code, arg, s);
+    case CX_OPT_RANGES: s->ranges = arg; return CLI_OK;
+    case CX_OPT_DIVISOR:
+        if (number(cmd, "--divisor", arg, 0, 1e6, &s->divisor) != CLI_OK || !(s->divisor > 0))
+            return cli_usage_error(cmd, "--divisor must be a number > 0");
+        return CLI_OK;
     default: return cli_usage_error(cmd, "unexpected option");
     }
 }
@@ -73,8 +105,22 @@ int cx_session_open(cx_session *s, const cx_setup *setup)
     fface_complex_config_default(&cfg);
     cfg.rules_dir = setup->rules;
     cfg.area_map = setup->area_map;
-    if (!rc)
+    cfg.sim = &s->setup.sim;
+    cfg.provenance = s->setup.provenance;
+    fface_ranges ranges;
+    fface_fuzzifier fz;
+    if (!rc) {
+        const fface_library *libs[1] = {s->lib};
+        rc = strcmp(setup->ranges, "library") == 0 ? fface_ranges_from_libraries(libs, 1, &ranges)
+                                                   : fface_ranges_load(setup->ranges, &ranges, &err);
+        if (rc && !err.message[0])
+            fface_error_set(&err, rc, s->lib->path, 0, 0, "cannot compute the FAP ranges of the library");
+    }
+    if (!rc) {
+        fface_fuzzifier_init(&fz, &ranges, setup->divisor);
+        cfg.fuzzifier = &fz;
         rc = fface_complex_load(s->lib, &cfg, &s->ctx, &err);
+    }
     if (rc) {
         cli_report(&err);
         cx_session_close(s);

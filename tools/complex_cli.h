@@ -12,7 +12,8 @@
 
 /* getopt_long codes of the shared options; CX_LONGOPTS lists their entries. */
 enum { CX_OPT_LIBRARY = 300, CX_OPT_RULES, CX_OPT_AREAMAP, CX_OPT_WTA, CX_OPT_UNDECIDED, CX_OPT_SEED,
-       CX_OPT_THRESHOLD, CX_OPT_ATTACK, CX_OPT_SUSTAIN, CX_OPT_RELEASE, CX_OPT_FPS, CX_OPT_LAST };
+       CX_OPT_THRESHOLD, CX_OPT_ATTACK, CX_OPT_SUSTAIN, CX_OPT_RELEASE, CX_OPT_FPS, CX_OPT_MEASURE, CX_OPT_OWA,
+       CX_OPT_RANGES, CX_OPT_DIVISOR, CX_OPT_LAST };
 
 #define CX_LONGOPTS                                                                                   \
     {"library", required_argument, NULL, CX_OPT_LIBRARY}, {"rules", required_argument, NULL, CX_OPT_RULES}, \
@@ -20,7 +21,9 @@ enum { CX_OPT_LIBRARY = 300, CX_OPT_RULES, CX_OPT_AREAMAP, CX_OPT_WTA, CX_OPT_UN
     {"undecided", required_argument, NULL, CX_OPT_UNDECIDED}, {"seed", required_argument, NULL, CX_OPT_SEED}, \
     {"threshold", required_argument, NULL, CX_OPT_THRESHOLD},                                         \
     {"attack", required_argument, NULL, CX_OPT_ATTACK}, {"sustain", required_argument, NULL, CX_OPT_SUSTAIN}, \
-    {"release", required_argument, NULL, CX_OPT_RELEASE}, {"fps", required_argument, NULL, CX_OPT_FPS}
+    {"release", required_argument, NULL, CX_OPT_RELEASE}, {"fps", required_argument, NULL, CX_OPT_FPS},   \
+    {"measure", required_argument, NULL, CX_OPT_MEASURE}, {"owa", required_argument, NULL, CX_OPT_OWA},    \
+    {"ranges", required_argument, NULL, CX_OPT_RANGES}, {"divisor", required_argument, NULL, CX_OPT_DIVISOR}
 
 typedef struct cx_setup {
     const char *library;        /* NULL = bundled */
@@ -28,7 +31,21 @@ typedef struct cx_setup {
     const char *area_map;       /* NULL = masking */
     fface_complex_opts opts;
     fface_envelope envelope;
+    fface_simopts sim;          /* --measure, --owa (defaults of MODEL.md §3) */
+    const char *ranges;         /* "library" (default), a profile ("greta2007") or a ranges file */
+    double divisor;             /* fuzzification width divisor (default 15) */
+    char provenance[256];       /* the similarity options given, as they are written on the command line */
 } cx_setup;
+
+/* The help text of the shared similarity options. */
+#define CX_SIM_HELP                                                                                   \
+    "  --measure NAME        per-FAP measure of the similarity: resemblance (default), satisfiability,\n" \
+    "                        inclusion, consistency, hamming, alphacut, greta2007 (the original variant)\n" \
+    "  --owa SPEC            aggregation over the FAPs: mean (default), min, max, quantifier:A,\n"       \
+    "                        orness:X, weights:w1,w2,...\n"                                             \
+    "  --ranges SPEC         FAP ranges for fuzzifying crisp values: library (default), greta2007 or a\n" \
+    "                        ranges FILE\n"                                                             \
+    "  --divisor D           fuzzification width divisor (default 15)\n"
 
 void cx_setup_init(cx_setup *s);
 /* Apply one shared option (code CX_OPT_*); CLI_OK or CLI_USAGE (message printed). */

@@ -37,6 +37,7 @@ struct fface_complex {
     fface_simopts sim;
     double threshold;                             /* compose.fll's own t, NaN if not measurable */
     fface_complex_profile neutral_profile[2];     /* [winner_take_all]: fake and inhibited reuse it */
+    char *provenance;                             /* appended to results' source lines, may be NULL */
 };
 
 struct fface_complex_workspace {
@@ -111,6 +112,7 @@ void fface_complex_free(fface_complex *ctx)
     }
     free(ctx->concludes[0]);
     free(ctx->concludes[1]);
+    free(ctx->provenance);
     fface_expr_free(&ctx->empty_neutral);
     free(ctx);
 }
@@ -365,6 +367,8 @@ int fface_complex_load(const fface_library *lib, const fface_complex_config *cfg
     if (!ctx)
         return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     int rc = fface_expr_init(&ctx->empty_neutral, "neutral");
+    if (!rc && cfg.provenance && !(ctx->provenance = fface_strdup(cfg.provenance)))
+        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     if (!rc)
         rc = setup_fuzzifier(ctx, lib, &cfg, err);
     if (!rc)
@@ -645,7 +649,7 @@ static const char *exact(double x, char *buf, size_t n)
     return buf;
 }
 
-static void result_name(fface_complex_result *res)
+static void result_name(const fface_complex *ctx, fface_complex_result *res)
 {
     char num[32];
     result_storage *st = res->storage_;
@@ -682,6 +686,10 @@ static void result_name(fface_complex_result *res)
         n = strlen(st->source);
         if (res->opts.threshold > 0)
             snprintf(st->source + n, sizeof st->source - n, " --threshold %s", exact(res->opts.threshold, num, sizeof num));
+    }
+    if (ctx->provenance) {
+        size_t n = strlen(st->source);
+        snprintf(st->source + n, sizeof st->source - n, "%s", ctx->provenance);
     }
 }
 
@@ -744,7 +752,7 @@ static int compose(const fface_complex *ctx, const fface_expr *felt, const fface
         res->area[a] = (fface_complex_area){source, code, f, g};
     }
     assemble(ctx, res, felt, fake, FFACE_SOURCE_FAKE);
-    result_name(res);
+    result_name(ctx, res);
     return FFACE_OK;
 }
 
@@ -866,7 +874,7 @@ int fface_complex_qualified(const fface_complex *ctx, const fface_expr *felt, co
         res->area[a].source = res->area[a].rule_source = s;
     }
     assemble(ctx, res, felt, with, FFACE_SOURCE_FELT);
-    result_name(res);
+    result_name(ctx, res);
     return FFACE_OK;
 }
 
@@ -893,7 +901,7 @@ int fface_complex_modulated(const fface_complex *ctx, const fface_expr *e, doubl
     rc = fface_expr_scale(&res->expr, factor);
     if (rc)
         return fface_error_set(err, rc, NULL, 0, 0, "cannot scale '%s' by %g", e->name ? e->name : "?", factor);
-    result_name(res);
+    result_name(ctx, res);
     return FFACE_OK;
 }
 

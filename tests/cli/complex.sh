@@ -20,6 +20,23 @@ expect_status 0 "$FF" complex masked --felt disappointment --fake joy --area-map
 expect_status 0 grep -q '"area": "lower_lip",' "$WORK/sup.json"
 expect_status 1 "$FF" complex masked --felt disappointment --fake joy --area-map nosuch
 
+# similarity options: another measure, aggregation, ranges or divisor changes the vectors; Figure 5's
+# brows and upper lids still come from disappointment under the original (greta2007) measure
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --explain -o "$WORK/default.txt"
+for opt in "--measure greta2007" "--owa max" "--ranges greta2007" "--divisor 5"; do
+  expect_status 0 "$FF" complex masked --felt disappointment --fake joy --explain $opt -o "$WORK/opt.txt"
+  expect_status 1 cmp -s "$WORK/default.txt" "$WORK/opt.txt"
+done
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --measure greta2007
+expect_stdout '^  F1 brows +felt$'
+expect_stdout '^  F2 upper_eyelids +felt$'
+expect_stdout '^  F4 lower_eyelids +neutral$'
+expect_status 2 "$FF" complex fake joy --measure nosuch
+expect_stderr 'unknown measure'
+expect_status 2 "$FF" complex fake joy --owa weights:x
+expect_status 2 "$FF" complex fake joy --divisor 0
+expect_status 1 "$FF" complex fake joy --ranges "$WORK/nonexistent.csv"
+
 # Figure 6: inhibited contempt, fake sadness
 expect_status 0 "$FF" complex inhibited contempt --explain
 golden complex-figure6-inhibited-contempt.txt

@@ -675,8 +675,14 @@ static void test_load_errors(void **state)
     assert_int_equal(fface_complex_load(NULL, NULL, &ctx, &err), FFACE_EINVAL);
     /* the superposition map has the same area names: it loads */
     cfg.area_map = "superposition";
+    cfg.provenance = " --area-map superposition";
     assert_int_equal(fface_complex_load(fx->lib, &cfg, &ctx, &err), 0);
     assert_string_equal(fface_complex_areamap(ctx)->name, "superposition");
+    /* the provenance suffix ends every result's source line */
+    fface_complex_workspace *ws = fface_complex_workspace_alloc(ctx);
+    assert_int_equal(fface_complex_inhibited(ctx, expr(fx, "joy"), &fx->opts, ws, fx->res, NULL), 0);
+    assert_string_equal(fx->res->expr.source, "fuzzyface complex inhibited joy --area-map superposition");
+    fface_complex_workspace_free(ws);
     fface_complex_free(ctx);
     fface_complex_free(NULL);
     fface_complex_workspace_free(NULL);

@@ -90,6 +90,8 @@ typedef struct fface_complex_config {
     const fface_fuzzifier *fuzzifier; /* NULL = ranges of the library, width divisor 15 */
     const fface_simopts *sim;     /* NULL = fface_simopts_default; its fuzzifier is replaced by the
                                      context's */
+    const char *provenance;       /* appended to every result's source line (the command that makes
+                                     it again), e.g. the similarity options a tool was given; NULL = "" */
 } fface_complex_config;
 
 void fface_complex_config_default(fface_complex_config *cfg);
