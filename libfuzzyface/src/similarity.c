@@ -168,6 +168,11 @@ typedef struct entry {
     double value;         /* crisp value; the core centre of a given set; 0 for an absent FAP */
     double lo, hi;        /* first and last abscissa of the set: bounds of its support */
     const fface_set *set;
+    /* For a matrix, the degrees against the other expression's absent FAP, computed once: this
+     * entry as A with the fuzzified 0 as B, and the reverse. Most FAPs of a pair are carried by one
+     * expression only, so this spares most measure calls; the values are the same calls' results. */
+    int has_absent;
+    double d_vs_absent, d_absent_vs;
 } entry;
 
 struct fface_sim_workspace {
@@ -229,6 +234,7 @@ static void entry_fill(entry *en, int fap, int neutral, double value, const ffac
     en->lo = set->p[0].x;
     en->hi = set->p[set->n - 1].x;
     en->set = set;
+    en->has_absent = 0;
 }
 
 /* Whether FAP k can take part at all: a low-level FAP, not left out as never used. */
@@ -238,10 +244,11 @@ static int fap_allowed(int k, const fface_simopts *opts)
 }
 
 /* The view of e into out (FAPs in increasing order); crisp values fuzzified into store. */
-static size_t make_entries(const fface_expr *e, const fface_simopts *opts, fface_set *store, entry *out)
+static size_t make_entries(const fface_expr *e, const fface_simopts *opts, fface_set *store, entry *out,
+                           size_t cap)
 {
     size_t n = 0;
-    for (size_t k = 0; k < e->n; k++) {
+    for (size_t k = 0; k < e->n && n < cap; k++) {
         const fface_fapvalue *v = &e->v[k];
         if (!fap_allowed(v->fap, opts))
             continue;
@@ -292,8 +299,30 @@ static const entry *absent(const pair_ctx *c, int k, entry *tmp, fface_set *tmps
     return tmp;
 }
 
+#if defined(__GNUC__)
+#define FFACE_COLD __attribute__((noinline, cold))
+#else
+#define FFACE_COLD
+#endif
+
+/* Failures and rare paths stay out of line, so the hot loop keeps a small frame. */
+static FFACE_COLD int out_of_range(const pair_ctx *c, fface_sim_workspace *ws, double d, int k)
+{
+    return ws_fail(ws, "measure %s gave %g for FAP %d, outside [0,1]",
+                   c->opts->greta2007 ? "greta2007" : c->opts->measure ? c->opts->measure->name : "resemblance", d,
+                   k);
+}
+
+static FFACE_COLD int too_many(fface_sim_workspace *ws)
+{
+    /* Only a hand-made expression breaking the contract (entries sorted, no FAP twice) gets here. */
+    return ws_fail(ws, "more than %d FAPs to compare: an expression's entries are not sorted or repeat a FAP",
+                   FFACE_NFAPS);
+}
+
 /* The degree of FAP k; FFACE_EINVAL if the measure leaves [0,1]. */
-static int fap_degree(const entry *a, const entry *b, const pair_ctx *c, fface_sim_workspace *ws, double *out)
+static inline int fap_degree(const entry *a, const entry *b, const pair_ctx *c, fface_sim_workspace *ws,
+                             double *out)
 {
     double d;
     if (c->opts->greta2007)
@@ -301,25 +330,42 @@ static int fap_degree(const entry *a, const entry *b, const pair_ctx *c, fface_s
     else
         d = c->zero_when_apart && (a->hi < b->lo || b->hi < a->lo) ? 0.0 : c->fn(a->set, b->set);
     if (!(d >= 0.0 && d <= 1.0))
-        return ws_fail(ws, "measure %s gave %g for FAP %d, outside [0,1]",
-                       c->opts->greta2007 ? "greta2007" : c->opts->measure ? c->opts->measure->name : "resemblance",
-                       d, a->fap);
+        return out_of_range(c, ws, d, a->fap);
     *out = d;
     return FFACE_OK;
 }
 
-/* Compare FAP k given the entries of a and b (NULL = absent) and append the degree. */
-static int add_fap(int k, const entry *a, const entry *b, const pair_ctx *c, fface_sim_workspace *ws, size_t *n)
+/* The degree when one side is absent and has no precomputed value: build its entry. */
+static FFACE_COLD int degree_with_absent(int k, const entry *a, const entry *b, const pair_ctx *c,
+                                         fface_sim_workspace *ws, double *out)
 {
-    if (c->opts->skip_neutral && (!a || a->neutral) && (!b || b->neutral))
-        return FFACE_OK;
     entry ta, tb;
     fface_set sa, sb;
     if (!a)
         a = absent(c, k, &ta, &sa);
     if (!b)
         b = absent(c, k, &tb, &sb);
-    int status = fap_degree(a, b, c, ws, &ws->val[*n]);
+    return fap_degree(a, b, c, ws, out);
+}
+
+/* Compare FAP k given the entries of a and b (NULL = absent) and append the degree. */
+static inline int add_fap(int k, const entry *a, const entry *b, const pair_ctx *c, fface_sim_workspace *ws,
+                          size_t *n)
+{
+    if (c->opts->skip_neutral && (!a || a->neutral) && (!b || b->neutral))
+        return FFACE_OK;
+    if (*n == FFACE_NFAPS)
+        return too_many(ws);
+    int status = FFACE_OK;
+    double *d = &ws->val[*n];
+    if (a && b)
+        status = fap_degree(a, b, c, ws, d);
+    else if (a && a->has_absent)
+        *d = a->d_vs_absent;
+    else if (b && b->has_absent)
+        *d = b->d_absent_vs;
+    else
+        status = degree_with_absent(k, a, b, c, ws, d);
     if (status == FFACE_OK)
         ws->fap[(*n)++] = k;
     return status;
@@ -366,8 +412,11 @@ static int collect(const fface_expr *a, const fface_expr *b, const fface_simopts
         return ws_fail(ws, "no fuzzifier in the similarity options");
     pair_ctx c;
     pair_ctx_init(&c, opts, NULL);
-    size_t na = make_entries(a, opts, ws->sa, ws->ea);
-    size_t nb = make_entries(b, opts, ws->sb, ws->eb);
+    if (a->n > FFACE_NFAPS || b->n > FFACE_NFAPS)
+        return ws_fail(ws, "an expression with %zu entries: more than the %d FAPs", a->n > b->n ? a->n : b->n,
+                       FFACE_NFAPS);
+    size_t na = make_entries(a, opts, ws->sa, ws->ea, FFACE_NFAPS);
+    size_t nb = make_entries(b, opts, ws->sb, ws->eb, FFACE_NFAPS);
     return collect_views(ws->ea, na, ws->eb, nb, &c, ws, n);
 }
 
@@ -545,10 +594,23 @@ static int views_build(const fface_expr *const *x, size_t n, const fface_simopts
     size_t at = 0;
     for (size_t i = 0; i < n; i++) {
         v->offset[i] = at;
-        v->count[i] = make_entries(x[i], opts, v->store + at, v->e + at);
+        v->count[i] = make_entries(x[i], opts, v->store + at, v->e + at, x[i]->n);
         at += x[i]->n;
     }
     return FFACE_OK;
+}
+
+/* Give every entry of v its degrees against the absent FAP (c->zero). An entry whose measure
+ * fails is left without them, so that the pair computes it again and reports the failure. */
+static void views_precompute(views *v, size_t n, const pair_ctx *c, fface_sim_workspace *ws)
+{
+    for (size_t i = 0; i < n; i++)
+        for (size_t k = 0; k < v->count[i]; k++) {
+            entry *en = v->e + v->offset[i] + k;
+            const entry *z = &c->zero[en->fap];
+            en->has_absent = fap_degree(en, z, c, ws, &en->d_vs_absent) == FFACE_OK &&
+                             fap_degree(z, en, c, ws, &en->d_absent_vs) == FFACE_OK;
+        }
 }
 
 typedef struct matrix_job {
@@ -739,10 +801,14 @@ int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const f
     int ok = job && buf && ws;
     for (int t = 0; ok && t < nt; t++)
         ok = (ws[t] = fface_sim_workspace_alloc()) != NULL;
-    if (ok)
+    if (ok) {
+        views_precompute(&job->vr, nrows, &job->ctx, ws[0]);
+        if (job->pc != &job->vr)
+            views_precompute(&job->vc, ncols, &job->ctx, ws[0]);
         status = run_blocks(job, nt, buf, stride, ws, fn, user, err);
-    else
+    } else {
         status = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory for a similarity matrix");
+    }
     for (int t = 0; ws && t < nt; t++)
         fface_sim_workspace_free(ws[t]);
     free(ws);

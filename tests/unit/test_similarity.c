@@ -812,6 +812,38 @@ static void test_errors(void **state)
     fface_expr_free(&b);
 }
 
+/* A hand-made expression that breaks the contract (FAP 31 seventy times) is refused, not overrun. */
+static void test_broken_expression(void **state)
+{
+    (void)state;
+    fface_expr bad, fine;
+    bad.name = "bad";
+    bad.source = bad.notes = NULL;
+    bad.n = 70;
+    bad.v = calloc(70, sizeof *bad.v);
+    for (size_t k = 0; k < 70; k++) {
+        bad.v[k].fap = 31;
+        bad.v[k].kind = FFACE_VALUE_CRISP;
+        bad.v[k].value = 5;
+    }
+    assert_int_equal(fface_expr_init(&fine, "fine"), FFACE_OK);
+    fface_simopts o;
+    opts_with(&o, NULL, NULL);
+    fface_sim_workspace *ws = fface_sim_workspace_alloc();
+    double s;
+    assert_int_equal(fface_similarity(&bad, &fine, &o, ws, &s), FFACE_EINVAL);
+    assert_non_null(strstr(fface_sim_workspace_error(ws), "70 entries"));
+    const fface_expr *rows[2] = {&bad, &fine};
+    collected c = {0, 0, 2, 0, 0, calloc(4, sizeof(double)), NULL};
+    fface_error err;
+    assert_int_equal(fface_similarity_matrix(rows, 2, rows, 2, &o, NULL, 1, collect_row, &c, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "not sorted or repeat a FAP"));
+    free(c.sim);
+    free(bad.v);
+    fface_sim_workspace_free(ws);
+    fface_expr_free(&fine);
+}
+
 int main(void)
 {
     init_fuzzifier(&fz30, -15, 15);
@@ -835,6 +867,7 @@ int main(void)
         cmocka_unit_test(test_unused_list),
         cmocka_unit_test(test_set_measure),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_broken_expression),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
