@@ -97,9 +97,10 @@ int fface_engine_eval_fld(const fface_engine *e, FILE *in, const char *in_name, 
                           fface_engine_workspace *ws, size_t *rows, fface_error *err);
 
 /* Lint ("fuzzyface rules check"): problems a valid file can still have. Errors: an output no rule
- * can reach, an input no rule reads (its value is ignored). Warnings: terms no rule uses, input
- * ranges that the terms leave uncovered (membership 0 everywhere in some part of the range), terms
- * that are identical (overlap completely), a rule block without rules, weights outside [0, 1]. */
+ * concludes on (it always takes its default); an engine without inputs, outputs or rule blocks.
+ * Warnings: an input no rule reads (its value is ignored), terms no rule uses, parts of an input's
+ * range where every term is 0, two terms fully true (membership 1) over the same interval, rule
+ * blocks without rules, disabled blocks and variables, weights outside [0, 1]. */
 typedef enum { FFACE_LINT_WARNING, FFACE_LINT_ERROR } fface_lint_severity;
 typedef struct fface_lint_issue {
     fface_lint_severity severity;
