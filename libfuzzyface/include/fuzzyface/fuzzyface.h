@@ -1,8 +1,16 @@
-/* Umbrella header: everything libfuzzyface offers.
+/* Umbrella header: everything libfuzzyface offers, layer by layer (see the README's architecture).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #ifndef FFACE_FUZZYFACE_H
 #define FFACE_FUZZYFACE_H
 #include "fuzzyface/version.h"
 #include "fuzzyface/error.h"
 #include "fuzzyface/data.h"
+#include "fuzzyface/fuzzy.h"       /* fuzzy sets, exact measures, OWA */
+#include "fuzzyface/fap.h"         /* the 68 FAPs, FAPU, frames, .fap files */
+#include "fuzzyface/face.h"        /* expressions, areas, ranges, libraries, Greta import */
+#include "fuzzyface/similarity.h"  /* expression similarity and matrices */
+#include "fuzzyface/rules.h"       /* FLL rule engines */
+#include "fuzzyface/complex.h"     /* masked, fake, inhibited, qualified, modulated */
+#include "fuzzyface/stimuli.h"     /* batches of complex expressions */
+#include "fuzzyface/plot.h"        /* gnuplot script writers */
 #endif
