@@ -1,10 +1,37 @@
 #!/usr/bin/env bash
-# Set everything up and run the main job on the bundled inputs.
+# Set everything up and run the main job on the bundled inputs: the complex expressions of the paper's
+# Figures 5 and 6 from the bundled library and rule bases, the similarity table they rest on, and the
+# stimuli files a perception study would use. Outputs go to demo-output/ (or $1).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
+out=${1:-"$here/demo-output"}
 "$here/scripts/setup.sh" "$here/build" >/dev/null
 ff="$here/build/tools/fuzzyface"
 export FUZZYFACE_DATADIR="$here"
+mkdir -p "$out"
 
-echo "== fuzzyface fap info datasets/examples/smile.fap"
-"$ff" fap info "$here/datasets/examples/smile.fap"
+step() { printf '\n== %s\n' "$*"; }
+
+step "similarity of the bundled expressions (M-measure of resemblance, mean OWA)"
+"$ff" similarity -o "$out/similarity.csv"
+"$ff" similarity --nearest 2
+
+step "Figure 5: disappointment masked by joy"
+"$ff" complex masked --felt disappointment --fake joy --explain
+"$ff" complex masked --felt disappointment --fake joy --format fap -o "$out/disappointment-masked-by-joy.fap"
+"$ff" complex masked --felt disappointment --fake joy --format json -o "$out/disappointment-masked-by-joy.json"
+
+step "Figure 6: inhibited contempt, fake sadness"
+"$ff" complex inhibited contempt
+"$ff" complex fake sadness
+
+step "the FAP animation written for Figure 5"
+"$ff" fap info "$out/disappointment-masked-by-joy.fap"
+
+if command -v gnuplot >/dev/null; then
+  step "area diagram of Figure 5 (gnuplot)"
+  "$ff" plot areas "$out/disappointment-masked-by-joy.json" -o "$out/figure5-areas.png"
+  echo "wrote $out/figure5-areas.png"
+fi
+echo
+echo "outputs in $out"
