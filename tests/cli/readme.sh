@@ -1,0 +1,16 @@
+# The README's tour runs: every line starting with `fuzzyface ` inside the ```sh blocks of the
+# "A tour" section is run from the repository root and must exit 0 with some output.
+source "$FFACE_SRC/tests/cli/lib.sh"
+cd "$SRC"
+mapfile -t lines < <(awk '/^## A tour/{tour=1; next} /^## /{tour=0} tour && /^```sh/{code=1; next}
+                          tour && /^```/{code=0} tour && code && /^fuzzyface /' README.md)
+[ "${#lines[@]}" -ge 15 ] || fail "found only ${#lines[@]} example lines in the README's tour"
+for line in "${lines[@]}"; do
+  # Each example line is a command with single-quoted arguments: let bash split it.
+  eval "set -- ${line#fuzzyface }"
+  if expect_status 0 "$FF" "$@"; then
+    [ -s "$WORK/out" ] || grep -q -- ' -o ' <<<"$line" || fail "'$line' printed nothing"
+  fi
+done
+rm -rf /tmp/fuzzyface-readme-*
+finish
