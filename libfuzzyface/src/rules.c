@@ -325,9 +325,34 @@ static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri
     }
 }
 
-static double activate_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+/* The norms rule bases use most, inline; the others through rules_norm. */
+static inline double norm_fast(norm_kind k, double a, double b)
+{
+    if (k == TNORM_MINIMUM)
+        return rules_op_min(a, b);
+    if (k == SNORM_MAXIMUM)
+        return rules_op_max(a, b);
+    if (k == TNORM_ALGEBRAIC_PRODUCT)
+        return a * b;
+    return rules_norm(k, a, b);
+}
+
+/* The antecedent folded along its chain: the postfix program's operations in its order. */
+static inline double chain_degree(const rules_rule *r, const double *m)
+{
+    double d = m[r->chain[0].slot];
+    for (size_t k = 1; k < r->nchain; k++)
+        d = norm_fast(r->chain[k].op, d, m[r->chain[k].slot]);
+    return d;
+}
+
+static inline double activate_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri,
+                                   const rules_block *b)
 {
     const rules_rule *r = &e->rules[ri];
+    ws->rule_fired[ri] = false;
+    if (r->chain)
+        return ws->rule_degree[ri] = r->weight * chain_degree(r, ws->mcache);
     if (r->simple_antecedent)
         return ws->rule_degree[ri] = r->weight * (r->input_enabled ? ws->mcache[r->nodes[0].prop.slot] : 0.0);
     return ws->rule_degree[ri] = r->weight * antecedent(e, ws, r, b);
@@ -485,16 +510,22 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
         ws->in[i] = v->lock_range ? bound(inputs[i], v->min, v->max) : inputs[i];
     }
     /* every membership an antecedent reads, once */
-    for (size_t s = 0; s < e->nslots; s++) {
-        size_t i = e->slot_var[s];
-        ws->mcache[s] = rules_membership_fast(&e->inputs[i].terms[e->slot_term[s]], ws->in[i], ws->in, e->ninputs);
+    for (size_t s = 0; s < e->nslots; s++)
+        ws->mcache[s] = rules_membership_fast(e->slot_tp[s], ws->in[e->slot_var[s]], ws->in, e->ninputs);
+    for (size_t j = 0; j < e->noutputs; j++)
+        ws->nact[j] = 0;
+    /* activate_rule sets the degree and clears the flag of every rule of an enabled block */
+    for (size_t b = 0; b < e->nblocks; b++) {
+        const rules_block *bl = &e->blocks[b];
+        if (bl->enabled) {
+            activate_block(e, ws, bl);
+            continue;
+        }
+        for (size_t r = bl->first_rule; r < bl->first_rule + bl->nrules; r++) {
+            ws->rule_degree[r] = 0.0;
+            ws->rule_fired[r] = false;
+        }
     }
-    memset(ws->nact, 0, e->noutputs * sizeof *ws->nact);
-    memset(ws->rule_degree, 0, e->nrules * sizeof *ws->rule_degree); /* all bits 0 is +0.0 */
-    memset(ws->rule_fired, 0, e->nrules * sizeof *ws->rule_fired);
-    for (size_t b = 0; b < e->nblocks; b++)
-        if (e->blocks[b].enabled)
-            activate_block(e, ws, &e->blocks[b]);
     for (size_t j = 0; j < e->noutputs; j++) {
         defuzzify_output(e, ws, j);
         outputs[j] = ws->value[j];

@@ -752,8 +752,10 @@ void rules_engine_destroy(fface_engine *e)
         free(e->rules[r].text);
         free(e->rules[r].nodes);
         free(e->rules[r].concl);
+        free(e->rules[r].chain);
     }
     free(e->slot_var);
+    free(e->slot_tp);
     free(e->slot_term);
     free(e->inputs);
     free(e->outputs);
@@ -1098,6 +1100,30 @@ static int assign_slots(parser *p)
             }
             pr->slot = s;
         }
+    e->slot_tp = malloc((e->nslots ? e->nslots : 1) * sizeof *e->slot_tp);
+    if (!e->slot_tp)
+        return nomem(p);
+    for (size_t s = 0; s < e->nslots; s++)
+        e->slot_tp[s] = &e->inputs[e->slot_var[s]].terms[e->slot_term[s]];
+    return FFACE_OK;
+}
+
+/* The chain form of a plain antecedent (see rules_rule), when its program has that shape. */
+static int build_chain(parser *p, rules_rule *r)
+{
+    const rules_block *b = &p->e->blocks[r->block];
+    if (!r->plain_antecedent || r->nnodes % 2 == 0)
+        return FFACE_OK;
+    for (size_t n = 0; n < r->nnodes; n++)
+        if ((r->nodes[n].kind == NODE_PROP) != (n == 0 || n % 2 == 1))
+            return FFACE_OK;
+    r->nchain = (r->nnodes + 1) / 2;
+    if (!(r->chain = malloc(r->nchain * sizeof *r->chain)))
+        return nomem(p);
+    r->chain[0] = (rules_step){r->nodes[0].prop.slot, NORM_NONE};
+    for (size_t k = 1; k < r->nchain; k++)
+        r->chain[k] = (rules_step){r->nodes[2 * k - 1].prop.slot,
+                                   r->nodes[2 * k].kind == NODE_AND ? b->conjunction : b->disjunction};
     return FFACE_OK;
 }
 
@@ -1136,6 +1162,7 @@ static int finish(parser *p)
         for (size_t c = 0; c < ru->nconcl; c++)
             ru->plain_conclusions = ru->plain_conclusions && ru->concl[c].nhedges == 0 &&
                                     e->outputs[ru->concl[c].var].enabled;
+        rc = build_chain(p, ru);
     }
     return rc;
 }

@@ -107,6 +107,12 @@ typedef struct rules_node {
     rules_prop prop;
 } rules_node;
 
+/* One step of a rule's antecedent in chain form: degree = op(degree, membership[slot]). */
+typedef struct rules_step {
+    size_t slot;
+    norm_kind op;        /* the block's conjunction or disjunction; unused in the first step */
+} rules_step;
+
 typedef struct rules_rule {
     char *text;          /* as written after "rule:", trimmed, comment removed */
     long line, column;
@@ -123,6 +129,11 @@ typedef struct rules_rule {
      * and enabled outputs. */
     bool simple_antecedent, input_enabled, plain_conclusions;
     bool plain_antecedent; /* every proposition reads an enabled input without hedges */
+    /* A plain antecedent whose postfix program is "p0 p1 op p2 op ..." (and/or folded from the
+     * left, as written without parentheses on the right) as an array of steps, the norms
+     * resolved from the block; NULL otherwise. */
+    rules_step *chain;
+    size_t nchain;
 } rules_rule;
 
 typedef struct rules_block {
@@ -152,6 +163,7 @@ struct fface_engine {
     size_t max_depth;        /* deepest antecedent */
     size_t nslots;           /* distinct (input, term) pairs the antecedents read */
     size_t *slot_var, *slot_term;
+    const rules_term **slot_tp; /* the term of each slot */
     size_t max_block_rules;  /* most rules in one block */
 };
 
