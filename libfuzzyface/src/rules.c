@@ -346,8 +346,7 @@ static inline double chain_degree(const rules_rule *r, const double *m)
     return d;
 }
 
-static inline double activate_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri,
-                                   const rules_block *b)
+static double activate_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
 {
     const rules_rule *r = &e->rules[ri];
     ws->rule_fired[ri] = false;
@@ -356,6 +355,28 @@ static inline double activate_rule(const fface_engine *e, fface_engine_workspace
     if (r->simple_antecedent)
         return ws->rule_degree[ri] = r->weight * (r->input_enabled ? ws->mcache[r->nodes[0].prop.slot] : 0.0);
     return ws->rule_degree[ri] = r->weight * antecedent(e, ws, r, b);
+}
+
+/* Every rule's degree in one loop, chains inline: valid when the block reads no output (then
+ * no trigger can change a degree computed after it). */
+static void block_degrees(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
+{
+    const rules_rule *r = &e->rules[b->first_rule];
+    double *deg = ws->rule_degree + b->first_rule;
+    for (size_t i = 0; i < b->nrules; i++) {
+        if (r[i].chain) {
+            ws->rule_fired[b->first_rule + i] = false;
+            deg[i] = r[i].weight * chain_degree(&r[i], ws->mcache);
+        } else {
+            activate_rule(e, ws, b->first_rule + i, b);
+        }
+    }
+}
+
+/* The degree of rule ri of block b, computed now unless block_degrees did. */
+static inline double degree_of(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+{
+    return b->reads_outputs ? activate_rule(e, ws, ri, b) : ws->rule_degree[ri];
 }
 
 /* std::priority_queue as libstdc++ implements it, so that ties between equal degrees resolve in
@@ -406,7 +427,7 @@ static void activate_one(const fface_engine *e, fface_engine_workspace *ws, cons
     size_t best = SIZE_MAX;
     for (size_t i = 0; i < b->nrules; i++) {
         size_t ri = b->first_rule + i;
-        if (rules_is_gt(activate_rule(e, ws, ri, b), 0.0) && (best == SIZE_MAX || before(ws, hi, best, ri)))
+        if (rules_is_gt(degree_of(e, ws, ri, b), 0.0) && (best == SIZE_MAX || before(ws, hi, best, ri)))
             best = ri;
     }
     if (best != SIZE_MAX)
@@ -423,7 +444,7 @@ static void activate_ranked(const fface_engine *e, fface_engine_workspace *ws, c
     }
     for (size_t i = 0; i < b->nrules; i++) {
         size_t ri = b->first_rule + i;
-        if (rules_is_gt(activate_rule(e, ws, ri, b), 0.0)) {
+        if (rules_is_gt(degree_of(e, ws, ri, b), 0.0)) {
             ws->heap[len] = ri;
             heap_sift_up(ws, hi, ws->heap, len, 0, ri);
             len++;
@@ -457,7 +478,7 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
     int activated = 0;
     for (size_t i = 0; i < b->nrules; i++) {
         size_t ri = b->activation == ACT_LAST ? b->first_rule + b->nrules - 1 - i : b->first_rule + i;
-        double d = activate_rule(e, ws, ri, b);
+        double d = degree_of(e, ws, ri, b);
         if (b->activation == ACT_GENERAL || (b->activation == ACT_THRESHOLD && threshold_passes(b, d))) {
             trigger(e, ws, ri, b);
         } else if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && activated < b->act_count &&
@@ -518,6 +539,8 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
     for (size_t b = 0; b < e->nblocks; b++) {
         const rules_block *bl = &e->blocks[b];
         if (bl->enabled) {
+            if (!bl->reads_outputs)
+                block_degrees(e, ws, bl);
             activate_block(e, ws, bl);
             continue;
         }

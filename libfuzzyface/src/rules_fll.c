@@ -1154,6 +1154,8 @@ static int finish(parser *p)
         ru->plain_antecedent = true;
         for (size_t n = 0; n < ru->nnodes; n++) {
             const rules_prop *q = &ru->nodes[n].prop;
+            if (ru->nodes[n].kind == NODE_PROP && q->output)
+                e->blocks[ru->block].reads_outputs = true;
             if (ru->nodes[n].kind == NODE_PROP)
                 ru->plain_antecedent = ru->plain_antecedent && !q->output && q->nhedges == 0 && q->term >= 0 &&
                                        e->inputs[q->var].enabled;

@@ -148,6 +148,9 @@ typedef struct rules_block {
     bool act_given;          /* activation written in the file */
     size_t first_rule, nrules;
     long line, column;
+    /* Whether an antecedent reads an output variable (whose degree the block's own triggers
+     * change); when not, every rule's degree can be computed before any rule is triggered. */
+    bool reads_outputs;
 } rules_block;
 
 struct fface_engine {
@@ -254,15 +257,23 @@ static inline double rules_norm(norm_kind k, double a, double b)
 /* rules_terms.c */
 double rules_term_membership(const rules_term *t, double x, const double *inputs, size_t ninputs);
 
-/* The piecewise-linear membership functions (inline: rule bases evaluate them most). */
+/* rules_is_eq(x, v) and friends for a value x that is not NaN (the membership functions test x
+ * first) against a term parameter v, which the parser guarantees is not NaN: then the NaN clause
+ * is false and x == v implies |x - v| < macheps unless both are the same infinity, so the
+ * tests reduce to these (same results, fewer branches). With v finite, x == v is implied too. */
+static inline bool rules_x_eq(double x, double v) { return fabs(x - v) < RULES_MACHEPS || x == v; }
+static inline bool rules_x_eq_finite(double x, double v) { return fabs(x - v) < RULES_MACHEPS; }
+
+/* The piecewise-linear membership functions (inline: rule bases evaluate them most), with
+ * fuzzylite's tests (comparisons within macheps) and expressions. */
 static inline double rules_triangle(const rules_term *t, double x)
 {
     double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
-    if (rules_is_lt(x, a) || rules_is_gt(x, c))
+    if ((!rules_x_eq(x, a) && x < a) || (!rules_x_eq(x, c) && x > c))
         return h * 0.0;
-    if (rules_is_eq(x, b))
+    if (rules_x_eq(x, b))
         return h * 1.0;
-    if (rules_is_lt(x, b)) {
+    if (x < b) { /* not equal within macheps: tested above */
         if (a == -INFINITY)
             return h * 1.0;
         return h * (x - a) / (b - a);
@@ -275,16 +286,17 @@ static inline double rules_triangle(const rules_term *t, double x)
 static inline double rules_trapezoid(const rules_term *t, double x)
 {
     double a = t->p[0], b = t->p[1], c = t->p[2], d = t->p[3], h = t->height;
-    if (rules_is_lt(x, a) || rules_is_gt(x, d))
+    bool eq_d = rules_x_eq(x, d);
+    if ((!rules_x_eq(x, a) && x < a) || (!eq_d && x > d))
         return h * 0.0;
-    if (rules_is_lt(x, b)) {
+    if (!rules_x_eq(x, b) && x < b) {
         if (a == -INFINITY)
             return h * 1.0;
         return h * rules_op_min(1.0, (x - a) / (b - a));
     }
-    if (rules_is_le(x, c))
+    if (x < c || rules_x_eq(x, c))
         return h * 1.0;
-    if (rules_is_lt(x, d)) {
+    if (!eq_d && x < d) {
         if (d == INFINITY)
             return h * 1.0;
         return h * (d - x) / (d - c);
@@ -296,26 +308,30 @@ static inline double rules_trapezoid(const rules_term *t, double x)
 
 static inline double rules_ramp(const rules_term *t, double x)
 {
+    /* Ramp's parameters are finite */
     double s = t->p[0], e = t->p[1], h = t->height;
     if (t->ramp_dir == 0)
         return h * 0.0;
     if (t->ramp_dir > 0) {
-        if (rules_is_le(x, s))
+        if (x < s || rules_x_eq_finite(x, s))
             return h * 0.0;
-        if (rules_is_ge(x, e))
+        if (x > e || rules_x_eq_finite(x, e))
             return h * 1.0;
         return h * (x - s) / (e - s);
     }
-    if (rules_is_ge(x, s))
+    if (x > s || rules_x_eq_finite(x, s))
         return h * 0.0;
-    if (rules_is_le(x, e))
+    if (x < e || rules_x_eq_finite(x, e))
         return h * 1.0;
     return h * (s - x) / (s - e);
 }
 
 static inline double rules_rectangle(const rules_term *t, double x)
 {
-    return rules_is_ge(x, t->p[0]) && rules_is_le(x, t->p[1]) ? t->height * 1.0 : t->height * 0.0;
+    /* Rectangle's parameters are finite */
+    double s = t->p[0], e = t->p[1];
+    bool in = (x > s || rules_x_eq_finite(x, s)) && (x < e || rules_x_eq_finite(x, e));
+    return in ? t->height * 1.0 : t->height * 0.0;
 }
 
 /* rules_term_membership with the piecewise-linear classes inline (the hot ones in rule bases). */
