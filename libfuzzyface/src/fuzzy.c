@@ -278,7 +278,7 @@ int fface_set_shift(fface_set *s, double dx)
 
 /* ---- FLL term syntax ---- */
 
-enum { MAX_NUMBERS = 2 * FFACE_SET_MAX_POINTS };
+enum { MAX_NUMBERS = 2 * FFACE_SET_MAX_POINTS + 1 };   /* Discrete: the pairs and a height */
 
 static int is_blank(char c)
 {
@@ -327,7 +327,7 @@ static const struct shape shapes[] = {
     {SHAPE_RECTANGLE, "Rectangle", 2, 3, "a b [height]"},
     {SHAPE_SINGLETON, "Singleton", 1, 1, "x"},
     {SHAPE_SINGLETON, "Constant", 1, 1, "x"},
-    {SHAPE_DISCRETE, "Discrete", 2, MAX_NUMBERS, "pairs x1 mu1 x2 mu2 ..."},
+    {SHAPE_DISCRETE, "Discrete", 2, MAX_NUMBERS, "pairs x1 mu1 x2 mu2 ... [height]"},
 };
 
 static const struct shape *find_shape(const char *word, size_t len)
@@ -396,9 +396,13 @@ static int build_shape(const struct shape *sh, const double *v, int count, fface
         return fface_set_singleton(s, v[0], err);
     case SHAPE_DISCRETE:
     default: {
+        /* As in fuzzylite, an odd count ends with a height that scales every membership. */
+        double h = count % 2 ? v[count - 1] : 1;
+        if (!(h > 0 && h <= 1))
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "height must be in (0, 1], got %.17g", h);
         fface_point pts[FFACE_SET_MAX_POINTS];
         for (int i = 0; i < count / 2; i++)
-            pts[i] = (fface_point){v[2 * i], v[2 * i + 1]};
+            pts[i] = (fface_point){v[2 * i], h * v[2 * i + 1]};
         return fface_set_polyline(s, pts, (size_t)count / 2, err);
     }
     }
@@ -427,8 +431,7 @@ int fface_set_parse(const char *text, fface_set *s, fface_error *err)
     int status = parse_numbers(text, w + len, v, &count, &first_col, err);
     if (status != FFACE_OK)
         return status;
-    int odd = sh->kind == SHAPE_DISCRETE && count % 2 != 0;
-    if (count < sh->min || count > sh->max || odd)
+    if (count < sh->min || count > sh->max)
         return fface_error_set(err, FFACE_EPARSE, NULL, 1, column_of(text, w),
                                "%s takes %s, got %d number%s", sh->name, sh->args, count,
                                count == 1 ? "" : "s");

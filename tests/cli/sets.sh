@@ -21,6 +21,7 @@ expect_status 0 "$FF" sets compare 'Triangle 0 1 2' 'Triangle 1 2 3' -o "$out" &
 
 # ---- sets area, info, membership, measures ----
 expect_status 0 "$FF" sets area 'Trapezoid 0 1 2 3' && golden sets-area-one
+expect_status 0 "$FF" sets area 'discrete 0 1 2 1 0.25' && expect_stdout '^area_a	0\.5$'   # FLL height
 expect_status 0 "$FF" sets area 'Trapezoid 0 1 2 3' 'Trapezoid 1 2 3 4' && golden sets-area-two
 expect_status 0 "$FF" sets area --format json 'Trapezoid 10 20 30 40' 'Trapezoid 15 20 25 30'
 golden sets-area-json
@@ -43,7 +44,8 @@ expect_status 1 "$FF" sets area 'Trapezoid 0 1 2 inf' && expect_stderr "got 'inf
 expect_status 1 "$FF" sets area 'Trapezoid 0 1 2 1e999' && expect_stderr 'out of range'
 expect_status 1 "$FF" sets area 'Trapezoid 0 1 2' && expect_stderr 'Trapezoid takes a b c d \[height\], got 3 numbers'
 expect_status 1 "$FF" sets area 'Trapezoid 0 1 2 3 2' && expect_stderr 'height must be in \(0, 1\]'
-expect_status 1 "$FF" sets area 'Discrete 0 0 1' && expect_stderr 'Discrete takes pairs'
+expect_status 1 "$FF" sets area 'Discrete 0' && expect_stderr 'Discrete takes pairs x1 mu1 x2 mu2 ... \[height\], got 1 number'
+expect_status 1 "$FF" sets area 'Discrete 0 1 1 1 2' && expect_stderr 'height must be in \(0, 1\], got 2'
 expect_status 1 "$FF" sets area 'Discrete 0 0 1 0' && expect_stderr 'empty set'
 expect_status 1 "$FF" sets area 'Discrete 1 0.5 0 0.5' && expect_stderr 'less than the previous'
 expect_status 1 "$FF" sets area '' && expect_stderr 'empty set description'

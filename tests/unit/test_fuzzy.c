@@ -130,6 +130,10 @@ static void test_parse_every_shape(void **state)
     assert_true(s.p[0].x == 7 && s.p[3].x == 7 && s.p[1].mu == 1);
     fface_set t = parse_ok("Constant 7");
     assert_true(fface_set_equal(&s, &t));
+    fface_set full = parse_ok("Discrete 0 0 1 1 2 0 3 0 4 0 5 0 6 0 7 0 8 0 9 0 10 0 11 1 0.5");
+    assert_true(full.n == FFACE_SET_MAX_POINTS && full.p[11].mu == 0.5 && full.p[1].mu == 0.5);
+    fface_set scaled = parse_ok("Discrete 0 0 1 1 1 0.5 3 0 0.5");   /* fuzzylite's height */
+    assert_true(scaled.n == 4 && scaled.p[1].mu == 0.5 && scaled.p[2].mu == 0.25);
     s = parse_ok("Discrete 0 0 1 1 1 0.5 3 0");
     assert_int_equal(s.n, 4);
     assert_false(fface_set_as_trapezoid(&s, NULL, NULL, NULL, NULL, NULL));
@@ -162,7 +166,7 @@ static void test_parse_errors(void **state)
     expect_parse_error("Rectangle 0", FFACE_EPARSE, 1, "got 1 number");
     expect_parse_error("Singleton", FFACE_EPARSE, 1, "got 0 numbers");
     expect_parse_error("Singleton 1 2", FFACE_EPARSE, 1, "Singleton takes x");
-    expect_parse_error("Discrete 0 0 1", FFACE_EPARSE, 1, "pairs");
+    expect_parse_error("Discrete 0", FFACE_EPARSE, 1, "Discrete takes pairs x1 mu1 x2 mu2 ... [height], got 1");
     expect_parse_error("Discrete", FFACE_EPARSE, 1, "pairs");
     expect_parse_error("Trapezoid 0 1x 2 3", FFACE_EPARSE, 13, "expected a number, got '1x'");
     expect_parse_error("Trapezoid 0 nan 2 3", FFACE_EPARSE, 13, "'nan'");
@@ -172,8 +176,10 @@ static void test_parse_errors(void **state)
     expect_parse_error("Trapezoid . 1 2 3", FFACE_EPARSE, 11, "'.'");
     expect_parse_error("Trapezoid 0,1,2,3", FFACE_EPARSE, 11, "'0,1,2,3'");
     expect_parse_error("Trapezoid 0 1 2 1e999", FFACE_EINVAL, 17, "out of range");
-    expect_parse_error("Discrete 0 0 1 1 2 0 3 0 4 0 5 0 6 0 7 0 8 0 9 0 10 0 11 0 12 0", FFACE_EPARSE, 60,
-                       "too many numbers");
+    expect_parse_error("Discrete 0 0 1 1 2 0 3 0 4 0 5 0 6 0 7 0 8 0 9 0 10 0 11 0 12 0", FFACE_EPARSE, 63,
+                       "too many numbers (at most 25)");
+    expect_parse_error("Discrete 0 0 1 1 2 0 3 0 4 0 5 0 6 0 7 0 8 0 9 0 10 0 11 0 12", FFACE_EINVAL, 10,
+                       "height must be in (0, 1], got 12");
     /* Values that parse but do not make a set: the column is the first number's. */
     expect_parse_error("Trapezoid 3 2 1 0", FFACE_EINVAL, 11, "a <= b <= c <= d");
     expect_parse_error("triangle  0 2 1", FFACE_EINVAL, 11, "a <= b <= c");
@@ -184,6 +190,8 @@ static void test_parse_errors(void **state)
     expect_parse_error("Discrete 0 0 1 2", FFACE_EINVAL, 10, "outside [0, 1]");
     expect_parse_error("Discrete 1 1 0 1", FFACE_EINVAL, 10, "less than the previous");
     expect_parse_error("Discrete 0 0 1 0", FFACE_EINVAL, 10, "empty set");
+    expect_parse_error("Discrete 0 0 1 1 2 0 1.5", FFACE_EINVAL, 10, "height must be in (0, 1], got 1.5");
+    expect_parse_error("Discrete 0 0 1 1 2 0 0", FFACE_EINVAL, 10, "height");
 }
 
 static void expect_format(const char *text, const char *want)

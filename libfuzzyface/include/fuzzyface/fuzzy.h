@@ -46,7 +46,8 @@ int fface_set_polyline(fface_set *s, const fface_point *pts, size_t n, fface_err
 
 /* Parse FLL term syntax, case-insensitive, numbers separated by blanks:
  * "Trapezoid a b c d [h]", "Triangle a b c [h]", "Rectangle a b [h]", "Singleton x" (alias
- * "Constant"), "Discrete x1 m1 x2 m2 ...". Numbers are decimal (no hex, inf or nan).
+ * "Constant"), "Discrete x1 m1 x2 m2 ... [h]" (h scales the memberships, as in fuzzylite).
+ * Numbers are decimal (no hex, inf or nan).
  * FFACE_EPARSE (syntax; NULL reads as "") or FFACE_EINVAL (values) with err->column at the offending
  * token (line 1); s is written only on success. */
 int fface_set_parse(const char *text, fface_set *s, fface_error *err);
