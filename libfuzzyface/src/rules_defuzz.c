@@ -74,11 +74,13 @@ int rules_grid_build(rules_var *out)
     const double dx = (out->max - out->min) / out->resolution;
     for (size_t i = 0; i < n; i++)
         out->grid_x[i] = out->min + ((int)i + 0.5) * dx;
+    out->grid_finite = true;
     for (size_t t = 0; t < nt; t++) {
         double *mu = out->grid_mu + t * n;
         size_t lo = n, hi = 0;
         for (size_t i = 0; i < n; i++) {
             mu[i] = rules_term_membership(&out->terms[t], out->grid_x[i], NULL, 0);
+            out->grid_finite = out->grid_finite && isfinite(mu[i]);
             if (mu[i] != 0.0) {
                 lo = lo < i ? lo : i;
                 hi = i + 1;
@@ -88,6 +90,67 @@ int rules_grid_build(rules_var *out)
         out->grid_hi[t] = hi;
     }
     return FFACE_OK;
+}
+
+/* The usual pairs of aggregation and implication when every membership of the grid is finite
+ * and every activated degree is positive (not NaN). Then, outside a term's support (where its
+ * membership is +0 or -0), its implication is a zero and aggregating it changes no non-zero
+ * value (max(y, 0) = y, y + 0 - y*0 = y for y > 0) and at most the sign of a zero, which no
+ * sum (all start at +0, and adding a zero to them changes nothing) and no comparison (-0 == +0)
+ * can see: each term is aggregated over its support only. And since no operand is NaN, Op::min
+ * and Op::max are the plain comparisons, which the compiler can turn into SIMD min/max. */
+typedef enum { FAST_NONE, FAST_MAX_MIN, FAST_MAX_PROD, FAST_ASUM_MIN } fast_pair;
+
+static fast_pair fast_pair_of(const aggregate *g, size_t k)
+{
+    norm_kind s = g->out->aggregation, t = g->act[k].implication;
+    if (s == SNORM_MAXIMUM)
+        return t == TNORM_MINIMUM ? FAST_MAX_MIN : t == TNORM_ALGEBRAIC_PRODUCT ? FAST_MAX_PROD : FAST_NONE;
+    return s == SNORM_ALGEBRAIC_SUM && t == TNORM_MINIMUM ? FAST_ASUM_MIN : FAST_NONE;
+}
+
+static bool grid_fast(const aggregate *g)
+{
+    if (!g->out->grid_finite)
+        return false;
+    for (size_t k = 0; k < g->nact; k++)
+        if (!(g->act[k].degree > 0.0) || fast_pair_of(g, k) == FAST_NONE)
+            return false;
+    return true;
+}
+
+static void grid_aggregate_fast(const aggregate *g, size_t lo, size_t hi, double *restrict agg)
+{
+    const rules_var *out = g->out;
+    const size_t n = (size_t)out->resolution;
+    for (size_t i = lo; i < hi; i++)
+        agg[i] = 0.0;
+    for (size_t k = 0; k < g->nact; k++) {
+        size_t t = g->act[k].term;
+        size_t a = out->grid_lo[t] > lo ? out->grid_lo[t] : lo, b = out->grid_hi[t] < hi ? out->grid_hi[t] : hi;
+        const double *restrict mu = out->grid_mu + t * n;
+        const double d = g->act[k].degree;
+        switch (fast_pair_of(g, k)) {
+        case FAST_MAX_MIN:
+            for (size_t i = a; i < b; i++) {
+                double m = mu[i] < d ? mu[i] : d;
+                agg[i] = agg[i] > m ? agg[i] : m;
+            }
+            break;
+        case FAST_MAX_PROD:
+            for (size_t i = a; i < b; i++) {
+                double m = mu[i] * d;
+                agg[i] = agg[i] > m ? agg[i] : m;
+            }
+            break;
+        default:
+            for (size_t i = a; i < b; i++) {
+                double m = mu[i] < d ? mu[i] : d;
+                agg[i] = agg[i] + m - (agg[i] * m);
+            }
+            break;
+        }
+    }
 }
 
 /* The aggregate on grid points [lo, hi) into agg: for each activated term in firing order,
@@ -146,36 +209,18 @@ static void grid_hull(const aggregate *g, size_t *lo, size_t *hi)
     *hi = a < b ? b : 0;
 }
 
-/* Whether every activated term is implied by Minimum into a Maximum aggregation. */
-static bool max_of_min(const aggregate *g)
-{
-    bool yes = g->out->aggregation == SNORM_MAXIMUM;
-    for (size_t k = 0; yes && k < g->nact; k++)
-        yes = g->act[k].implication == TNORM_MINIMUM;
-    return yes;
-}
-
 static double centroid_grid(const aggregate *g, double *agg)
 {
     const rules_var *out = g->out;
     const double *x = out->grid_x;
-    const size_t n = (size_t)out->resolution;
     size_t lo, hi;
     grid_hull(g, &lo, &hi);
+    if (grid_fast(g))
+        grid_aggregate_fast(g, lo, hi, agg);
+    else
+        grid_aggregate(g, lo, hi, agg);
+    /* fuzzylite's two running sums, in its order: each addition waits for the previous one */
     double area = 0, xcentroid = 0;
-    if (max_of_min(g)) {
-        /* Mamdani's usual case, folded inside the sum loop: the few max/min per point overlap
-         * with the latency of the two running sums (which must stay in order) */
-        for (size_t i = lo; i < hi; i++) {
-            double y = 0.0;
-            for (size_t k = 0; k < g->nact; k++)
-                y = rules_op_max(y, rules_op_min(out->grid_mu[g->act[k].term * n + i], g->act[k].degree));
-            xcentroid += y * x[i];
-            area += y;
-        }
-        return xcentroid / area;
-    }
-    grid_aggregate(g, lo, hi, agg);
     for (size_t i = lo; i < hi; i++) {
         xcentroid += agg[i] * x[i];
         area += agg[i];
@@ -190,7 +235,10 @@ static double maximum_grid(const aggregate *g, defuzz_kind k, double *agg)
     const double *xs = out->grid_x;
     double ymax = -1.0, xsmallest = out->min, xlargest = out->max;
     bool same_plateau = false;
-    grid_aggregate(g, 0, n, agg);
+    if (grid_fast(g))
+        grid_aggregate_fast(g, 0, n, agg);
+    else
+        grid_aggregate(g, 0, n, agg);
     for (size_t i = 0; i < n; i++) {
         double x = xs[i], y = agg[i];
         if (k == DEFUZZ_SMALLEST_OF_MAXIMUM) {

@@ -88,6 +88,7 @@ typedef struct rules_var {
     double *grid_x;
     double *grid_mu;
     size_t *grid_lo, *grid_hi;
+    bool grid_finite; /* every tabulated membership is finite (enables the fast aggregates) */
 } rules_var;
 
 /* A proposition "var is hedges term" of a rule. */
