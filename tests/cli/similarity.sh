@@ -65,6 +65,18 @@ golden similarity-hand-subset.csv
 expect_status 0 "$FF" similarity "$DATA/similarity-hand.xml" "$DATA/similarity-hand.xml" \
   --ranges "$DATA/similarity-hand-ranges.csv" && golden similarity-hand.csv
 
+# ---- Names that need quoting (CSV) or escaping (Markdown) ----
+# FAP 31 at 10, 11, 13; library ranges [0, 13]: slopes 13/15, half core 13/30, area 1.7333. Shift 1:
+# the edges cross at height (13/30 + 13/15 - 1/2)/(13/15) = 0.92308 over a base of 1.6, so
+# 0.73846 / (2 * 1.73333 - 0.73846) = 0.2707; shift 2: 0.10385 / 3.36282 = 0.0309; shift 3: apart, 0.
+NAMES="$DATA/similarity-names.xml"
+expect_status 0 "$FF" similarity "$NAMES" && golden similarity-names.csv
+expect_status 0 "$FF" similarity "$NAMES" -f markdown && golden similarity-names.md
+expect_status 0 "$FF" similarity "$NAMES" -f tsv && expect_stdout $'^say"hi"\t0\.2707\t1\.0000\t0\.0309$'
+# --rows splits at commas, so a name that holds one cannot be picked (documented).
+expect_status 1 "$FF" similarity "$NAMES" --rows 'odd,name' && expect_stderr "no expression named 'odd'"
+expect_status 0 "$FF" similarity "$NAMES" -f json && expect_stdout '"say\\"hi\\""'
+
 # ---- The bundled library (datasets/expressions.xml) with the default options ----
 expect_status 0 "$FF" similarity && golden similarity-bundled.csv
 expect_status 0 "$FF" similarity --nearest 2 && golden similarity-bundled-nearest.csv
