@@ -114,6 +114,10 @@ expect_status 2 "$FF" similarity "${HAND[@]}" --areas --nearest 2 -o "$out"; exp
 expect_status 2 "$FF" similarity a.xml b.xml c.xml
 expect_status 2 "$FF" similarity --no-such-option
 expect_status 1 "$FF" similarity "${HAND[@]}" -o "$WORK/no/such/dir/x.csv"
+# A full disk on standard output is a failure, not a truncated table.
+if [ -w /dev/full ]; then
+  expect_status 1 sh -c '"$0" similarity >/dev/full' "$FF" && expect_stderr "error writing to standard output"
+fi
 expect_status 0 "$FF" similarity --help && expect_stdout '^Exit status: 0 success, 1 bad input'
 
 finish
