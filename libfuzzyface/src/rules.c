@@ -297,7 +297,7 @@ static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri
 {
     const rules_rule *r = &e->rules[ri];
     double degree = ws->rule_degree[ri];
-    if (!rules_is_gt(degree, 0.0))
+    if (!rules_is_positive(degree))
         return;
     ws->rule_fired[ri] = true;
     if (r->plain_conclusions) {
@@ -427,7 +427,7 @@ static void activate_one(const fface_engine *e, fface_engine_workspace *ws, cons
     size_t best = SIZE_MAX;
     for (size_t i = 0; i < b->nrules; i++) {
         size_t ri = b->first_rule + i;
-        if (rules_is_gt(degree_of(e, ws, ri, b), 0.0) && (best == SIZE_MAX || before(ws, hi, best, ri)))
+        if (rules_is_positive(degree_of(e, ws, ri, b)) && (best == SIZE_MAX || before(ws, hi, best, ri)))
             best = ri;
     }
     if (best != SIZE_MAX)
@@ -444,7 +444,7 @@ static void activate_ranked(const fface_engine *e, fface_engine_workspace *ws, c
     }
     for (size_t i = 0; i < b->nrules; i++) {
         size_t ri = b->first_rule + i;
-        if (rules_is_gt(degree_of(e, ws, ri, b), 0.0)) {
+        if (rules_is_positive(degree_of(e, ws, ri, b))) {
             ws->heap[len] = ri;
             heap_sift_up(ws, hi, ws->heap, len, 0, ri);
             len++;
@@ -482,7 +482,7 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
         if (b->activation == ACT_GENERAL || (b->activation == ACT_THRESHOLD && threshold_passes(b, d))) {
             trigger(e, ws, ri, b);
         } else if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && activated < b->act_count &&
-                   rules_is_gt(d, 0.0) && rules_is_ge(d, b->act_threshold)) {
+                   rules_is_positive(d) && rules_is_ge_num(d, b->act_threshold)) {
             trigger(e, ws, ri, b);
             activated++;
         }

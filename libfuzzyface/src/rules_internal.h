@@ -206,6 +206,13 @@ static inline bool rules_is_le(double a, double b) { return rules_is_eq(a, b) ||
 static inline bool rules_is_gt(double a, double b) { return !rules_is_eq(a, b) && a > b; }
 static inline bool rules_is_ge(double a, double b) { return rules_is_eq(a, b) || a > b; }
 
+/* rules_is_gt(d, 0.0), the test of every activation degree, in one comparison: NaN and d <= 0
+ * fail both; for d > 0 (not NaN, not 0) rules_is_eq(d, 0) is d < macheps. */
+static inline bool rules_is_positive(double d) { return d >= RULES_MACHEPS; }
+
+/* rules_is_ge(a, b) for a not NaN: a == b is then within a >= b, and the NaN clause is false. */
+static inline bool rules_is_ge_num(double a, double b) { return a >= b || fabs(a - b) < RULES_MACHEPS; }
+
 /* Op::min / Op::max ignore a NaN operand. */
 static inline double rules_op_min(double a, double b)
 {
@@ -330,9 +337,10 @@ static inline double rules_ramp(const rules_term *t, double x)
 static inline double rules_rectangle(const rules_term *t, double x)
 {
     /* Rectangle's parameters are finite */
+    /* h * 1.0 or h * 0.0 as a product by the test's value: no branch on where x falls */
     double s = t->p[0], e = t->p[1];
-    bool in = (x > s || rules_x_eq_finite(x, s)) && (x < e || rules_x_eq_finite(x, e));
-    return in ? t->height * 1.0 : t->height * 0.0;
+    bool in = ((x > s) | rules_x_eq_finite(x, s)) & ((x < e) | rules_x_eq_finite(x, e));
+    return t->height * (double)in;
 }
 
 /* rules_term_membership with the piecewise-linear classes inline (the hot ones in rule bases). */
