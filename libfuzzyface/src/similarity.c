@@ -160,7 +160,7 @@ int fface_simopts_load_unused(fface_simopts *opts, const char *path, fface_error
  * The pair loop works on a compact view of an expression: per FAP compared, its number, whether it
  * is neutral, its crisp value, the extent of its set and the set itself. For one pair the view is
  * built in the workspace; for a matrix it is built once per expression, so the loop over columns
- * reads 40 bytes per FAP instead of the library's entries and sets. */
+ * reads one small entry per FAP instead of the library's entries and sets. */
 
 typedef struct entry {
     int fap;
@@ -272,8 +272,9 @@ typedef struct pair_ctx {
 
 /* Every measure of the fuzzy module's table is built on A∩B (its area, its height or its alpha-cuts),
  * which is empty when the supports are apart: the degree is then exactly 0 and computing it can be
- * skipped. That is most FAP pairs of a large library, so the test pays. Another measure (one added
- * to the table later, say) is always computed. */
+ * skipped. Sets are a fifth of a FAP's range wide, so in a library whose values spread over the
+ * range most pairs of them are apart. Another measure (one added to the table later, say) is always
+ * computed. */
 static int zero_when_apart(fface_measure_fn fn)
 {
     return fn == fface_resemblance || fn == fface_satisfiability || fn == fface_inclusion ||

@@ -101,7 +101,7 @@ typedef int (*fface_sim_row_fn)(const fface_sim_row *row, void *user);
  * sequential), each taking blocks of up to 16 rows that it compares with every column in turn.
  * Memory beyond the inputs is O(nrows + ncols): per thread one block of finished rows
  * (block * ncols * (1 + n_areas) doubles), and once per expression a compact view of its FAPs with
- * its crisp values fuzzified (about 250 bytes per FAP entry). The results are those of
+ * its crisp values fuzzified (about 260 bytes per FAP entry). The results are those of
  * fface_similarity / fface_similarity_areas on each pair, bit for bit. areamap may be NULL (no
  * per-area values). Errors: FFACE_EINVAL (bad arguments or a failed pair, message in err naming
  * the pair), FFACE_ENOMEM, or the callback's non-zero value (err untouched). */
