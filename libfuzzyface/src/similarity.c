@@ -272,9 +272,9 @@ typedef struct pair_ctx {
 
 /* Every measure of the fuzzy module's table is built on A∩B (its area, its height or its alpha-cuts),
  * which is empty when the supports are apart: the degree is then exactly 0 and computing it can be
- * skipped. Sets are a fifth of a FAP's range wide, so in a library whose values spread over the
- * range most pairs of them are apart. Another measure (one added to the table later, say) is always
- * computed. */
+ * skipped. Fuzzified sets are a fifth of a FAP's range wide, so for values uniform over the range
+ * (1 - 1/5)^2 = 64 % of pairs are apart. Another measure (one added to the table later, say) is
+ * always computed. */
 static int zero_when_apart(fface_measure_fn fn)
 {
     return fn == fface_resemblance || fn == fface_satisfiability || fn == fface_inclusion ||
