@@ -517,6 +517,27 @@ static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, 
     ws->value[j] = v->lock_range ? bound(result, v->min, v->max) : result;
 }
 
+/* Every membership an antecedent reads, once, class by class (the inputs are finite here, so
+ * the piecewise-linear functions need no NaN test). */
+static void memberships(const fface_engine *e, fface_engine_workspace *ws)
+{
+    const rules_term *const *tp = e->slot_tp;
+    const size_t *var = e->slot_var;
+    const double *in = ws->in;
+    double *m = ws->mcache;
+    size_t s = 0;
+    for (; s < e->slot_end[TERM_TRIANGLE]; s++)
+        m[s] = rules_triangle(tp[s], in[var[s]]);
+    for (; s < e->slot_end[TERM_TRAPEZOID]; s++)
+        m[s] = rules_trapezoid(tp[s], in[var[s]]);
+    for (; s < e->slot_end[TERM_RECTANGLE]; s++)
+        m[s] = rules_rectangle(tp[s], in[var[s]]);
+    for (; s < e->slot_end[TERM_RAMP]; s++)
+        m[s] = rules_ramp(tp[s], in[var[s]]);
+    for (; s < e->nslots; s++)
+        m[s] = rules_term_membership(tp[s], in[var[s]], in, e->ninputs);
+}
+
 int fface_engine_eval(const fface_engine *e, const double *inputs, double *outputs, fface_engine_workspace *ws,
                       fface_error *err)
 {
@@ -531,8 +552,7 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
         ws->in[i] = v->lock_range ? bound(inputs[i], v->min, v->max) : inputs[i];
     }
     /* every membership an antecedent reads, once */
-    for (size_t s = 0; s < e->nslots; s++)
-        ws->mcache[s] = rules_membership_fast(e->slot_tp[s], ws->in[e->slot_var[s]], ws->in, e->ninputs);
+    memberships(e, ws);
     for (size_t j = 0; j < e->noutputs; j++)
         ws->nact[j] = 0;
     /* activate_rule sets the degree and clears the flag of every rule of an enabled block */

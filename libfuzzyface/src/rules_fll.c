@@ -1074,7 +1074,9 @@ static int finish_linear(parser *p, const rules_var *v)
 }
 
 /* Number the distinct (input, term) pairs the antecedents read: their memberships are computed
- * once per evaluation. */
+ * once per evaluation. The slots are numbered by term class (in term_kind order, then first
+ * use), so that the evaluation computes each class in a loop of its own, without a dispatch
+ * per membership; e->slot_end[k] ends the slots of the classes up to k. */
 static int assign_slots(parser *p)
 {
     fface_engine *e = p->e;
@@ -1083,28 +1085,33 @@ static int assign_slots(parser *p)
         cap += e->rules[r].nnodes;
     e->slot_var = malloc((cap ? cap : 1) * sizeof *e->slot_var);
     e->slot_term = malloc((cap ? cap : 1) * sizeof *e->slot_term);
-    if (!e->slot_var || !e->slot_term)
+    e->slot_tp = malloc((cap ? cap : 1) * sizeof *e->slot_tp);
+    if (!e->slot_var || !e->slot_term || !e->slot_tp)
         return nomem(p);
-    for (size_t r = 0; r < e->nrules; r++)
-        for (size_t n = 0; n < e->rules[r].nnodes; n++) {
-            rules_prop *pr = &e->rules[r].nodes[n].prop;
-            if (e->rules[r].nodes[n].kind != NODE_PROP || pr->output || pr->term < 0)
-                continue;
-            size_t s = 0;
-            while (s < e->nslots && !(e->slot_var[s] == pr->var && e->slot_term[s] == (size_t)pr->term))
-                s++;
-            if (s == e->nslots) {
-                e->slot_var[s] = pr->var;
-                e->slot_term[s] = (size_t)pr->term;
-                e->nslots++;
+    for (int k = 0; k < TERM_NKINDS; k++)
+        for (size_t r = 0; r < e->nrules; r++)
+            for (size_t n = 0; n < e->rules[r].nnodes; n++) {
+                rules_prop *pr = &e->rules[r].nodes[n].prop;
+                if (e->rules[r].nodes[n].kind != NODE_PROP || pr->output || pr->term < 0 ||
+                    e->inputs[pr->var].terms[pr->term].kind != (term_kind)k)
+                    continue;
+                size_t s = 0;
+                while (s < e->nslots && !(e->slot_var[s] == pr->var && e->slot_term[s] == (size_t)pr->term))
+                    s++;
+                if (s == e->nslots) {
+                    e->slot_var[s] = pr->var;
+                    e->slot_term[s] = (size_t)pr->term;
+                    e->slot_tp[s] = &e->inputs[pr->var].terms[pr->term];
+                    e->nslots++;
+                }
+                pr->slot = s;
             }
-            pr->slot = s;
-        }
-    e->slot_tp = malloc((e->nslots ? e->nslots : 1) * sizeof *e->slot_tp);
-    if (!e->slot_tp)
-        return nomem(p);
-    for (size_t s = 0; s < e->nslots; s++)
-        e->slot_tp[s] = &e->inputs[e->slot_var[s]].terms[e->slot_term[s]];
+    size_t s = 0;
+    for (int k = 0; k < TERM_NKINDS; k++) {
+        while (s < e->nslots && e->slot_tp[s]->kind == (term_kind)k)
+            s++;
+        e->slot_end[k] = s;
+    }
     return FFACE_OK;
 }
 

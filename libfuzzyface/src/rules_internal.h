@@ -168,6 +168,7 @@ struct fface_engine {
     size_t nslots;           /* distinct (input, term) pairs the antecedents read */
     size_t *slot_var, *slot_term;
     const rules_term **slot_tp; /* the term of each slot */
+    size_t slot_end[TERM_NKINDS]; /* slots are grouped by class: those of class k end here */
     size_t max_block_rules;  /* most rules in one block */
 };
 
