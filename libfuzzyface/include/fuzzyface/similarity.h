@@ -59,9 +59,12 @@ typedef struct fface_sim_workspace fface_sim_workspace;
 fface_sim_workspace *fface_sim_workspace_alloc(void);   /* NULL when out of memory */
 void fface_sim_workspace_free(fface_sim_workspace *ws); /* NULL is a no-op */
 
-/* Similarity of a and b in [0,1] into *result. No allocation. FFACE_EINVAL (message in the
- * workspace, see fface_sim_workspace_error) when opts->fuzzifier is NULL, when an OWA with explicit
- * weights meets another number of FAPs, or when a measure returns a value outside [0,1]. */
+/* Similarity of a and b in [0,1] into *result (rounded down if opts->truncate_decimals > 0).
+ * Crisp values are fuzzified by opts->fuzzifier on the fly (the sets fface_library_fuzzify stores
+ * are not consulted), given sets are used as they are. No allocation. FFACE_EINVAL (message in the
+ * workspace, see fface_sim_workspace_error) when an argument or opts->fuzzifier is NULL, when an
+ * OWA with explicit weights meets another number of FAPs, when a measure returns a value outside
+ * [0,1], or when an expression breaks its contract (entries unsorted or a FAP repeated). */
 int fface_similarity(const fface_expr *a, const fface_expr *b, const fface_simopts *opts,
                      fface_sim_workspace *ws, double *result);
 
