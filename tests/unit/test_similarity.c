@@ -312,6 +312,27 @@ static void test_per_area_breakdown(void **state)
     fface_expr_free(&b);
 }
 
+/* Crisp entries are fuzzified by the options' fuzzifier: a set stored by an earlier fuzzification
+ * with other ranges (what fface_library_fuzzify leaves in the entries) is not used. */
+static void test_crisp_uses_opts_fuzzifier(void **state)
+{
+    (void)state;
+    fface_expr a, b;
+    make_pair(&a, &b);
+    fface_library *lib = fface_library_alloc();
+    assert_int_equal(fface_library_add(lib, &a), FFACE_OK);
+    fface_fuzzifier wide;
+    init_fuzzifier(&wide, -300, 300);
+    fface_library_fuzzify(lib, &wide);
+    assert_true(lib->expr[0].v[0].set.p[3].x > 40);   /* FAP 19 now wide: 2 + 600/10 */
+    fface_simopts o;
+    opts_with(&o, NULL, NULL);
+    assert_close(sim_of(&lib->expr[0], &b, &o), 823.0 / 1980, TOL);
+    fface_library_free(lib);
+    fface_expr_free(&a);
+    fface_expr_free(&b);
+}
+
 static void test_skip_neutral(void **state)
 {
     (void)state;
@@ -854,6 +875,7 @@ int main(void)
         cmocka_unit_test(test_every_measure_with_every_owa),
         cmocka_unit_test(test_greta2007_by_hand),
         cmocka_unit_test(test_per_area_breakdown),
+        cmocka_unit_test(test_crisp_uses_opts_fuzzifier),
         cmocka_unit_test(test_skip_neutral),
         cmocka_unit_test(test_skip_unused),
         cmocka_unit_test(test_truncation),
