@@ -293,25 +293,11 @@ static double antecedent(const fface_engine *e, fface_engine_workspace *ws, cons
     return st[0];
 }
 
-static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+/* A triggered rule's conclusions with hedges: as fuzzylite's Consequent::modify, a conclusion's
+ * hedges change the degree passed on to the conclusions after it. */
+static void trigger_hedged(const fface_engine *e, fface_engine_workspace *ws, const rules_rule *r, double degree,
+                           const rules_block *b)
 {
-    const rules_rule *r = &e->rules[ri];
-    double degree = ws->rule_degree[ri];
-    if (!rules_is_positive(degree))
-        return;
-    ws->rule_fired[ri] = true;
-    if (r->plain_conclusions) {
-        for (size_t c = 0; c < r->nconcl; c++) {
-            size_t j = r->concl[c].var;
-            rules_activated *a = &ws->act[j][ws->nact[j]++];
-            a->term = (size_t)r->concl[c].term;
-            a->degree = degree;
-            a->implication = b->implication;
-        }
-        return;
-    }
-    /* As fuzzylite's Consequent::modify, a conclusion's hedges change the degree passed on to the
-     * conclusions after it. */
     for (size_t c = 0; c < r->nconcl; c++) {
         const rules_prop *pr = &r->concl[c];
         if (!e->outputs[pr->var].enabled)
@@ -320,6 +306,27 @@ static void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri
             degree = rules_hedge(pr->hedges[h - 1], degree);
         rules_activated *a = &ws->act[pr->var][ws->nact[pr->var]++];
         a->term = (size_t)pr->term;
+        a->degree = degree;
+        a->implication = b->implication;
+    }
+}
+
+/* Rule ri fires when its degree is positive: its conclusions join the outputs' aggregates. */
+static inline void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+{
+    const rules_rule *r = &e->rules[ri];
+    double degree = ws->rule_degree[ri];
+    if (!rules_is_positive(degree))
+        return;
+    ws->rule_fired[ri] = true;
+    if (!r->plain_conclusions) {
+        trigger_hedged(e, ws, r, degree, b);
+        return;
+    }
+    for (size_t c = 0; c < r->nconcl; c++) {
+        size_t j = r->concl[c].var;
+        rules_activated *a = &ws->act[j][ws->nact[j]++];
+        a->term = (size_t)r->concl[c].term;
         a->degree = degree;
         a->implication = b->implication;
     }
@@ -473,6 +480,13 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
 {
     if (b->activation == ACT_HIGHEST || b->activation == ACT_LOWEST) {
         activate_ranked(e, ws, b);
+        return;
+    }
+    if (b->activation == ACT_GENERAL) {
+        for (size_t ri = b->first_rule; ri < b->first_rule + b->nrules; ri++) {
+            degree_of(e, ws, ri, b);
+            trigger(e, ws, ri, b);
+        }
         return;
     }
     int activated = 0;
