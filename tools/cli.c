@@ -6,6 +6,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static void vprint(const char *prefix, const char *fmt, va_list ap)
@@ -71,6 +72,15 @@ int cli_out_open(cli_out *out, const char *path)
         cli_error("%s: cannot create output: %s", path, strerror(errno));
         free(out->tmp);
         out->tmp = NULL;
+        cli_out_abort(out);
+        return CLI_FAIL;
+    }
+    /* mkstemp creates the file 0600; give the final file the mode a plain fopen would. */
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0) {
+        cli_error("%s: cannot set the mode of the output: %s", path, strerror(errno));
+        close(fd);
         cli_out_abort(out);
         return CLI_FAIL;
     }
