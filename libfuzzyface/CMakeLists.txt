@@ -13,9 +13,13 @@ target_include_directories(fuzzyface
 target_link_libraries(fuzzyface PUBLIC GSL::gsl m PRIVATE LibXml2::LibXml2 $<BUILD_INTERFACE:fface_flags>)
 target_compile_definitions(fuzzyface PRIVATE
   FFACE_DATADIR_BUILD="${FFACE_DATADIR_BUILD}" FFACE_DATADIR_INSTALL="${FFACE_DATADIR_INSTALL}")
+set(FFACE_CONFIG_NEEDS_OPENMP FALSE)
+set(FFACE_PC_LIBS_PRIVATE "-lm")
 if(FFACE_OPENMP AND OpenMP_C_FOUND)
   target_link_libraries(fuzzyface PRIVATE OpenMP::OpenMP_C)
   target_compile_definitions(fuzzyface PRIVATE FFACE_HAVE_OPENMP=1)
+  set(FFACE_CONFIG_NEEDS_OPENMP TRUE)
+  set(FFACE_PC_LIBS_PRIVATE "-lm ${OpenMP_C_FLAGS}")
 endif()
 
 install(TARGETS fuzzyface EXPORT fuzzyfaceTargets
@@ -30,5 +34,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/fuzzyfaceConfig.cmake.
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/fuzzyfaceConfigVersion.cmake COMPATIBILITY SameMajorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyfaceConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/fuzzyfaceConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fuzzyface)
+# From <libdir>/pkgconfig back up to the prefix, for a relocatable .pc file.
+file(RELATIVE_PATH FFACE_PC_UP "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/fuzzyface.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzyface.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyface.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

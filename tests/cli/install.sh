@@ -1,0 +1,33 @@
+# Install rules: `cmake --install` into a prefix, then a program outside the project builds against
+# it twice, through find_package(fuzzyface) and through pkg-config, and runs.
+source "$FFACE_SRC/tests/cli/lib.sh"
+build=${FFACE_BUILD:?FFACE_BUILD unset}
+if grep -q '^FFACE_SANITIZE:BOOL=ON' "$build/CMakeCache.txt"; then
+  echo "skipped: the sanitizer build's library needs the sanitizer runtime in every consumer"
+  exit 77
+fi
+prefix="$WORK/prefix"
+expect_status 0 cmake --install "$build" --prefix "$prefix"
+for f in include/fuzzyface/fuzzyface.h include/fuzzyface/version.h bin/fuzzyface \
+         share/fuzzyface/rules/sfr_fake.fll share/fuzzyface/datasets/expressions.xml; do
+  checks=$((checks + 1)); [ -e "$prefix/$f" ] || fail "not installed: $f"
+done
+pc=$(find "$prefix" -name fuzzyface.pc | head -1)
+config=$(find "$prefix" -name fuzzyfaceConfig.cmake | head -1)
+checks=$((checks + 2)); [ -n "$pc" ] || fail "no fuzzyface.pc"; [ -n "$config" ] || fail "no fuzzyfaceConfig.cmake"
+
+# find_package
+expect_status 0 cmake -S "$SRC/tests/cli/data/consumer" -B "$WORK/consumer" -DCMAKE_PREFIX_PATH="$prefix"
+expect_status 0 cmake --build "$WORK/consumer"
+expect_status 0 "$WORK/consumer/consumer" && expect_stdout '^[0-9.]+ 0\.066667 head_pitch$'
+
+# pkg-config (static library: --static brings the private dependencies)
+export PKG_CONFIG_PATH="$(dirname "$pc")"
+flags=$(pkg-config --cflags --libs --static fuzzyface)
+expect_status 0 cc -std=c11 "$SRC/tests/cli/data/consumer/consumer.c" -o "$WORK/consumer-pc" $flags
+expect_status 0 "$WORK/consumer-pc" && expect_stdout ' 0\.066667 head_pitch$'
+
+# The installed command runs (its data: $FUZZYFACE_DATADIR, the source tree it was built from, or
+# the configured share/fuzzyface).
+expect_status 0 env -u FUZZYFACE_DATADIR "$prefix/bin/fuzzyface" library list
+finish
