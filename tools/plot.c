@@ -413,6 +413,10 @@ static int render(const plot_args *pa, const plot_input *in)
         free(tmp_image);
         return CLI_FAIL;
     }
+    /* mkstemp creates the file 0600; the image gets the mode any new file would (0666 & ~umask). */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
     close(fd);
     o.output = tmp_image;
     int status = temp_script(in, &o, script);

@@ -161,6 +161,10 @@ expect_png() {   # expect_png FILE W H
 if command -v gnuplot >/dev/null 2>&1; then
   expect_status 0 "$FF" plot membership "$D/plot-lib.xml" smile grin --size 640,520 -o "$WORK/m.png" && expect_png "$WORK/m.png" 640 520
   expect_status 0 "$FF" plot membership "$D/plot-lib.xml" frown -o "$WORK/m1.png" && expect_png "$WORK/m1.png" 660 560
+  # The image gets the mode of any new file (umask 022: 0644), not the temporary's 0600.
+  checks=$((checks + 1))
+  (umask 022 && "$FF" plot membership "$D/plot-lib.xml" frown -o "$WORK/mode.png") &&
+    [ "$(stat -c %a "$WORK/mode.png")" = 644 ] || fail "mode.png has mode $(stat -c %a "$WORK/mode.png"), expected 644"
   expect_status 0 "$FF" plot heatmap "$D/plot-matrix.csv" -o "$WORK/h.png" && expect_png "$WORK/h.png" 560 360
   expect_status 0 "$FF" plot heatmap "$D/plot-lib.xml" --size 500,400 -o "$WORK/hl.png" && expect_png "$WORK/hl.png" 500 400
   expect_status 0 "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/f.png" && expect_png "$WORK/f.png" 900 540
