@@ -491,6 +491,11 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
     }
     int activated = 0;
     for (size_t i = 0; i < b->nrules; i++) {
+        /* First/Last trigger nothing more once act_count rules fired: when the degrees are all
+         * computed already, the rest of the scan can be skipped */
+        if (activated == b->act_count && !b->reads_outputs &&
+            (b->activation == ACT_FIRST || b->activation == ACT_LAST))
+            break;
         size_t ri = b->activation == ACT_LAST ? b->first_rule + b->nrules - 1 - i : b->first_rule + i;
         double d = degree_of(e, ws, ri, b);
         if (b->activation == ACT_GENERAL || (b->activation == ACT_THRESHOLD && threshold_passes(b, d))) {

@@ -212,7 +212,7 @@ static inline bool rules_is_ge(double a, double b) { return rules_is_eq(a, b) ||
 static inline bool rules_is_positive(double d) { return d >= RULES_MACHEPS; }
 
 /* rules_is_ge(a, b) for a not NaN: a == b is then within a >= b, and the NaN clause is false. */
-static inline bool rules_is_ge_num(double a, double b) { return a >= b || fabs(a - b) < RULES_MACHEPS; }
+static inline bool rules_is_ge_num(double a, double b) { return (a >= b) | (fabs(a - b) < RULES_MACHEPS); }
 
 /* Op::min / Op::max ignore a NaN operand. */
 static inline double rules_op_min(double a, double b)
