@@ -430,14 +430,17 @@ static size_t heap_pop(const fface_engine_workspace *ws, bool hi, size_t *h, siz
  * one scan gives the rule the queue would, ties included. */
 static void activate_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
-    bool hi = b->activation == ACT_HIGHEST;
-    size_t best = SIZE_MAX;
-    for (size_t i = 0; i < b->nrules; i++) {
-        size_t ri = b->first_rule + i;
-        if (rules_is_positive(degree_of(e, ws, ri, b)) && (best == SIZE_MAX || before(ws, hi, best, ri)))
-            best = ri;
+    /* the scan as data flow, not branches (which rule is the extreme one varies from input to
+     * input): best is a placeholder until a rule is taken */
+    bool hi = b->activation == ACT_HIGHEST, none = true;
+    size_t best = b->first_rule;
+    for (size_t ri = b->first_rule; ri < b->first_rule + b->nrules; ri++) {
+        double d = degree_of(e, ws, ri, b), bd = ws->rule_degree[best];
+        bool take = rules_is_positive(d) & (none | (hi ? bd < d : bd > d));
+        best = take ? ri : best;
+        none = none & !take;
     }
-    if (best != SIZE_MAX)
+    if (!none)
         trigger(e, ws, best, b);
 }
 
@@ -517,6 +520,18 @@ static double bound(double x, double min, double max)
     return x;
 }
 
+/* rules_weighted when every term is Constant: z is the term's value. */
+static inline double weighted_constants(const rules_var *out, const rules_activated *act, size_t nact)
+{
+    double sum = 0.0, weights = 0.0;
+    for (size_t i = 0; i < nact; i++) {
+        double w = act[i].degree;
+        sum += w * out->terms[act[i].term].p[0];
+        weights += w;
+    }
+    return out->defuzz == DEFUZZ_WEIGHTED_AVERAGE ? sum / weights : sum;
+}
+
 static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, size_t j)
 {
     const rules_var *v = &e->outputs[j];
@@ -525,7 +540,9 @@ static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, 
     if (isfinite(ws->value[j]))
         ws->previous[j] = ws->value[j];
     double result;
-    if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE)
+    if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE && v->all_constant)
+        result = weighted_constants(v, ws->act[j], ws->nact[j]);
+    else if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE)
         result = rules_weighted(v, ws->act[j], ws->nact[j], ws->in, e->ninputs);
     else if (ws->nact[j] > 0)
         result = rules_defuzzify(v, ws->act[j], ws->nact[j], ws->in, e->ninputs, ws->scratch, ws->nscratch);

@@ -1019,6 +1019,9 @@ static int finish_output(parser *p, rules_var *v)
     if (integral && !(v->has_range && v->min < v->max))
         return perr(p, FFACE_EINVAL, v->column, "output '%s': %s needs a range with minimum < maximum", v->name,
                     rules_defuzz_name(v->defuzz));
+    v->all_constant = true;
+    for (size_t t = 0; t < v->nterms; t++)
+        v->all_constant = v->all_constant && v->terms[t].kind == TERM_CONSTANT;
     if (rules_grid_build(v))
         return nomem(p);
     if (v->defuzz != DEFUZZ_CENTROID_EXACT)

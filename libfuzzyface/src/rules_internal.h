@@ -89,6 +89,7 @@ typedef struct rules_var {
     double *grid_mu;
     size_t *grid_lo, *grid_hi;
     bool grid_finite; /* every tabulated membership is finite (enables the fast aggregates) */
+    bool all_constant; /* every term is Constant: a weighted defuzzifier reads their values */
 } rules_var;
 
 /* A proposition "var is hedges term" of a rule. */
