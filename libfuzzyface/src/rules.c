@@ -434,10 +434,12 @@ static void activate_one(const fface_engine *e, fface_engine_workspace *ws, cons
      * input): best is a placeholder until a rule is taken */
     bool hi = b->activation == ACT_HIGHEST, none = true;
     size_t best = b->first_rule;
+    double bd = 0.0;
     for (size_t ri = b->first_rule; ri < b->first_rule + b->nrules; ri++) {
-        double d = degree_of(e, ws, ri, b), bd = ws->rule_degree[best];
+        double d = degree_of(e, ws, ri, b);
         bool take = rules_is_positive(d) & (none | (hi ? bd < d : bd > d));
         best = take ? ri : best;
+        bd = take ? d : bd;
         none = none & !take;
     }
     if (!none)
