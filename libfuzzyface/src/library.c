@@ -1,6 +1,6 @@
-/* Expression libraries: the in-memory list, our XML format (read with libxml2, validated against
- * datasets/library.rng, written back byte-stable), and the safe XML reading the area and Greta
- * readers share. The format is documented in docs/library.md.
+/* Expression libraries: the in-memory list, the writer of our XML format (byte-stable: what
+ * library_read.c reads back is written again identically), and the safe XML reading that the
+ * library, area and Greta readers share. The format is documented in docs/library.md.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "face_internal.h"
 #include "fuzzyface/data.h"
@@ -60,58 +60,6 @@ int fface_xml_slurp(const char *path, char **data, size_t *len, fface_error *err
     return FFACE_OK;
 }
 
-/* The first error libxml2 reports through a structured handler (later ones are consequences). */
-struct xml_report {
-    int seen;
-    long line;
-    char message[400];
-    xmlNodePtr node;
-};
-
-static void xml_collect(void *ctx, xmlErrorPtr e)
-{
-    struct xml_report *r = ctx;
-    if (r->seen || !e || e->level == XML_ERR_WARNING)
-        return;
-    r->seen = 1;
-    r->line = e->line;
-    r->node = e->node;
-    snprintf(r->message, sizeof r->message, "%s", e->message ? e->message : "XML error");
-    r->message[strcspn(r->message, "\n")] = '\0';
-}
-
-/* Line (1-based) of byte offset off in data. */
-static long line_of(const char *data, size_t off)
-{
-    long line = 1;
-    for (size_t i = 0; i < off; i++)
-        line += data[i] == '\n';
-    return line;
-}
-
-/* Find needle in the first len bytes of data (which may hold NUL bytes); SIZE_MAX when absent. */
-static size_t find_bytes(const char *data, size_t len, const char *needle)
-{
-    size_t m = strlen(needle);
-    for (size_t i = 0; i + m <= len; i++)
-        if (data[i] == needle[0] && memcmp(data + i, needle, m) == 0)
-            return i;
-    return (size_t)-1;
-}
-
-/* Entity declarations are how XML bombs and external-entity reads work; our formats never need them,
- * so they are refused before libxml2 sees the document. */
-static int refuse_dtd(const char *data, size_t len, const char *name, int allow_doctype, fface_error *err)
-{
-    size_t at = find_bytes(data, len, "<!ENTITY");
-    if (at != (size_t)-1)
-        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "entity declarations are not allowed");
-    at = allow_doctype ? (size_t)-1 : find_bytes(data, len, "<!DOCTYPE");
-    if (at != (size_t)-1)
-        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "a DOCTYPE is not allowed");
-    return FFACE_OK;
-}
-
 /* A required attribute the schema would only call "failed to validate attributes": name it. */
 static const char *missing_required(xmlNodePtr node)
 {
@@ -143,69 +91,143 @@ static int bad_label(xmlNodePtr node)
     return bad;
 }
 
-static int validate(xmlDocPtr doc, const char *name, const char *schema_relative, fface_error *err)
+/* Keep the first error of its kind. What the message needs from the node is taken now: a streaming
+ * reader frees its nodes soon after, so the pointer must not outlive the callback. */
+static void keep_error(struct fface_xml_error *k, xmlErrorPtr e)
+{
+    if (k->seen)
+        return;
+    k->seen = 1;
+    xmlNodePtr node = e->node;
+    k->line = node ? fface_xml_line(node) : e->line;
+    if (!node || !k->line)
+        k->line = e->line;
+    k->column = e->int2;
+    snprintf(k->message, sizeof k->message, "%s", e->message ? e->message : "XML error");
+    k->message[strcspn(k->message, "\n")] = '\0';
+    if (node && node->type == XML_ELEMENT_NODE) {
+        snprintf(k->element, sizeof k->element, "%s", (const char *)node->name);
+        k->missing = missing_required(node);
+        k->bad_label = bad_label(node);
+    }
+}
+
+void fface_xml_collect(void *ctx, xmlErrorPtr e)
+{
+    struct fface_xml_report *r = ctx;
+    if (!e || e->level == XML_ERR_WARNING)
+        return;
+    if (e->domain == XML_FROM_RELAXNGV || e->domain == XML_FROM_RELAXNGP)
+        keep_error(&r->invalid, e);
+    else
+        keep_error(&r->malformed, e);
+}
+
+/* Line (1-based) of byte offset off in data. */
+static long line_of(const char *data, size_t off)
+{
+    long line = 1;
+    for (size_t i = 0; i < off; i++)
+        line += data[i] == '\n';
+    return line;
+}
+
+/* Find needle in the first len bytes of data (which may hold NUL bytes); SIZE_MAX when absent. */
+static size_t find_bytes(const char *data, size_t len, const char *needle)
+{
+    size_t m = strlen(needle);
+    for (size_t i = 0; i + m <= len; i++)
+        if (data[i] == needle[0] && memcmp(data + i, needle, m) == 0)
+            return i;
+    return (size_t)-1;
+}
+
+int fface_xml_refuse_dtd(const char *data, size_t len, const char *name, int allow_doctype, fface_error *err)
+{
+    size_t at = find_bytes(data, len, "<!ENTITY");
+    if (at != (size_t)-1)
+        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "entity declarations are not allowed");
+    at = allow_doctype ? (size_t)-1 : find_bytes(data, len, "<!DOCTYPE");
+    if (at != (size_t)-1)
+        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "a DOCTYPE is not allowed");
+    if (len > FFACE_XML_MAX_BYTES || len > (size_t)INT32_MAX)
+        return fface_error_set(err, FFACE_ERANGE, name, 0, 0, "document larger than %u bytes",
+                               (unsigned)FFACE_XML_MAX_BYTES);
+    return FFACE_OK;
+}
+
+int fface_xml_schema_load(const char *schema_relative, xmlRelaxNGPtr *schema, fface_error *err)
 {
     char path[4096];
+    *schema = NULL;
     if (fface_data_path(schema_relative, path, sizeof path))
         return fface_error_set(err, FFACE_EIO, schema_relative, 0, 0, "data directory path too long");
-    struct xml_report report = {0};
+    struct fface_xml_report report = {0};
     xmlRelaxNGParserCtxtPtr pctx = xmlRelaxNGNewParserCtxt(path);
     if (!pctx)
         return fface_error_set(err, FFACE_ENOMEM, path, 0, 0, "out of memory");
-    xmlRelaxNGSetParserStructuredErrors(pctx, xml_collect, &report);
-    xmlRelaxNGPtr schema = xmlRelaxNGParse(pctx);
+    xmlRelaxNGSetParserStructuredErrors(pctx, fface_xml_collect, &report);
+    *schema = xmlRelaxNGParse(pctx);
     xmlRelaxNGFreeParserCtxt(pctx);
-    if (!schema)
-        return fface_error_set(err, FFACE_EIO, path, report.line, 0, "cannot read the schema: %s",
-                               report.seen ? report.message : "unknown error");
+    if (*schema)
+        return FFACE_OK;
+    const struct fface_xml_error *k = report.invalid.seen ? &report.invalid : &report.malformed;
+    return fface_error_set(err, FFACE_EIO, path, k->line, 0, "cannot read the schema: %s",
+                           k->seen ? k->message : "unknown error");
+}
+
+int fface_xml_schema_error(const struct fface_xml_error *k, const char *name, const char *schema_relative,
+                           fface_error *err)
+{
+    int rc = FFACE_ESCHEMA;
+    if (k->seen && k->missing)
+        return fface_error_set(err, rc, name, k->line, 0, "<%s> lacks the required attribute '%s'", k->element,
+                               k->missing);
+    if (k->seen && k->bad_label)
+        return fface_error_set(err, rc, name, k->line, 0, "the name of <%s> must be 1 to 128 characters "
+                               "without white space", k->element);
+    return fface_error_set(err, rc, name, k->seen ? k->line : 0, 0, "schema %s: %s", schema_relative,
+                           k->seen ? k->message : "document does not match");
+}
+
+static int validate(xmlDocPtr doc, const char *name, const char *schema_relative, fface_error *err)
+{
+    xmlRelaxNGPtr schema;
+    int rc = fface_xml_schema_load(schema_relative, &schema, err);
+    if (rc)
+        return rc;
+    struct fface_xml_report report = {0};
     xmlRelaxNGValidCtxtPtr vctx = xmlRelaxNGNewValidCtxt(schema);
-    int rc = FFACE_ENOMEM;
+    rc = FFACE_ENOMEM;
     if (vctx) {
-        xmlRelaxNGSetValidStructuredErrors(vctx, xml_collect, &report);
+        xmlRelaxNGSetValidStructuredErrors(vctx, fface_xml_collect, &report);
         rc = xmlRelaxNGValidateDoc(vctx, doc) == 0 ? FFACE_OK : FFACE_ESCHEMA;
         xmlRelaxNGFreeValidCtxt(vctx);
     }
     xmlRelaxNGFree(schema);
-    if (rc == FFACE_ESCHEMA) {
-        const char *attr = missing_required(report.node);
-        long line = report.node ? fface_xml_line(report.node) : report.line;
-        if (attr)
-            return fface_error_set(err, rc, name, line, 0, "<%s> lacks the required attribute '%s'",
-                                   (const char *)report.node->name, attr);
-        if (bad_label(report.node))
-            return fface_error_set(err, rc, name, line, 0, "the name of <%s> must be 1 to 128 characters "
-                                   "without white space", (const char *)report.node->name);
-        return fface_error_set(err, rc, name, line, 0, "schema %s: %s", schema_relative,
-                               report.seen ? report.message : "document does not match");
-    }
+    if (rc == FFACE_ESCHEMA)
+        return fface_xml_schema_error(&report.invalid, name, schema_relative, err);
     return rc == FFACE_OK ? FFACE_OK : fface_error_set(err, rc, name, 0, 0, "out of memory");
 }
 
 xmlDocPtr fface_xml_parse(const char *data, size_t len, const char *name, int allow_doctype,
                           const char *schema_relative, fface_error *err)
 {
-    if (refuse_dtd(data, len, name, allow_doctype, err))
+    if (fface_xml_refuse_dtd(data, len, name, allow_doctype, err))
         return NULL;
-    if (len > FFACE_XML_MAX_BYTES || len > (size_t)INT32_MAX) {
-        fface_error_set(err, FFACE_ERANGE, name, 0, 0, "document larger than %u bytes", (unsigned)FFACE_XML_MAX_BYTES);
-        return NULL;
-    }
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) {
         fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
         return NULL;
     }
-    /* No NOENT (entities stay unexpanded), no DTDLOAD/DTDATTR, no network; NOERROR keeps libxml2
-     * from printing (the error is taken from the context instead). */
-    int options = XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
     /* Some errors (encoding conversion) bypass the context and go to libxml2's global handler, which
      * prints; the library never prints, so a (per-thread) structured handler swallows them while we
      * parse, and the previous one is put back. */
-    struct xml_report ignored = {0};
+    struct fface_xml_report ignored = {0};
     xmlStructuredErrorFunc saved = xmlStructuredError;
     void *saved_ctx = xmlStructuredErrorContext;
-    xmlSetStructuredErrorFunc(&ignored, xml_collect);
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, data, (int)len, name, NULL, options);
+    xmlSetStructuredErrorFunc(&ignored, fface_xml_collect);
+    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, data, (int)len, name, NULL, FFACE_XML_OPTIONS);
     xmlSetStructuredErrorFunc(saved_ctx, saved);
     if (!doc) {
         xmlErrorPtr e = xmlCtxtGetLastError(ctxt);
@@ -318,45 +340,7 @@ int fface_library_add(fface_library *lib, const fface_expr *e)
     return rc;
 }
 
-/* ==== Reading our format ==== */
-
-/* What the reader needs to report errors: the document's name. */
-struct reader {
-    const char *file;
-    fface_error *err;
-};
-
-static int fail(const struct reader *rd, xmlNodePtr node, int code, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 4, 5)))
-#endif
-    ;
-
-static int fail(const struct reader *rd, xmlNodePtr node, int code, const char *fmt, ...)
-{
-    char message[400];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(message, sizeof message, fmt, ap);
-    va_end(ap);
-    return fface_error_set(rd->err, code, rd->file, node ? fface_xml_line(node) : 0, 0, "%s", message);
-}
-
-/* A numeric attribute the schema guarantees is present and lexically a double: finite and bounded. */
-static int number_attr(const struct reader *rd, xmlNodePtr node, const char *attr, double *x)
-{
-    char *text = fface_xml_attr(node, attr);
-    int bad = fface_xml_number(text, x);
-    xmlFree(text);
-    if (bad)
-        return fail(rd, node, FFACE_EINVAL, "attribute '%s' is not a finite number", attr);
-    if (fabs(*x) > FFACE_FAP_VALUE_MAX)
-        return fail(rd, node, FFACE_ERANGE, "attribute '%s' is out of range (|x| <= %g)", attr, FFACE_FAP_VALUE_MAX);
-    return FFACE_OK;
-}
-
-/* Collapse runs of XML white space to one space and trim; in place. */
-static void collapse_space(char *s)
+void fface_xml_collapse_space(char *s)
 {
     char *out = s;
     int pending = 0;
@@ -371,191 +355,6 @@ static void collapse_space(char *s)
         *out++ = *p;
     }
     *out = '\0';
-}
-
-/* Text of <source>/<notes>, white space collapsed (so rewrapping on save reads back the same). */
-static int read_text(const struct reader *rd, xmlNodePtr node, int (*set)(fface_expr *, const char *), fface_expr *e)
-{
-    char *text = (char *)xmlNodeGetContent(node);
-    if (!text)
-        return fail(rd, node, FFACE_ENOMEM, "out of memory");
-    collapse_space(text);
-    int rc = set(e, text[0] ? text : NULL);
-    xmlFree(text);
-    return rc ? fail(rd, node, rc, "out of memory") : FFACE_OK;
-}
-
-static int read_trapezoid(const struct reader *rd, xmlNodePtr node, fface_set *s)
-{
-    double a, b, c, d, h = 1.0;
-    int rc;
-    if ((rc = number_attr(rd, node, "a", &a)) || (rc = number_attr(rd, node, "b", &b)) ||
-        (rc = number_attr(rd, node, "c", &c)) || (rc = number_attr(rd, node, "d", &d)))
-        return rc;
-    if (xmlHasProp(node, (const xmlChar *)"h") && (rc = number_attr(rd, node, "h", &h)))
-        return rc;
-    fface_error why;
-    if (fface_set_trapezoid(s, a, b, c, d, h, &why))
-        return fail(rd, node, FFACE_EINVAL, "bad trapezoid: %s", why.message);
-    return FFACE_OK;
-}
-
-static int read_polyline(const struct reader *rd, xmlNodePtr node, fface_set *s)
-{
-    fface_point pts[FFACE_SET_MAX_POINTS];
-    size_t n = 0;
-    int rc;
-    for (xmlNodePtr p = fface_xml_element(node->children); p; p = fface_xml_element(p->next)) {
-        if (n == FFACE_SET_MAX_POINTS)
-            return fail(rd, p, FFACE_ERANGE, "a polyline has at most %d points", FFACE_SET_MAX_POINTS);
-        if ((rc = number_attr(rd, p, "x", &pts[n].x)) || (rc = number_attr(rd, p, "mu", &pts[n].mu)))
-            return rc;
-        n++;
-    }
-    fface_error why;
-    if (fface_set_polyline(s, pts, n, &why))
-        return fail(rd, node, FFACE_EINVAL, "bad polyline: %s", why.message);
-    return FFACE_OK;
-}
-
-/* The optional name="..." of a <fap> must be the standard name of its number. */
-static int check_fap_name(const struct reader *rd, xmlNodePtr node, long num)
-{
-    char *name = fface_xml_attr(node, "name");
-    if (!name)
-        return FFACE_OK;
-    const fface_fap_info *info = fface_fap_by_name(name);
-    int rc = FFACE_OK;
-    if (!info)
-        rc = fail(rd, node, FFACE_ENOTFOUND, "unknown FAP name '%.200s'", name);
-    else if (info->number != num)
-        rc = fail(rd, node, FFACE_EINVAL, "FAP name '%.200s' is FAP %d, not %ld", name, info->number, num);
-    xmlFree(name);
-    return rc;
-}
-
-static int read_fap_number(const struct reader *rd, xmlNodePtr node, long *num)
-{
-    char *text = fface_xml_attr(node, "num");
-    char *end = NULL;
-    errno = 0;
-    *num = text ? strtol(text, &end, 10) : 0;
-    int bad = !text || end == text || errno;
-    if (!bad)
-        bad = end[strspn(end, " \t\r\n")] != '\0';
-    if (bad || *num < FFACE_FAP_FIRST || *num > FFACE_NFAPS) {
-        fail(rd, node, FFACE_ERANGE, "unknown FAP number '%.40s' (FAPs are %d..%d)", text ? text : "",
-             FFACE_FAP_FIRST, FFACE_NFAPS);
-        xmlFree(text);
-        return FFACE_ERANGE;
-    }
-    xmlFree(text);
-    return check_fap_name(rd, node, *num);
-}
-
-static int read_fap(const struct reader *rd, xmlNodePtr node, fface_expr *e)
-{
-    long num;
-    int rc = read_fap_number(rd, node, &num);
-    if (rc)
-        return rc;
-    if (fface_expr_get(e, (int)num))
-        return fail(rd, node, FFACE_EDUP, "FAP %ld given twice in the expression", num);
-    xmlNodePtr child = fface_xml_element(node->children);
-    if (!child) {
-        double x;
-        if ((rc = number_attr(rd, node, "value", &x)))
-            return rc;
-        rc = fface_expr_set_crisp(e, (int)num, x);
-    } else {
-        fface_set s;
-        rc = fface_xml_is(child, "trapezoid") ? read_trapezoid(rd, child, &s) : read_polyline(rd, child, &s);
-        if (rc)
-            return rc;
-        rc = fface_expr_set_set(e, (int)num, &s);
-    }
-    return rc ? fail(rd, node, rc, "cannot store FAP %ld: %s", num, fface_strerror(rc)) : FFACE_OK;
-}
-
-static int read_expression(const struct reader *rd, xmlNodePtr node, fface_library *lib)
-{
-    char *name = fface_xml_attr(node, "name");
-    fface_expr e;
-    int rc = fface_expr_init(&e, name);
-    if (rc == FFACE_OK && fface_library_find(lib, name))
-        rc = fail(rd, node, FFACE_EDUP, "expression '%.200s' defined twice", name);
-    else if (rc)
-        rc = fail(rd, node, rc, "expression without a usable name");
-    xmlFree(name);
-    for (xmlNodePtr c = fface_xml_element(node->children); rc == FFACE_OK && c; c = fface_xml_element(c->next)) {
-        if (fface_xml_is(c, "source"))
-            rc = read_text(rd, c, fface_expr_set_source, &e);
-        else if (fface_xml_is(c, "notes"))
-            rc = read_text(rd, c, fface_expr_set_notes, &e);
-        else if (fface_xml_is(c, "fap"))
-            rc = read_fap(rd, c, &e);
-    }
-    if (rc == FFACE_OK && (rc = fface_library_add(lib, &e)))
-        rc = fail(rd, node, rc, "cannot add the expression: %s", fface_strerror(rc));
-    fface_expr_free(&e);
-    return rc;
-}
-
-static int read_library(const struct reader *rd, xmlDocPtr doc, fface_library *lib)
-{
-    xmlNodePtr root = xmlDocGetRootElement(doc);
-    char *name = fface_xml_attr(root, "name");
-    int rc = fface_library_set_name(lib, name);
-    xmlFree(name);
-    for (xmlNodePtr c = fface_xml_element(root->children); rc == FFACE_OK && c; c = fface_xml_element(c->next))
-        if (fface_xml_is(c, "expression"))
-            rc = read_expression(rd, c, lib);
-    return rc;
-}
-
-int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,
-                              fface_error *err)
-{
-    *lib = NULL;
-    if (!name)
-        name = "<memory>";
-    xmlDocPtr doc = fface_xml_parse(data, len, name, 0, "datasets/library.rng", err);
-    if (!doc)
-        return err ? err->code : FFACE_EPARSE;
-    struct reader rd = {name, err};
-    fface_library *out = fface_library_alloc();
-    int rc = out ? read_library(&rd, doc, out) : fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
-    if (rc == FFACE_OK && !(out->path = fface_strdup(name)))
-        rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
-    xmlFreeDoc(doc);
-    if (rc) {
-        fface_library_free(out);
-        return rc;
-    }
-    *lib = out;
-    return FFACE_OK;
-}
-
-int fface_library_load(const char *path, fface_library **lib, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *lib = NULL;
-    int rc = fface_xml_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface_library_load_memory(data, len, path, lib, err);
-    free(data);
-    return rc;
-}
-
-int fface_library_load_default(fface_library **lib, fface_error *err)
-{
-    char path[4096];
-    *lib = NULL;
-    if (fface_data_path("datasets/expressions.xml", path, sizeof path))
-        return fface_error_set(err, FFACE_ERANGE, NULL, 0, 0, "data directory path too long");
-    return fface_library_load(path, lib, err);
 }
 
 /* ==== Writing our format ==== */
@@ -643,7 +442,7 @@ static void put_wrapped(FILE *fp, const char *text, int indent)
     char *copy = fface_strdup(text);
     if (!copy)
         return;
-    collapse_space(copy);
+    fface_xml_collapse_space(copy);
     int col = 0;
     for (char *word = copy, *next; word && *word; word = next) {
         next = strchr(word, ' ');
@@ -672,7 +471,7 @@ static void put_text_element(FILE *fp, const char *tag, const char *text)
     char *copy = fface_strdup(text);
     if (!copy)
         return;
-    collapse_space(copy);
+    fface_xml_collapse_space(copy);
     if (!copy[0]) {
         free(copy);
         return;

@@ -1,0 +1,498 @@
+/* The expression-library reader. The document streams through libxml2's xmlTextReader, validated
+ * against datasets/library.rng while it is read, and each expression is built as its element
+ * closes: memory is the file's bytes plus the library's own structures, never a document tree (a
+ * 10 MB library used to cost about 190 MB of tree and validation state on top of the library).
+ *
+ * The order in which problems are reported is the tree reader's, which this one replaced: a document
+ * that is not well-formed is reported as such, else the first schema error, else the first of our
+ * own checks (FAP numbers and names, finite values, ordered sets, duplicates). So after a first error
+ * the rest of the document is still read, without building, to see whether a weightier one follows.
+ * The end of an element is handled one read later, once libxml2 has validated the element's content.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "face_internal.h"
+#include "fuzzyface/data.h"
+#include "fuzzyface/face.h"
+#include "internal.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libxml/globals.h>
+#include <libxml/relaxng.h>
+#include <libxml/xmlreader.h>
+
+#define SCHEMA "datasets/library.rng"
+
+/* The elements of our format (the schema admits no other). */
+enum elem { E_OTHER, E_LIBRARY, E_EXPRESSION, E_SOURCE, E_NOTES, E_FAP, E_TRAPEZOID, E_POLYLINE, E_POINT };
+
+/* The reader's state: where it is in the (fixed-depth) format and what it has built so far. */
+struct stream {
+    xmlTextReaderPtr r;
+    const char *file;
+    fface_error first;        /* our first error (valid when failed) */
+    int failed;
+    fface_library *lib;
+    enum elem pending;        /* element whose end is handled after the next read */
+
+    int in_expr;
+    long expr_line;
+    fface_expr e;
+
+    enum elem text_of;        /* E_SOURCE or E_NOTES while inside one, else E_OTHER */
+    char *text;
+    size_t text_len, text_cap;
+    long text_line;
+
+    int in_fap, fap_has_value, fap_has_set;
+    long fap_num, fap_line;
+    double fap_value;
+    fface_set fap_set;
+
+    long set_line;            /* <trapezoid> or <polyline> being read */
+    double trap[5];           /* a, b, c, d, h */
+    fface_point pts[FFACE_SET_MAX_POINTS];
+    size_t npts;
+};
+
+static int fail(struct stream *st, long line, int code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* Record our first error; later ones are usually its consequences. */
+static int fail(struct stream *st, long line, int code, const char *fmt, ...)
+{
+    if (st->failed)
+        return code;
+    char message[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(message, sizeof message, fmt, ap);
+    va_end(ap);
+    st->failed = 1;
+    fface_error_set(&st->first, code, st->file, line, 0, "%s", message);
+    return code;
+}
+
+static enum elem elem_of(const xmlChar *name)
+{
+    static const char *const names[] = {"", "library", "expression", "source", "notes", "fap", "trapezoid",
+                                        "polyline", "point"};
+    for (size_t i = 1; name && i < sizeof names / sizeof names[0]; i++)
+        if (strcmp((const char *)name, names[i]) == 0)
+            return (enum elem)i;
+    return E_OTHER;
+}
+
+/* Line of the node the reader is on: the node's own, as the tree reader reported it. */
+static long here(const struct stream *st)
+{
+    return fface_xml_line(xmlTextReaderCurrentNode(st->r));
+}
+
+static char *attr(const struct stream *st, const char *name)
+{
+    return (char *)xmlTextReaderGetAttribute(st->r, (const xmlChar *)name);
+}
+
+/* A numeric attribute the schema guarantees is lexically a double: finite and bounded. */
+static int number_attr(struct stream *st, const char *name, long line, double *x)
+{
+    char *text = attr(st, name);
+    int bad = fface_xml_number(text, x);
+    xmlFree(text);
+    if (bad)
+        return fail(st, line, FFACE_EINVAL, "attribute '%s' is not a finite number", name);
+    if (fabs(*x) > FFACE_FAP_VALUE_MAX)
+        return fail(st, line, FFACE_ERANGE, "attribute '%s' is out of range (|x| <= %g)", name, FFACE_FAP_VALUE_MAX);
+    return FFACE_OK;
+}
+
+/* ---- Start tags: attributes are checked here ---- */
+
+static int start_library(struct stream *st)
+{
+    char *name = attr(st, "name");
+    int rc = fface_library_set_name(st->lib, name);
+    xmlFree(name);
+    return rc ? fail(st, here(st), rc, "out of memory") : FFACE_OK;
+}
+
+static int start_expression(struct stream *st)
+{
+    char *name = attr(st, "name");
+    fface_expr_free(&st->e);   /* empty unless the schema failed to stop a nested expression */
+    st->expr_line = here(st);
+    int rc = fface_expr_init(&st->e, name);
+    if (rc == FFACE_OK && fface_library_find(st->lib, name))
+        rc = fail(st, st->expr_line, FFACE_EDUP, "expression '%.200s' defined twice", name);
+    else if (rc)
+        rc = fail(st, st->expr_line, rc, "expression without a usable name");
+    xmlFree(name);
+    st->in_expr = rc == FFACE_OK;
+    return rc;
+}
+
+static void start_text(struct stream *st, enum elem which)
+{
+    st->text_of = st->in_expr ? which : E_OTHER;
+    st->text_len = 0;
+    st->text_line = here(st);
+}
+
+static int append_text(struct stream *st, const char *s)
+{
+    size_t n = strlen(s);
+    if (st->text_len + n + 1 > st->text_cap) {
+        size_t cap = st->text_cap ? st->text_cap : 256;
+        while (cap < st->text_len + n + 1)
+            cap *= 2;
+        char *bigger = realloc(st->text, cap);
+        if (!bigger)
+            return fail(st, st->text_line, FFACE_ENOMEM, "out of memory");
+        st->text = bigger;
+        st->text_cap = cap;
+    }
+    memcpy(st->text + st->text_len, s, n + 1);
+    st->text_len += n;
+    return FFACE_OK;
+}
+
+/* The optional name="..." of a <fap> must be the standard name of its number. */
+static int check_fap_name(struct stream *st, long num)
+{
+    char *name = attr(st, "name");
+    if (!name)
+        return FFACE_OK;
+    const fface_fap_info *info = fface_fap_by_name(name);
+    int rc = FFACE_OK;
+    if (!info)
+        rc = fail(st, st->fap_line, FFACE_ENOTFOUND, "unknown FAP name '%.200s'", name);
+    else if (info->number != num)
+        rc = fail(st, st->fap_line, FFACE_EINVAL, "FAP name '%.200s' is FAP %d, not %ld", name, info->number, num);
+    xmlFree(name);
+    return rc;
+}
+
+static int read_fap_number(struct stream *st, long *num)
+{
+    char *text = attr(st, "num");
+    char *end = NULL;
+    errno = 0;
+    *num = text ? strtol(text, &end, 10) : 0;
+    int bad = !text || end == text || errno;
+    if (!bad)
+        bad = end[strspn(end, " \t\r\n")] != '\0';
+    if (bad || *num < FFACE_FAP_FIRST || *num > FFACE_NFAPS) {
+        fail(st, st->fap_line, FFACE_ERANGE, "unknown FAP number '%.40s' (FAPs are %d..%d)", text ? text : "",
+             FFACE_FAP_FIRST, FFACE_NFAPS);
+        xmlFree(text);
+        return FFACE_ERANGE;
+    }
+    xmlFree(text);
+    return check_fap_name(st, *num);
+}
+
+static int start_fap(struct stream *st)
+{
+    if (!st->in_expr)
+        return FFACE_OK;
+    st->fap_line = here(st);
+    st->fap_has_value = st->fap_has_set = 0;
+    int rc = read_fap_number(st, &st->fap_num);
+    if (rc)
+        return rc;
+    if (fface_expr_get(&st->e, (int)st->fap_num))
+        return fail(st, st->fap_line, FFACE_EDUP, "FAP %ld given twice in the expression", st->fap_num);
+    char *value = attr(st, "value");
+    int has_value = value != NULL;
+    xmlFree(value);
+    if (has_value) {
+        if ((rc = number_attr(st, "value", st->fap_line, &st->fap_value)))
+            return rc;
+        st->fap_has_value = 1;
+    }
+    st->in_fap = 1;
+    return FFACE_OK;
+}
+
+static int start_trapezoid(struct stream *st)
+{
+    static const char *const names[] = {"a", "b", "c", "d", "h"};
+    st->set_line = here(st);
+    st->trap[4] = 1.0;
+    for (int i = 0; i < 5; i++) {
+        char *text = i == 4 ? attr(st, "h") : NULL;
+        int absent = i == 4 && !text;
+        xmlFree(text);
+        int rc = absent ? FFACE_OK : number_attr(st, names[i], st->set_line, &st->trap[i]);
+        if (rc)
+            return rc;
+    }
+    return FFACE_OK;
+}
+
+static int start_point(struct stream *st)
+{
+    long line = here(st);
+    if (st->npts == FFACE_SET_MAX_POINTS)
+        return fail(st, line, FFACE_ERANGE, "a polyline has at most %d points", FFACE_SET_MAX_POINTS);
+    fface_point *p = &st->pts[st->npts];
+    int rc;
+    if ((rc = number_attr(st, "x", line, &p->x)) || (rc = number_attr(st, "mu", line, &p->mu)))
+        return rc;
+    st->npts++;
+    return FFACE_OK;
+}
+
+static int start_element(struct stream *st, enum elem which)
+{
+    switch (which) {
+    case E_LIBRARY: return start_library(st);
+    case E_EXPRESSION: return start_expression(st);
+    case E_SOURCE:
+    case E_NOTES: start_text(st, which); return FFACE_OK;
+    case E_FAP: return start_fap(st);
+    case E_TRAPEZOID: return st->in_fap ? start_trapezoid(st) : FFACE_OK;
+    case E_POLYLINE:
+        st->set_line = here(st);
+        st->npts = 0;
+        return FFACE_OK;
+    case E_POINT: return st->in_fap ? start_point(st) : FFACE_OK;
+    default: return FFACE_OK;
+    }
+}
+
+/* ---- End tags: content is complete (and validated) here ---- */
+
+static int end_text(struct stream *st)
+{
+    enum elem which = st->text_of;
+    st->text_of = E_OTHER;
+    if (which == E_OTHER)
+        return FFACE_OK;
+    if (!st->text && append_text(st, ""))
+        return FFACE_ENOMEM;
+    fface_xml_collapse_space(st->text);
+    const char *text = st->text[0] ? st->text : NULL;
+    int rc = which == E_SOURCE ? fface_expr_set_source(&st->e, text) : fface_expr_set_notes(&st->e, text);
+    return rc ? fail(st, st->text_line, rc, "out of memory") : FFACE_OK;
+}
+
+static int end_set(struct stream *st, enum elem which)
+{
+    if (!st->in_fap)
+        return FFACE_OK;
+    fface_error why;
+    const double *t = st->trap;
+    if (which == E_TRAPEZOID && fface_set_trapezoid(&st->fap_set, t[0], t[1], t[2], t[3], t[4], &why))
+        return fail(st, st->set_line, FFACE_EINVAL, "bad trapezoid: %s", why.message);
+    if (which == E_POLYLINE && fface_set_polyline(&st->fap_set, st->pts, st->npts, &why))
+        return fail(st, st->set_line, FFACE_EINVAL, "bad polyline: %s", why.message);
+    st->fap_has_set = 1;
+    return FFACE_OK;
+}
+
+static int end_fap(struct stream *st)
+{
+    if (!st->in_fap)
+        return FFACE_OK;
+    st->in_fap = 0;
+    int rc;
+    int num = (int)st->fap_num;
+    if (st->fap_has_set)
+        rc = fface_expr_set_set(&st->e, num, &st->fap_set);
+    else if (st->fap_has_value)
+        rc = fface_expr_set_crisp(&st->e, num, st->fap_value);
+    else
+        return fail(st, st->fap_line, FFACE_EINVAL, "attribute 'value' is not a finite number");
+    return rc ? fail(st, st->fap_line, rc, "cannot store FAP %d: %s", num, fface_strerror(rc)) : FFACE_OK;
+}
+
+static int end_expression(struct stream *st)
+{
+    if (!st->in_expr)
+        return FFACE_OK;
+    st->in_expr = 0;
+    int rc = fface_library_add(st->lib, &st->e);
+    fface_expr_free(&st->e);
+    return rc ? fail(st, st->expr_line, rc, "cannot add the expression: %s", fface_strerror(rc)) : FFACE_OK;
+}
+
+static int end_element(struct stream *st, enum elem which)
+{
+    switch (which) {
+    case E_EXPRESSION: return end_expression(st);
+    case E_SOURCE:
+    case E_NOTES: return end_text(st);
+    case E_FAP: return end_fap(st);
+    case E_TRAPEZOID:
+    case E_POLYLINE: return end_set(st, which);
+    default: return FFACE_OK;
+    }
+}
+
+/* ---- The loop ---- */
+
+/* libxml2's push parser, which the reader drives, prints some errors (an encoding failure inside
+ * xmlParseChunk) through the generic handler rather than the structured one: they are dropped here,
+ * and the parser's structured report of the same failure is what we keep. */
+static void drop_generic(void *ctx, const char *msg, ...)
+{
+    (void)ctx;
+    (void)msg;
+}
+
+/* Only white space: libxml2's reader calls that "Extra content at the end of the document"; the
+ * tree parser, like us, calls it empty. */
+static int blank(const char *data, size_t len)
+{
+    for (size_t i = 0; i < len; i++)
+        if (data[i] != ' ' && data[i] != '\t' && data[i] != '\n' && data[i] != '\r')
+            return 0;
+    return 1;
+}
+
+/* Handle the node the reader is on: a start tag now, an end (or an empty element's end) one read
+ * later, text as it comes. */
+static void on_node(struct stream *st)
+{
+    int type = xmlTextReaderNodeType(st->r);
+    enum elem which = elem_of(xmlTextReaderConstLocalName(st->r));
+    if (type == XML_READER_TYPE_ELEMENT) {
+        start_element(st, which);
+        if (xmlTextReaderIsEmptyElement(st->r) == 1)
+            st->pending = which;
+    } else if (type == XML_READER_TYPE_END_ELEMENT) {
+        st->pending = which;
+    } else if (st->text_of != E_OTHER &&
+               (type == XML_READER_TYPE_TEXT || type == XML_READER_TYPE_CDATA ||
+                type == XML_READER_TYPE_WHITESPACE || type == XML_READER_TYPE_SIGNIFICANT_WHITESPACE)) {
+        const char *value = (const char *)xmlTextReaderConstValue(st->r);
+        if (value)
+            append_text(st, value);
+    }
+}
+
+/* Read to the end of the document; 0 at its end, -1 when it is not well-formed. Building stops at
+ * the first error of any kind, reading only at a well-formedness error. */
+static int read_all(struct stream *st, const struct fface_xml_report *report)
+{
+    for (;;) {
+        int ret = xmlTextReaderRead(st->r);
+        int building = !st->failed && !report->invalid.seen && !report->malformed.seen;
+        if (building && st->pending != E_OTHER)
+            end_element(st, st->pending);
+        st->pending = E_OTHER;
+        if (ret != 1)
+            return ret == 0 ? 0 : -1;
+        if (building && !st->failed)
+            on_node(st);
+    }
+}
+
+/* Stream data through a validating reader into st->lib; the report gathers libxml2's errors. */
+static int stream_document(struct stream *st, const char *data, size_t len, xmlRelaxNGPtr schema,
+                           struct fface_xml_report *report, fface_error *err)
+{
+    st->r = xmlReaderForMemory(data, (int)len, st->file, NULL, FFACE_XML_OPTIONS);
+    if (!st->r)
+        return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "out of memory");
+    /* The handler first, so that the validation context the schema brings reports to it too. */
+    xmlTextReaderSetStructuredErrorHandler(st->r, fface_xml_collect, report);
+    if (xmlTextReaderRelaxNGSetSchema(st->r, schema) != 0) {
+        xmlFreeTextReader(st->r);
+        return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "cannot set up validation");
+    }
+    xmlTextReaderSetStructuredErrorHandler(st->r, fface_xml_collect, report);
+    int ret = read_all(st, report);
+    int valid = xmlTextReaderIsValid(st->r) == 1;
+    xmlFreeTextReader(st->r);
+    st->r = NULL;
+    if (ret != 0 && blank(data, len))
+        return fface_error_set(err, FFACE_EPARSE, st->file, 1, 0, "Document is empty");
+    if (ret != 0) {
+        const struct fface_xml_error *k = &report->malformed;
+        return fface_error_set(err, FFACE_EPARSE, st->file, k->seen ? k->line : 0, k->seen ? k->column : 0, "%s",
+                               k->seen ? k->message : "not well-formed XML");
+    }
+    if (report->invalid.seen || !valid)
+        return fface_xml_schema_error(&report->invalid, st->file, SCHEMA, err);
+    if (st->failed) {
+        if (err)
+            *err = st->first;
+        return st->first.code;
+    }
+    return FFACE_OK;
+}
+
+int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,
+                              fface_error *err)
+{
+    *lib = NULL;
+    if (!name)
+        name = "<memory>";
+    if (fface_xml_refuse_dtd(data, len, name, 0, err))
+        return err ? err->code : FFACE_EPARSE;
+    xmlRelaxNGPtr schema;
+    int rc = fface_xml_schema_load(SCHEMA, &schema, err);
+    if (rc)
+        return rc;
+    struct stream st = {.file = name, .lib = fface_library_alloc()};
+    struct fface_xml_report report = {{0}, {0}};
+    if (!st.lib) {
+        rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+    } else {
+        /* Some errors (encoding conversion) bypass the reader and go to libxml2's global handlers,
+         * which print; the library never prints, so while we read they are collected with the others
+         * (structured) or dropped (generic), and the previous (per-thread) handlers are put back. */
+        xmlStructuredErrorFunc saved = xmlStructuredError;
+        void *saved_ctx = xmlStructuredErrorContext;
+        xmlGenericErrorFunc saved_generic = xmlGenericError;
+        void *saved_generic_ctx = xmlGenericErrorContext;
+        xmlSetStructuredErrorFunc(&report, fface_xml_collect);
+        xmlSetGenericErrorFunc(NULL, drop_generic);
+        rc = stream_document(&st, data, len, schema, &report, err);
+        xmlSetGenericErrorFunc(saved_generic_ctx, saved_generic);
+        xmlSetStructuredErrorFunc(saved_ctx, saved);
+    }
+    xmlRelaxNGFree(schema);
+    fface_expr_free(&st.e);
+    free(st.text);
+    if (rc == FFACE_OK && !(st.lib->path = fface_strdup(name)))
+        rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+    if (rc) {
+        fface_library_free(st.lib);
+        return rc;
+    }
+    *lib = st.lib;
+    return FFACE_OK;
+}
+
+int fface_library_load(const char *path, fface_library **lib, fface_error *err)
+{
+    char *data;
+    size_t len;
+    *lib = NULL;
+    int rc = fface_xml_slurp(path, &data, &len, err);
+    if (rc)
+        return rc;
+    rc = fface_library_load_memory(data, len, path, lib, err);
+    free(data);
+    return rc;
+}
+
+int fface_library_load_default(fface_library **lib, fface_error *err)
+{
+    char path[4096];
+    *lib = NULL;
+    if (fface_data_path("datasets/expressions.xml", path, sizeof path))
+        return fface_error_set(err, FFACE_ERANGE, NULL, 0, 0, "data directory path too long");
+    return fface_library_load(path, lib, err);
+}
