@@ -481,23 +481,6 @@ static bool threshold_passes(const rules_block *b, double d)
     }
 }
 
-/* First / Last: the first act_count rules (from the top or the bottom) whose degree is positive
- * and reaches the threshold. Once they fired nothing more is triggered, so the scan stops
- * there unless the degrees are yet to be computed (a block that reads outputs). */
-static void activate_first_last(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
-{
-    bool last = b->activation == ACT_LAST;
-    int activated = 0;
-    for (size_t i = 0; i < b->nrules && (activated < b->act_count || b->reads_outputs); i++) {
-        size_t ri = last ? b->first_rule + b->nrules - 1 - i : b->first_rule + i;
-        double d = degree_of(e, ws, ri, b);
-        if (activated < b->act_count && (rules_is_positive(d) & rules_is_ge_num(d, b->act_threshold))) {
-            trigger(e, ws, ri, b);
-            activated++;
-        }
-    }
-}
-
 static void activate_block(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
     if (b->activation == ACT_HIGHEST || b->activation == ACT_LOWEST) {
@@ -511,13 +494,23 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
         }
         return;
     }
-    if (b->activation == ACT_FIRST || b->activation == ACT_LAST) {
-        activate_first_last(e, ws, b);
-        return;
-    }
-    for (size_t ri = b->first_rule; ri < b->first_rule + b->nrules; ri++)
-        if (threshold_passes(b, degree_of(e, ws, ri, b)))
+    int activated = 0;
+    for (size_t i = 0; i < b->nrules; i++) {
+        /* First/Last trigger nothing more once act_count rules fired: when the degrees are all
+         * computed already, the rest of the scan can be skipped */
+        if (activated == b->act_count && !b->reads_outputs &&
+            (b->activation == ACT_FIRST || b->activation == ACT_LAST))
+            break;
+        size_t ri = b->activation == ACT_LAST ? b->first_rule + b->nrules - 1 - i : b->first_rule + i;
+        double d = degree_of(e, ws, ri, b);
+        if (b->activation == ACT_GENERAL || (b->activation == ACT_THRESHOLD && threshold_passes(b, d))) {
             trigger(e, ws, ri, b);
+        } else if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && activated < b->act_count &&
+                   rules_is_positive(d) && rules_is_ge_num(d, b->act_threshold)) {
+            trigger(e, ws, ri, b);
+            activated++;
+        }
+    }
 }
 
 static double bound(double x, double min, double max)
