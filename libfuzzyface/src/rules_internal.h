@@ -215,6 +215,15 @@ static inline bool rules_is_positive(double d) { return d >= RULES_MACHEPS; }
 /* rules_is_ge(a, b) for a not NaN: a == b is then within a >= b, and the NaN clause is false. */
 static inline bool rules_is_ge_num(double a, double b) { return (a >= b) | (fabs(a - b) < RULES_MACHEPS); }
 
+/* rules_is_eq and friends for operands known not to be NaN (a membership function's x after its
+ * NaN test, a term's parameters, sums of them): the NaN clause is then false, and the tolerance
+ * test is made first, as it decides most cases (a == b remains for two equal infinities). */
+static inline bool rules_num_eq(double a, double b) { return fabs(a - b) < RULES_MACHEPS || a == b; }
+static inline bool rules_num_lt(double a, double b) { return a < b && !rules_num_eq(a, b); }
+static inline bool rules_num_le(double a, double b) { return a < b || rules_num_eq(a, b); }
+static inline bool rules_num_gt(double a, double b) { return a > b && !rules_num_eq(a, b); }
+static inline bool rules_num_ge(double a, double b) { return a > b || rules_num_eq(a, b); }
+
 /* Op::min / Op::max ignore a NaN operand. */
 static inline double rules_op_min(double a, double b)
 {

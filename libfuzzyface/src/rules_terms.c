@@ -7,6 +7,10 @@
 
 #include <math.h>
 
+/* The class functions below are called with an x that is not NaN (rules_term_membership tests
+ * it first) and compare it with parameters that are not NaN (the parser rejects them), hence
+ * rules_num_* rather than rules_is_*. */
+
 /* Op::scale: the linear map of [fromMin, fromMax] onto [toMin, toMax]. */
 static double scale(double x, double from_min, double from_max, double to_min, double to_max)
 {
@@ -18,9 +22,9 @@ static double discrete(const rules_term *t, double x)
     const double *xy = t->xy;
     size_t n = t->nxy / 2;
     double h = t->height;
-    if (rules_is_le(x, xy[0]))
+    if (rules_num_le(x, xy[0]))
         return h * xy[1];
-    if (rules_is_ge(x, xy[2 * (n - 1)]))
+    if (rules_num_ge(x, xy[2 * (n - 1)]))
         return h * xy[2 * (n - 1) + 1];
     /* First point with x_i >= x (std::lower_bound); the points are strictly increasing. */
     size_t lo = 0, hi = n;
@@ -31,7 +35,7 @@ static double discrete(const rules_term *t, double x)
         else
             hi = mid;
     }
-    if (rules_is_eq(x, xy[2 * lo]))
+    if (rules_num_eq(x, xy[2 * lo]))
         return h * xy[2 * lo + 1];
     return h * scale(x, xy[2 * (lo - 1)], xy[2 * lo], xy[2 * (lo - 1) + 1], xy[2 * lo + 1]);
 }
@@ -48,22 +52,22 @@ static double linear(const rules_term *t, const double *inputs, size_t ninputs)
 
 static double s_shape(double s, double e, double h, double x)
 {
-    if (rules_is_le(x, s))
+    if (rules_num_le(x, s))
         return h * 0.0;
-    if (rules_is_le(x, 0.5 * (s + e)))
+    if (rules_num_le(x, 0.5 * (s + e)))
         return h * (2.0 * pow((x - s) / (e - s), 2));
-    if (rules_is_lt(x, e))
+    if (rules_num_lt(x, e))
         return h * (1.0 - 2.0 * pow((x - e) / (e - s), 2));
     return h * 1.0;
 }
 
 static double z_shape(double s, double e, double h, double x)
 {
-    if (rules_is_le(x, s))
+    if (rules_num_le(x, s))
         return h * 1.0;
-    if (rules_is_le(x, 0.5 * (s + e)))
+    if (rules_num_le(x, 0.5 * (s + e)))
         return h * (1.0 - 2.0 * pow((x - s) / (e - s), 2));
-    if (rules_is_lt(x, e))
+    if (rules_num_lt(x, e))
         return h * (2.0 * pow((x - e) / (e - s), 2));
     return h * 0.0;
 }
@@ -72,19 +76,19 @@ static double pi_shape(const rules_term *t, double x)
 {
     double bl = t->p[0], tl = t->p[1], tr = t->p[2], br = t->p[3];
     double sshape, zshape;
-    if (rules_is_le(x, bl))
+    if (rules_num_le(x, bl))
         sshape = 0.0;
-    else if (rules_is_le(x, 0.5 * (bl + tl)))
+    else if (rules_num_le(x, 0.5 * (bl + tl)))
         sshape = 2.0 * pow((x - bl) / (tl - bl), 2);
-    else if (rules_is_lt(x, tl))
+    else if (rules_num_lt(x, tl))
         sshape = 1.0 - 2.0 * pow((x - tl) / (tl - bl), 2);
     else
         sshape = 1.0;
-    if (rules_is_le(x, tr))
+    if (rules_num_le(x, tr))
         zshape = 1.0;
-    else if (rules_is_le(x, 0.5 * (tr + br)))
+    else if (rules_num_le(x, 0.5 * (tr + br)))
         zshape = 1.0 - 2.0 * pow((x - tr) / (br - tr), 2);
-    else if (rules_is_lt(x, br))
+    else if (rules_num_lt(x, br))
         zshape = 2.0 * pow((x - br) / (br - tr), 2);
     else
         zshape = 0.0;
@@ -94,10 +98,10 @@ static double pi_shape(const rules_term *t, double x)
 static double concave(const rules_term *t, double x)
 {
     double i = t->p[0], e = t->p[1], h = t->height;
-    if (rules_is_le(i, e)) {
-        if (rules_is_lt(x, e))
+    if (rules_num_le(i, e)) {
+        if (rules_num_lt(x, e))
             return h * (e - i) / (2.0 * e - i - x);
-    } else if (rules_is_gt(x, e)) {
+    } else if (rules_num_gt(x, e)) {
         return h * (i - e) / (i - 2.0 * e + x);
     }
     return h * 1.0;
@@ -106,7 +110,7 @@ static double concave(const rules_term *t, double x)
 static double cosine(const rules_term *t, double x)
 {
     double c = t->p[0], w = t->p[1];
-    if (rules_is_lt(x, c - 0.5 * w) || rules_is_gt(x, c + 0.5 * w))
+    if (rules_num_lt(x, c - 0.5 * w) || rules_num_gt(x, c + 0.5 * w))
         return t->height * 0.0;
     const double pi = 4.0 * atan(1.0);
     return t->height * (0.5 * (1.0 + cos(2.0 / w * pi * (x - c))));
@@ -115,9 +119,9 @@ static double cosine(const rules_term *t, double x)
 static double gaussian_product(const rules_term *t, double x)
 {
     double a = 1.0, b = 1.0;
-    if (rules_is_lt(x, t->p[0]))
+    if (rules_num_lt(x, t->p[0]))
         a = exp((-(x - t->p[0]) * (x - t->p[0])) / (2.0 * t->p[1] * t->p[1]));
-    if (rules_is_gt(x, t->p[2]))
+    if (rules_num_gt(x, t->p[2]))
         b = exp((-(x - t->p[2]) * (x - t->p[2])) / (2.0 * t->p[3] * t->p[3]));
     return t->height * a * b;
 }
