@@ -354,6 +354,19 @@ static inline double rules_rectangle(const rules_term *t, double x)
     return t->height * (double)in;
 }
 
+/* Gaussian and Bell, inline for the evaluation's loops of one class (rules_terms.c uses them too). */
+static inline double rules_gaussian(const rules_term *t, double x)
+{
+    const double *p = t->p;
+    return t->height * exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
+}
+
+static inline double rules_bell(const rules_term *t, double x)
+{
+    const double *p = t->p;
+    return t->height * (1.0 / (1.0 + pow(fabs((x - p[0]) / p[1]), 2.0 * p[2])));
+}
+
 /* rules_term_membership with the piecewise-linear classes inline (the hot ones in rule bases). */
 static inline double rules_membership_fast(const rules_term *t, double x, const double *inputs, size_t ninputs)
 {
@@ -379,6 +392,15 @@ bool rules_term_piecewise_linear(const rules_term *t);
 size_t rules_term_vertex_count(const rules_term *t);
 size_t rules_term_vertices(const rules_term *t, double *out);
 
+/* rules_term_tsukamoto with Ramp's inverse inline: Op::scale(w, 0, 1, start, end). */
+static inline double rules_tsukamoto_fast(const rules_term *t, double w, double min, double max,
+                                          const double *inputs, size_t ninputs)
+{
+    if (t->kind == TERM_RAMP)
+        return (t->p[1] - t->p[0]) / (1.0 - 0.0) * (w - 0.0) + t->p[0];
+    return rules_term_tsukamoto(t, w, min, max, inputs, ninputs);
+}
+
 /* WeightedAverage / WeightedSum over the activated terms (fuzzylite's order): z is the term's
  * membership of the degree (TakagiSugeno) or its Tsukamoto inverse (Tsukamoto, Automatic). */
 static inline double rules_weighted(const rules_var *out, const rules_activated *act, size_t nact,
@@ -392,7 +414,7 @@ static inline double rules_weighted(const rules_var *out, const rules_activated 
         double z = t->kind == TERM_CONSTANT ? t->p[0]
                    : out->wtype == WEIGHTED_TAKAGI_SUGENO
                        ? rules_term_membership(t, w, inputs, ninputs)
-                       : rules_term_tsukamoto(t, w, out->min, out->max, inputs, ninputs);
+                       : rules_tsukamoto_fast(t, w, out->min, out->max, inputs, ninputs);
         sum += w * z;
         weights += w;
     }

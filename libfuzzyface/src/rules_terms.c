@@ -132,9 +132,9 @@ static double smooth(const rules_term *t, double x)
     double h = t->height;
     switch (t->kind) {
     case TERM_GAUSSIAN:
-        return h * exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
+        return rules_gaussian(t, x);
     case TERM_BELL:
-        return h * (1.0 / (1.0 + pow(fabs((x - p[0]) / p[1]), 2.0 * p[2])));
+        return rules_bell(t, x);
     case TERM_SIGMOID:
         return h * 1.0 / (1.0 + exp(-p[1] * (x - p[0])));
     case TERM_SPIKE:
