@@ -16,6 +16,11 @@ int fface_warnings_add(fface_warnings *w, int code, const char *file, long line,
 #endif
     ;
 
+/* Append e to lib, taking what it owns (e is left empty, as after fface_expr_free); no copy and no
+ * duplicate check, which is the caller's (the library reader keeps a hash of the names). FFACE_ENOMEM
+ * (then e is untouched). */
+int fface_library_take(fface_library *lib, fface_expr *e);
+
 /* ---- XML reading shared by the library, area and Greta readers (library.c) ---- */
 /* (The expression-library reader itself streams: library_read.c.) */
 

@@ -320,24 +320,40 @@ const fface_expr *fface_library_find(const fface_library *lib, const char *name)
     return NULL;
 }
 
+/* Room for one more expression: capacity doubles, so n appends cost O(n) moves in all. */
+static int reserve_one(fface_library *lib)
+{
+    if (lib->n < lib->cap)
+        return FFACE_OK;
+    size_t cap = lib->cap ? 2 * lib->cap : 16;
+    fface_expr *bigger = realloc(lib->expr, cap * sizeof *bigger);
+    if (!bigger)
+        return FFACE_ENOMEM;
+    lib->expr = bigger;
+    lib->cap = cap;
+    return FFACE_OK;
+}
+
 int fface_library_add(fface_library *lib, const fface_expr *e)
 {
     if (!e->name || !e->name[0])
         return FFACE_EINVAL;
     if (fface_library_find(lib, e->name))
         return FFACE_EDUP;
-    if (lib->n == lib->cap) {
-        size_t cap = lib->cap ? 2 * lib->cap : 16;
-        fface_expr *bigger = realloc(lib->expr, cap * sizeof *bigger);
-        if (!bigger)
-            return FFACE_ENOMEM;
-        lib->expr = bigger;
-        lib->cap = cap;
-    }
-    int rc = fface_expr_copy(&lib->expr[lib->n], e);
-    if (rc == FFACE_OK)
+    int rc = reserve_one(lib);
+    if (rc == FFACE_OK && (rc = fface_expr_copy(&lib->expr[lib->n], e)) == FFACE_OK)
         lib->n++;
     return rc;
+}
+
+int fface_library_take(fface_library *lib, fface_expr *e)
+{
+    int rc = reserve_one(lib);
+    if (rc)
+        return rc;
+    lib->expr[lib->n++] = *e;
+    memset(e, 0, sizeof *e);
+    return FFACE_OK;
 }
 
 void fface_xml_collapse_space(char *s)

@@ -16,6 +16,8 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
+#include <stdint.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -30,14 +32,66 @@
 /* The elements of our format (the schema admits no other). */
 enum elem { E_OTHER, E_LIBRARY, E_EXPRESSION, E_SOURCE, E_NOTES, E_FAP, E_TRAPEZOID, E_POLYLINE, E_POINT };
 
+/* Names of the expressions read so far, for the duplicate check in O(1) (a linear search made
+ * reading n expressions O(n^2): 2 minutes for 70,000): open addressing over indices into lib->expr,
+ * where the names live, in a power-of-two table kept at most half full. */
+struct names {
+    size_t *slot;             /* index + 1 into lib->expr; 0 when empty */
+    size_t cap;
+};
+
+static size_t hash_name(const char *s)
+{
+    uint64_t h = 1469598103934665603u;   /* FNV-1a */
+    for (; *s; s++) {
+        h ^= (unsigned char)*s;
+        h *= 1099511628211u;
+    }
+    return (size_t)h;
+}
+
+/* The slot holding name, or the empty slot where it would go. */
+static size_t *names_slot(const struct names *t, const fface_library *lib, const char *name)
+{
+    size_t mask = t->cap - 1;
+    for (size_t i = hash_name(name) & mask;; i = (i + 1) & mask) {
+        size_t *slot = &t->slot[i];
+        if (!*slot || strcmp(lib->expr[*slot - 1].name, name) == 0)
+            return slot;
+    }
+}
+
+static int names_has(const struct names *t, const fface_library *lib, const char *name)
+{
+    return t->cap && *names_slot(t, lib, name);
+}
+
+/* Room for one more name. */
+static int names_reserve(struct names *t, const fface_library *lib)
+{
+    if (2 * (lib->n + 1) <= t->cap)
+        return FFACE_OK;
+    struct names bigger = {NULL, t->cap ? 2 * t->cap : 64};
+    if (!(bigger.slot = calloc(bigger.cap, sizeof *bigger.slot)))
+        return FFACE_ENOMEM;
+    for (size_t i = 0; i < lib->n; i++)
+        *names_slot(&bigger, lib, lib->expr[i].name) = i + 1;
+    free(t->slot);
+    *t = bigger;
+    return FFACE_OK;
+}
+
 /* The reader's state: where it is in the (fixed-depth) format and what it has built so far. */
 struct stream {
     xmlTextReaderPtr r;
+    struct fface_xml_report report;   /* libxml2's first errors */
     const char *file;
     fface_error first;        /* our first error (valid when failed) */
     int failed;
     fface_library *lib;
+    struct names names;
     enum elem pending;        /* element whose end is handled after the next read */
+    long text_end;            /* line on which the last text node read ends */
 
     int in_expr;
     long expr_line;
@@ -90,10 +144,25 @@ static enum elem elem_of(const xmlChar *name)
     return E_OTHER;
 }
 
-/* Line of the node the reader is on: the node's own, as the tree reader reported it. */
+/* Line of the node the reader is on. An element keeps its line in 16 bits (65535 meaning "more");
+ * beyond that, with XML_PARSE_BIG_LINES, only text nodes carry theirs (the line they end on), and
+ * the reader has freed the text before an element by the time it is on the element, so the line
+ * where the last text seen ended is kept (st->text_end); no line break can come between that text
+ * and the element's start tag. (The tree reader asked xmlGetLineNo, which looks at the text after
+ * the element instead, one line late.) */
 static long here(const struct stream *st)
 {
-    return fface_xml_line(xmlTextReaderCurrentNode(st->r));
+    xmlNodePtr node = xmlTextReaderCurrentNode(st->r);
+    if (node && node->type == XML_ELEMENT_NODE && node->line == 65535 && st->text_end > 0)
+        return st->text_end;
+    return fface_xml_line(node);
+}
+
+static void note_text_end(struct stream *st)
+{
+    xmlNodePtr node = xmlTextReaderCurrentNode(st->r);
+    if (node && node->type == XML_TEXT_NODE)
+        st->text_end = node->line == 65535 && node->psvi ? (long)(ptrdiff_t)node->psvi : (long)node->line;
 }
 
 static char *attr(const struct stream *st, const char *name)
@@ -130,7 +199,7 @@ static int start_expression(struct stream *st)
     fface_expr_free(&st->e);   /* empty unless the schema failed to stop a nested expression */
     st->expr_line = here(st);
     int rc = fface_expr_init(&st->e, name);
-    if (rc == FFACE_OK && fface_library_find(st->lib, name))
+    if (rc == FFACE_OK && names_has(&st->names, st->lib, name))
         rc = fail(st, st->expr_line, FFACE_EDUP, "expression '%.200s' defined twice", name);
     else if (rc)
         rc = fail(st, st->expr_line, rc, "expression without a usable name");
@@ -315,13 +384,18 @@ static int end_fap(struct stream *st)
     return rc ? fail(st, st->fap_line, rc, "cannot store FAP %d: %s", num, fface_strerror(rc)) : FFACE_OK;
 }
 
+/* The expression is complete: it moves into the library (no copy). */
 static int end_expression(struct stream *st)
 {
     if (!st->in_expr)
         return FFACE_OK;
     st->in_expr = 0;
-    int rc = fface_library_add(st->lib, &st->e);
-    fface_expr_free(&st->e);
+    int rc = names_reserve(&st->names, st->lib);
+    if (rc == FFACE_OK) {
+        size_t *slot = names_slot(&st->names, st->lib, st->e.name);
+        if ((rc = fface_library_take(st->lib, &st->e)) == FFACE_OK)
+            *slot = st->lib->n;
+    }
     return rc ? fail(st, st->expr_line, rc, "cannot add the expression: %s", fface_strerror(rc)) : FFACE_OK;
 }
 
@@ -347,6 +421,48 @@ static void drop_generic(void *ctx, const char *msg, ...)
 {
     (void)ctx;
     (void)msg;
+}
+
+/* 1 when node is within (or is) root; node is only compared, never followed, as it may be stale. */
+static int within(xmlNodePtr root, const xmlNode *node)
+{
+    if (root == node)
+        return 1;
+    for (xmlNodePtr c = root->type == XML_ELEMENT_NODE ? root->children : NULL; c; c = c->next)
+        if (within(c, node))
+            return 1;
+    return 0;
+}
+
+/* libxml2's error handler while streaming. The streaming validator's error may point at a node the
+ * reader has already released (for text, at the element before it): the node is trusted only when
+ * it lies in the subtree the reader is on (an element validated whole), else the reader's own node
+ * is taken. Text is blamed on its element, as the tree validator does, and that element is named
+ * where the streaming validator only says " TODO ". */
+static void stream_collect(void *ctx, xmlErrorPtr e)
+{
+    struct stream *st = ctx;
+    if (!e || (e->domain != XML_FROM_RELAXNGV && e->domain != XML_FROM_RELAXNGP) || !st->r) {
+        fface_xml_collect(&st->report, e);
+        return;
+    }
+    xmlError copy = *e;
+    xmlNodePtr node = xmlTextReaderCurrentNode(st->r);
+    char message[400];
+    if (node && e->node && within(node, e->node)) {
+        node = e->node;
+    } else if (node && node->type != XML_ELEMENT_NODE && node->parent && node->parent->type == XML_ELEMENT_NODE) {
+        node = node->parent;
+        if (e->message && strstr(e->message, " TODO ")) {
+            snprintf(message, sizeof message, "Did not expect text in element %s content", (const char *)node->name);
+            copy.message = message;
+        }
+    }
+    copy.node = node;
+    int seen = st->report.invalid.seen;
+    fface_xml_collect(&st->report, &copy);
+    if (!seen && node == xmlTextReaderCurrentNode(st->r))
+        st->report.invalid.line = here(st);   /* exact beyond line 65535 too */
 }
 
 /* Only white space: libxml2's reader calls that "Extra content at the end of the document"; the
@@ -382,8 +498,9 @@ static void on_node(struct stream *st)
 
 /* Read to the end of the document; 0 at its end, -1 when it is not well-formed. Building stops at
  * the first error of any kind, reading only at a well-formedness error. */
-static int read_all(struct stream *st, const struct fface_xml_report *report)
+static int read_all(struct stream *st)
 {
+    const struct fface_xml_report *report = &st->report;
     for (;;) {
         int ret = xmlTextReaderRead(st->r);
         int building = !st->failed && !report->invalid.seen && !report->malformed.seen;
@@ -392,26 +509,27 @@ static int read_all(struct stream *st, const struct fface_xml_report *report)
         st->pending = E_OTHER;
         if (ret != 1)
             return ret == 0 ? 0 : -1;
+        note_text_end(st);
         if (building && !st->failed)
             on_node(st);
     }
 }
 
 /* Stream data through a validating reader into st->lib; the report gathers libxml2's errors. */
-static int stream_document(struct stream *st, const char *data, size_t len, xmlRelaxNGPtr schema,
-                           struct fface_xml_report *report, fface_error *err)
+static int stream_document(struct stream *st, const char *data, size_t len, xmlRelaxNGPtr schema, fface_error *err)
 {
+    const struct fface_xml_report *report = &st->report;
     st->r = xmlReaderForMemory(data, (int)len, st->file, NULL, FFACE_XML_OPTIONS);
     if (!st->r)
         return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "out of memory");
     /* The handler first, so that the validation context the schema brings reports to it too. */
-    xmlTextReaderSetStructuredErrorHandler(st->r, fface_xml_collect, report);
+    xmlTextReaderSetStructuredErrorHandler(st->r, stream_collect, st);
     if (xmlTextReaderRelaxNGSetSchema(st->r, schema) != 0) {
         xmlFreeTextReader(st->r);
         return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "cannot set up validation");
     }
-    xmlTextReaderSetStructuredErrorHandler(st->r, fface_xml_collect, report);
-    int ret = read_all(st, report);
+    xmlTextReaderSetStructuredErrorHandler(st->r, stream_collect, st);
+    int ret = read_all(st);
     int valid = xmlTextReaderIsValid(st->r) == 1;
     xmlFreeTextReader(st->r);
     st->r = NULL;
@@ -445,7 +563,6 @@ int fface_library_load_memory(const char *data, size_t len, const char *name, ff
     if (rc)
         return rc;
     struct stream st = {.file = name, .lib = fface_library_alloc()};
-    struct fface_xml_report report = {{0}, {0}};
     if (!st.lib) {
         rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
     } else {
@@ -456,15 +573,16 @@ int fface_library_load_memory(const char *data, size_t len, const char *name, ff
         void *saved_ctx = xmlStructuredErrorContext;
         xmlGenericErrorFunc saved_generic = xmlGenericError;
         void *saved_generic_ctx = xmlGenericErrorContext;
-        xmlSetStructuredErrorFunc(&report, fface_xml_collect);
+        xmlSetStructuredErrorFunc(&st, stream_collect);
         xmlSetGenericErrorFunc(NULL, drop_generic);
-        rc = stream_document(&st, data, len, schema, &report, err);
+        rc = stream_document(&st, data, len, schema, err);
         xmlSetGenericErrorFunc(saved_generic_ctx, saved_generic);
         xmlSetStructuredErrorFunc(saved_ctx, saved);
     }
     xmlRelaxNGFree(schema);
     fface_expr_free(&st.e);
     free(st.text);
+    free(st.names.slot);
     if (rc == FFACE_OK && !(st.lib->path = fface_strdup(name)))
         rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
     if (rc) {

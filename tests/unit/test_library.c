@@ -248,6 +248,60 @@ static void test_reader_errors(void **state)
                 FFACE_ERANGE, 4, "at most 12 points");
 }
 
+/* The reader streams (library_read.c): errors keep the precedence of a tree validated whole (not
+ * well-formed, then the schema, then our checks), an element's content is validated before it is
+ * built, and text out of place is blamed on its element with the element's line. */
+static void test_streaming_precedence(void **state)
+{
+    (void)state;
+    /* Our error (line 3) comes first in the file, the schema's (line 4) wins. */
+    check_error(LIB("<fap num='99' value='1'/>\n<bogus/>"), FFACE_ESCHEMA, 4, "Did not expect element bogus there");
+    /* A schema error (line 2), then the document is cut short: not well-formed wins. */
+    check_error("<library name='x'>\n<bogus/>\n<expression name='a'>", FFACE_EPARSE, 3, "");
+    /* An empty <fap> lacks its value: the schema says so before the reader would build it. */
+    check_error(LIB("<fap num='31'/>"), FFACE_ESCHEMA, 3, "schema");
+    check_error(LIB("<fap num='31'><polyline/></fap>"), FFACE_ESCHEMA, 3, "schema");
+    /* Text where only elements may be: the streaming validator's " TODO " is replaced by the name. */
+    check_error("<library name='x'>\n<expression name='a'>\n<fap num='31' value='1'/>\nstray\n</expression>\n</library>",
+                FFACE_ESCHEMA, 2, "Did not expect text in element expression content");
+    check_error("<library name='x'>\n<expression name='a'/>\nstray\n</library>", FFACE_ESCHEMA, 1,
+                "Did not expect text in element library content");
+    /* The first well-formedness error is the one reported, not what the parser says after it. */
+    check_error("<library name='x'>\n<expression name='a' b>\n</expression>\n</library>", FFACE_EPARSE, 2,
+                "Specification mandates value for attribute b");
+    check_error(" \n\t ", FFACE_EPARSE, 1, "Document is empty");
+    /* The library is complete after a clean read. */
+    fface_error err;
+    fface_library *lib = load_string(LIB("<fap num='31' value='1'/>"), FFACE_OK, &err);
+    assert_int_equal(lib->n, 1);
+    fface_library_free(lib);
+}
+
+/* libxml2 keeps an element's line in 16 bits; errors past line 65535 still carry the exact line. */
+static void test_lines_beyond_65535(void **state)
+{
+    (void)state;
+    const long target = 70001;
+    const char *errors[][3] = {
+        {"<fap num='99' value='1'/>", "unknown FAP number '99'"},
+        {"<fap num='31'><trapezoid a='3' b='2' c='1' d='0'/></fap>", "bad trapezoid"},
+        {"<bogus/>", "Did not expect element bogus there"},
+    };
+    const int codes[] = {FFACE_ERANGE, FFACE_EINVAL, FFACE_ESCHEMA};
+    for (int k = 0; k < 3; k++) {
+        size_t cap = 8u << 20, len = 0;
+        char *doc = malloc(cap);
+        len += (size_t)snprintf(doc + len, cap - len, "<library name='x'>\n");
+        for (long line = 2; line < target - 1; line++)   /* an expression a line, then 'a' */
+            len += (size_t)snprintf(doc + len, cap - len, "<expression name='e%ld'><fap num='3' value='1'/></expression>\n",
+                                    line);
+        len += (size_t)snprintf(doc + len, cap - len, "<expression name='a'>\n%s\n</expression>\n</library>\n",
+                                errors[k][0]);
+        check_error(doc, codes[k], target, errors[k][1]);
+        free(doc);
+    }
+}
+
 static void test_hostile_inputs(void **state)
 {
     (void)state;
@@ -369,6 +423,8 @@ int main(void)
         cmocka_unit_test(test_save_is_byte_stable),
         cmocka_unit_test(test_numbers_round_trip),
         cmocka_unit_test(test_reader_errors),
+        cmocka_unit_test(test_streaming_precedence),
+        cmocka_unit_test(test_lines_beyond_65535),
         cmocka_unit_test(test_hostile_inputs),
         cmocka_unit_test(test_never_prints),
         cmocka_unit_test(test_add_find_and_free),
