@@ -178,6 +178,18 @@ double rules_term_membership(const rules_term *t, double x, const double *inputs
     }
 }
 
+/* rules_term_membership of a term of class SShape, ZShape or Concave, without the dispatch. */
+static double shape_membership(const rules_term *t, double x)
+{
+    if (isnan(x))
+        return NAN;
+    switch (t->kind) {
+    case TERM_SSHAPE: return s_shape(t->p[0], t->p[1], t->height, x);
+    case TERM_ZSHAPE: return z_shape(t->p[0], t->p[1], t->height, x);
+    default: return concave(t, x);
+    }
+}
+
 /* The value z whose membership is w, for Tsukamoto inference (fuzzylite's Term::tsukamoto). */
 double rules_term_tsukamoto(const rules_term *t, double w, double min, double max, const double *inputs,
                             size_t ninputs)
@@ -203,13 +215,13 @@ double rules_term_tsukamoto(const rules_term *t, double w, double min, double ma
             a = p[0] + sqrt(-0.5 * (w - 1.0) * d * d);
             b = p[1] + sqrt(0.5 * w * d * d);
         }
-        double ma = rules_term_membership(t, a, inputs, ninputs);
-        double mb = rules_term_membership(t, b, inputs, ninputs);
+        double ma = shape_membership(t, a);
+        double mb = shape_membership(t, b);
         return fabs(w - ma) < fabs(w - mb) ? a : b;
     }
     case TERM_CONCAVE:
         /* fuzzylite 6.0 divides by the membership of the degree itself: reproduced as is. */
-        return (p[0] - p[1]) / rules_term_membership(t, w, inputs, ninputs) + 2 * p[1] - p[0];
+        return (p[0] - p[1]) / shape_membership(t, w) + 2 * p[1] - p[0];
     default:
         return rules_term_membership(t, w, inputs, ninputs);
     }
