@@ -228,45 +228,66 @@ static double centroid_grid(const aggregate *g, double *agg)
     return xcentroid / area;
 }
 
+/* fuzzylite's SmallestOfMaximum / LargestOfMaximum / MeanOfMaximum over samples (x, y) in
+ * increasing x: one scan shared by the grid and the direct sampling paths. */
+typedef struct maximum_scan {
+    defuzz_kind kind;
+    double ymax, xsmallest, xlargest;
+    bool same_plateau;
+} maximum_scan;
+
+static void maximum_scan_init(maximum_scan *m, defuzz_kind k, double min, double max)
+{
+    *m = (maximum_scan){.kind = k, .ymax = -1.0, .xsmallest = min, .xlargest = max, .same_plateau = false};
+}
+
+static inline void maximum_scan_step(maximum_scan *m, double x, double y)
+{
+    if (m->kind == DEFUZZ_SMALLEST_OF_MAXIMUM) {
+        if (rules_is_gt(y, m->ymax)) {
+            m->xsmallest = x;
+            m->ymax = y;
+        }
+    } else if (m->kind == DEFUZZ_LARGEST_OF_MAXIMUM) {
+        if (rules_is_ge(y, m->ymax)) {
+            m->xlargest = x;
+            m->ymax = y;
+        }
+    } else if (rules_is_gt(y, m->ymax)) {
+        m->ymax = y;
+        m->xsmallest = x;
+        m->xlargest = x;
+        m->same_plateau = true;
+    } else if (m->same_plateau && rules_is_eq(y, m->ymax)) {
+        m->xlargest = x;
+    } else if (rules_is_lt(y, m->ymax)) {
+        m->same_plateau = false;
+    }
+}
+
+static double maximum_scan_result(const maximum_scan *m)
+{
+    if (m->kind == DEFUZZ_SMALLEST_OF_MAXIMUM)
+        return m->xsmallest;
+    if (m->kind == DEFUZZ_LARGEST_OF_MAXIMUM)
+        return m->xlargest;
+    return 0.5 * (m->xlargest + m->xsmallest);
+}
+
 static double maximum_grid(const aggregate *g, defuzz_kind k, double *agg)
 {
     const rules_var *out = g->out;
     const size_t n = (size_t)out->resolution;
     const double *xs = out->grid_x;
-    double ymax = -1.0, xsmallest = out->min, xlargest = out->max;
-    bool same_plateau = false;
     if (grid_fast(g))
         grid_aggregate_fast(g, 0, n, agg);
     else
         grid_aggregate(g, 0, n, agg);
-    for (size_t i = 0; i < n; i++) {
-        double x = xs[i], y = agg[i];
-        if (k == DEFUZZ_SMALLEST_OF_MAXIMUM) {
-            if (rules_is_gt(y, ymax)) {
-                xsmallest = x;
-                ymax = y;
-            }
-        } else if (k == DEFUZZ_LARGEST_OF_MAXIMUM) {
-            if (rules_is_ge(y, ymax)) {
-                xlargest = x;
-                ymax = y;
-            }
-        } else if (rules_is_gt(y, ymax)) {
-            ymax = y;
-            xsmallest = x;
-            xlargest = x;
-            same_plateau = true;
-        } else if (same_plateau && rules_is_eq(y, ymax)) {
-            xlargest = x;
-        } else if (rules_is_lt(y, ymax)) {
-            same_plateau = false;
-        }
-    }
-    if (k == DEFUZZ_SMALLEST_OF_MAXIMUM)
-        return xsmallest;
-    if (k == DEFUZZ_LARGEST_OF_MAXIMUM)
-        return xlargest;
-    return 0.5 * (xlargest + xsmallest);
+    maximum_scan scan;
+    maximum_scan_init(&scan, k, out->min, out->max);
+    for (size_t i = 0; i < n; i++)
+        maximum_scan_step(&scan, xs[i], agg[i]);
+    return maximum_scan_result(&scan);
 }
 
 static double centroid(const aggregate *g, double min, double max, int resolution)
@@ -305,37 +326,13 @@ static double bisector(const aggregate *g, double min, double max, int resolutio
 static double maximum_defuzz(const aggregate *g, defuzz_kind k, double min, double max, int resolution)
 {
     const double dx = (max - min) / resolution;
-    double ymax = -1.0, xsmallest = min, xlargest = max;
-    bool same_plateau = false;
+    maximum_scan scan;
+    maximum_scan_init(&scan, k, min, max);
     for (int i = 0; i < resolution; ++i) {
         double x = min + (i + 0.5) * dx;
-        double y = agg_at(g, x);
-        if (k == DEFUZZ_SMALLEST_OF_MAXIMUM) {
-            if (rules_is_gt(y, ymax)) {
-                xsmallest = x;
-                ymax = y;
-            }
-        } else if (k == DEFUZZ_LARGEST_OF_MAXIMUM) {
-            if (rules_is_ge(y, ymax)) {
-                xlargest = x;
-                ymax = y;
-            }
-        } else if (rules_is_gt(y, ymax)) {
-            ymax = y;
-            xsmallest = x;
-            xlargest = x;
-            same_plateau = true;
-        } else if (same_plateau && rules_is_eq(y, ymax)) {
-            xlargest = x;
-        } else if (rules_is_lt(y, ymax)) {
-            same_plateau = false;
-        }
+        maximum_scan_step(&scan, x, agg_at(g, x));
     }
-    if (k == DEFUZZ_SMALLEST_OF_MAXIMUM)
-        return xsmallest;
-    if (k == DEFUZZ_LARGEST_OF_MAXIMUM)
-        return xlargest;
-    return 0.5 * (xlargest + xsmallest);
+    return maximum_scan_result(&scan);
 }
 
 /* ---- exact centroid ----------------------------------------------------------------------- */
