@@ -17,6 +17,7 @@ packages=(
   gnuplot-nox                              # plots (external program)
   fuzzylite                                # independent oracle for the rule engine (not linked)
   valgrind                                 # leak checks of the CLI examples
+  time                                     # /usr/bin/time -v: peak memory in docs/library.md
 )
 missing=()
 for p in "${packages[@]}"; do
