@@ -47,11 +47,14 @@ static inline double trapezoid_intersection(const fface_point *A, const fface_po
     double e1 = d1 - a2, e2 = d2;   /* hiA - loB and hiB - loA at t = 0 */
     if (!(e1 > 0 && e2 > 0))
         return 0;   /* the supports at most touch */
+    /* Scale the taller set's slopes to the common height: one division, and none for equal heights
+     * (the lower set's factor is exactly 1). */
     double ha = A[1].mu, hb = B[1].mu, hm = ha, ka = 1, kb = 1;
-    if (ha != hb) {
-        hm = min2(ha, hb);
-        ka = hm / ha;
-        kb = hm / hb;
+    if (ha < hb)
+        kb = ha / hb;
+    else if (hb < ha) {
+        hm = hb;
+        ka = hb / ha;
     }
     double ua = (A[1].x - A[0].x) * ka, va = (A[3].x - A[2].x) * ka;
     double ub = (B[1].x - B[0].x) * kb, vb = (B[3].x - B[2].x) * kb;
