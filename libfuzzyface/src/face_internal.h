@@ -51,6 +51,19 @@ struct fface_xml_report {
 /* Structured error handler for libxml2 (ctx: a struct fface_xml_report); warnings are ignored. */
 void fface_xml_collect(void *ctx, xmlErrorPtr e);
 
+/* Watches a document's bytes, fed in pieces of any size, for entity declarations and DOCTYPEs (their
+ * first lines) and for anything but white space. Zero-initialise, then feed. */
+struct fface_dtd_watch {
+    size_t matched[2];       /* bytes of "<!ENTITY" / "<!DOCTYPE" matched so far */
+    long line;               /* current line */
+    long entity_line, doctype_line;
+    int nonblank;
+};
+void fface_xml_dtd_watch(struct fface_dtd_watch *w, const char *data, size_t len);
+/* FFACE_EPARSE for what the watch has seen (an entity declaration first, wherever it is; a DOCTYPE
+ * unless allow_doctype), with its line; else FFACE_OK. */
+int fface_xml_dtd_verdict(const struct fface_dtd_watch *w, const char *name, int allow_doctype, fface_error *err);
+
 /* Refuse documents declaring entities (XML bombs, external entities), holding a DOCTYPE unless
  * allow_doctype, or larger than FFACE_XML_MAX_BYTES; FFACE_EPARSE / FFACE_ERANGE with the line. */
 int fface_xml_refuse_dtd(const char *data, size_t len, const char *name, int allow_doctype, fface_error *err);

@@ -123,37 +123,48 @@ void fface_xml_collect(void *ctx, xmlErrorPtr e)
         keep_error(&r->malformed, e);
 }
 
-/* Line (1-based) of byte offset off in data. */
-static long line_of(const char *data, size_t off)
+void fface_xml_dtd_watch(struct fface_dtd_watch *w, const char *data, size_t len)
 {
-    long line = 1;
-    for (size_t i = 0; i < off; i++)
-        line += data[i] == '\n';
-    return line;
+    static const char *const needles[2] = {"<!ENTITY", "<!DOCTYPE"};
+    if (w->line == 0)
+        w->line = 1;
+    for (size_t i = 0; i < len; i++) {
+        char c = data[i];
+        for (int k = 0; k < 2; k++) {
+            /* A mismatch restarts the match, at 1 when c is the '<' both needles start with (neither
+             * holds another '<', so no longer restart is possible). */
+            size_t m = c == needles[k][w->matched[k]] ? w->matched[k] + 1 : c == '<';
+            if (!needles[k][m]) {
+                long *at = k == 0 ? &w->entity_line : &w->doctype_line;
+                if (!*at)
+                    *at = w->line;
+                m = 0;
+            }
+            w->matched[k] = m;
+        }
+        w->line += c == '\n';
+        w->nonblank |= c != ' ' && c != '\t' && c != '\n' && c != '\r';
+    }
 }
 
-/* Find needle in the first len bytes of data (which may hold NUL bytes); SIZE_MAX when absent. */
-static size_t find_bytes(const char *data, size_t len, const char *needle)
+int fface_xml_dtd_verdict(const struct fface_dtd_watch *w, const char *name, int allow_doctype, fface_error *err)
 {
-    size_t m = strlen(needle);
-    for (size_t i = 0; i + m <= len; i++)
-        if (data[i] == needle[0] && memcmp(data + i, needle, m) == 0)
-            return i;
-    return (size_t)-1;
+    if (w->entity_line)
+        return fface_error_set(err, FFACE_EPARSE, name, w->entity_line, 0, "entity declarations are not allowed");
+    if (w->doctype_line && !allow_doctype)
+        return fface_error_set(err, FFACE_EPARSE, name, w->doctype_line, 0, "a DOCTYPE is not allowed");
+    return FFACE_OK;
 }
 
 int fface_xml_refuse_dtd(const char *data, size_t len, const char *name, int allow_doctype, fface_error *err)
 {
-    size_t at = find_bytes(data, len, "<!ENTITY");
-    if (at != (size_t)-1)
-        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "entity declarations are not allowed");
-    at = allow_doctype ? (size_t)-1 : find_bytes(data, len, "<!DOCTYPE");
-    if (at != (size_t)-1)
-        return fface_error_set(err, FFACE_EPARSE, name, line_of(data, at), 0, "a DOCTYPE is not allowed");
-    if (len > FFACE_XML_MAX_BYTES || len > (size_t)INT32_MAX)
-        return fface_error_set(err, FFACE_ERANGE, name, 0, 0, "document larger than %u bytes",
-                               (unsigned)FFACE_XML_MAX_BYTES);
-    return FFACE_OK;
+    struct fface_dtd_watch w = {0};
+    fface_xml_dtd_watch(&w, data, len);
+    int rc = fface_xml_dtd_verdict(&w, name, allow_doctype, err);
+    if (rc == FFACE_OK && (len > FFACE_XML_MAX_BYTES || len > (size_t)INT32_MAX))
+        rc = fface_error_set(err, FFACE_ERANGE, name, 0, 0, "document larger than %u bytes",
+                             (unsigned)FFACE_XML_MAX_BYTES);
+    return rc;
 }
 
 int fface_xml_schema_load(const char *schema_relative, xmlRelaxNGPtr *schema, fface_error *err)

@@ -1,7 +1,8 @@
 /* The expression-library reader. The document streams through libxml2's xmlTextReader, validated
  * against datasets/library.rng while it is read, and each expression is built as its element
- * closes: memory is the file's bytes plus the library's own structures, never a document tree (a
- * 10 MB library used to cost about 190 MB of tree and validation state on top of the library).
+ * closes: memory is the library's own structures (a file is read in pieces as the parser asks for
+ * them), never a document tree (a 10 MB library used to cost about 190 MB of tree and validation
+ * state on top of the library).
  *
  * The order in which problems are reported is the tree reader's, which this one replaced: a document
  * that is not well-formed is reported as such, else the first schema error, else the first of our
@@ -515,25 +516,78 @@ static int read_all(struct stream *st)
     }
 }
 
-/* Stream data through a validating reader into st->lib; the report gathers libxml2's errors. */
-static int stream_document(struct stream *st, const char *data, size_t len, xmlRelaxNGPtr schema, fface_error *err)
+/* A file read in pieces as libxml2 asks for them, each watched before libxml2 gets it: a document
+ * declaring entities (or holding a DOCTYPE) is refused before the parser sees the declaration, as
+ * fface_xml_refuse_dtd does for a document in memory, without holding the file. */
+struct file_feed {
+    FILE *fp;
+    const char *name;
+    struct fface_dtd_watch watch;
+    size_t total;
+    int refused;              /* reading stopped; why says why */
+    fface_error why;
+};
+
+static int feed_stop(struct file_feed *f, int code, const char *message)
+{
+    f->refused = 1;
+    fface_error_set(&f->why, code, f->name, 0, 0, "%s", message);
+    return -1;
+}
+
+static int feed_read(void *ctx, char *buf, int len)
+{
+    struct file_feed *f = ctx;
+    if (f->refused)
+        return -1;
+    size_t n = len > 0 ? fread(buf, 1, (size_t)len, f->fp) : 0;
+    if (n == 0 && ferror(f->fp))
+        return feed_stop(f, FFACE_EIO, "read error");
+    f->total += n;
+    if (f->total > FFACE_XML_MAX_BYTES) {
+        char message[64];
+        snprintf(message, sizeof message, "file larger than %u bytes", (unsigned)FFACE_XML_MAX_BYTES);
+        return feed_stop(f, FFACE_ERANGE, message);
+    }
+    fface_xml_dtd_watch(&f->watch, buf, n);
+    if (f->watch.entity_line || f->watch.doctype_line) {
+        /* libxml2 gets none of this piece; after a DOCTYPE the rest is only watched, for an entity
+         * declaration (the worse news, reported first). */
+        char rest[4096];
+        size_t m;
+        while (!f->watch.entity_line && (m = fread(rest, 1, sizeof rest, f->fp)) > 0)
+            fface_xml_dtd_watch(&f->watch, rest, m);
+        f->refused = 1;
+        fface_xml_dtd_verdict(&f->watch, f->name, 0, &f->why);
+        return -1;
+    }
+    return (int)n;
+}
+
+/* Where a document comes from: memory (data, len) or a file (feed). */
+struct source {
+    const char *data;
+    size_t len;
+    struct file_feed *feed;
+};
+
+static xmlTextReaderPtr open_reader(const struct source *src, const char *name)
+{
+    if (src->feed)
+        return xmlReaderForIO(feed_read, NULL, src->feed, name, NULL, FFACE_XML_OPTIONS);
+    return xmlReaderForMemory(src->data, (int)src->len, name, NULL, FFACE_XML_OPTIONS);
+}
+
+/* What went wrong, weightiest first (see the file's header); ret is read_all's. */
+static int outcome(const struct stream *st, const struct source *src, int ret, int valid, fface_error *err)
 {
     const struct fface_xml_report *report = &st->report;
-    st->r = xmlReaderForMemory(data, (int)len, st->file, NULL, FFACE_XML_OPTIONS);
-    if (!st->r)
-        return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "out of memory");
-    /* The handler first, so that the validation context the schema brings reports to it too. */
-    xmlTextReaderSetStructuredErrorHandler(st->r, stream_collect, st);
-    if (xmlTextReaderRelaxNGSetSchema(st->r, schema) != 0) {
-        xmlFreeTextReader(st->r);
-        return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "cannot set up validation");
+    if (src->feed && src->feed->refused) {
+        if (err)
+            *err = src->feed->why;
+        return src->feed->why.code;
     }
-    xmlTextReaderSetStructuredErrorHandler(st->r, stream_collect, st);
-    int ret = read_all(st);
-    int valid = xmlTextReaderIsValid(st->r) == 1;
-    xmlFreeTextReader(st->r);
-    st->r = NULL;
-    if (ret != 0 && blank(data, len))
+    if (ret != 0 && (src->feed ? !src->feed->watch.nonblank : blank(src->data, src->len)))
         return fface_error_set(err, FFACE_EPARSE, st->file, 1, 0, "Document is empty");
     if (ret != 0) {
         const struct fface_xml_error *k = &report->malformed;
@@ -550,14 +604,29 @@ static int stream_document(struct stream *st, const char *data, size_t len, xmlR
     return FFACE_OK;
 }
 
-int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,
-                              fface_error *err)
+/* Stream the document through a validating reader into st->lib; the report gathers libxml2's errors. */
+static int stream_document(struct stream *st, const struct source *src, xmlRelaxNGPtr schema, fface_error *err)
 {
-    *lib = NULL;
-    if (!name)
-        name = "<memory>";
-    if (fface_xml_refuse_dtd(data, len, name, 0, err))
-        return err ? err->code : FFACE_EPARSE;
+    st->r = open_reader(src, st->file);
+    if (!st->r)
+        return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "out of memory");
+    /* The handler first, so that the validation context the schema brings reports to it too. */
+    xmlTextReaderSetStructuredErrorHandler(st->r, stream_collect, st);
+    if (xmlTextReaderRelaxNGSetSchema(st->r, schema) != 0) {
+        xmlFreeTextReader(st->r);
+        st->r = NULL;
+        return fface_error_set(err, FFACE_ENOMEM, st->file, 0, 0, "cannot set up validation");
+    }
+    xmlTextReaderSetStructuredErrorHandler(st->r, stream_collect, st);
+    int ret = read_all(st);
+    int valid = xmlTextReaderIsValid(st->r) == 1;
+    xmlFreeTextReader(st->r);
+    st->r = NULL;
+    return outcome(st, src, ret, valid, err);
+}
+
+static int load(const struct source *src, const char *name, fface_library **lib, fface_error *err)
+{
     xmlRelaxNGPtr schema;
     int rc = fface_xml_schema_load(SCHEMA, &schema, err);
     if (rc)
@@ -575,7 +644,7 @@ int fface_library_load_memory(const char *data, size_t len, const char *name, ff
         void *saved_generic_ctx = xmlGenericErrorContext;
         xmlSetStructuredErrorFunc(&st, stream_collect);
         xmlSetGenericErrorFunc(NULL, drop_generic);
-        rc = stream_document(&st, data, len, schema, err);
+        rc = stream_document(&st, src, schema, err);
         xmlSetGenericErrorFunc(saved_generic_ctx, saved_generic);
         xmlSetStructuredErrorFunc(saved_ctx, saved);
     }
@@ -593,16 +662,28 @@ int fface_library_load_memory(const char *data, size_t len, const char *name, ff
     return FFACE_OK;
 }
 
+int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,
+                              fface_error *err)
+{
+    *lib = NULL;
+    if (!name)
+        name = "<memory>";
+    if (fface_xml_refuse_dtd(data, len, name, 0, err))
+        return err ? err->code : FFACE_EPARSE;
+    struct source src = {data, len, NULL};
+    return load(&src, name, lib, err);
+}
+
 int fface_library_load(const char *path, fface_library **lib, fface_error *err)
 {
-    char *data;
-    size_t len;
     *lib = NULL;
-    int rc = fface_xml_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface_library_load_memory(data, len, path, lib, err);
-    free(data);
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot open: %s", strerror(errno));
+    struct file_feed feed = {.fp = fp, .name = path};
+    struct source src = {NULL, 0, &feed};
+    int rc = load(&src, path, lib, err);
+    fclose(fp);
     return rc;
 }
 

@@ -289,17 +289,74 @@ static void test_lines_beyond_65535(void **state)
     };
     const int codes[] = {FFACE_ERANGE, FFACE_EINVAL, FFACE_ESCHEMA};
     for (int k = 0; k < 3; k++) {
-        size_t cap = 8u << 20, len = 0;
+        size_t cap = 4u << 20, len = 0;
         char *doc = malloc(cap);
         len += (size_t)snprintf(doc + len, cap - len, "<library name='x'>\n");
         for (long line = 2; line < target - 1; line++)   /* an expression a line, then 'a' */
-            len += (size_t)snprintf(doc + len, cap - len, "<expression name='e%ld'><fap num='3' value='1'/></expression>\n",
-                                    line);
+            len += (size_t)snprintf(doc + len, cap - len, "<expression name='e%ld'/>\n", line);
         len += (size_t)snprintf(doc + len, cap - len, "<expression name='a'>\n%s\n</expression>\n</library>\n",
                                 errors[k][0]);
         check_error(doc, codes[k], target, errors[k][1]);
         free(doc);
     }
+}
+
+/* fface_library_load reads a file in pieces; report what load_memory reports for the same bytes. */
+static void check_file_error(const char *text, size_t len, int code, long line, const char *message)
+{
+    char path[256];
+    fface_test_tmpfile(text, len, path, sizeof path);
+    fface_library *lib = NULL;
+    fface_error err;
+    assert_int_equal(fface_library_load(path, &lib, &err), code);
+    unlink(path);
+    assert_null(lib);
+    assert_string_equal(err.file, path);
+    assert_int_equal(err.line, line);
+    if (!strstr(err.message, message))
+        fail_msg("message '%s' lacks '%s'", err.message, message);
+}
+
+/* Entity declarations and DOCTYPEs are refused before libxml2 sees them when the file is read in
+ * pieces too, wherever the declaration falls relative to the pieces libxml2 asks for (4000 bytes). */
+static void test_file_refuses_dtd_in_every_piece(void **state)
+{
+    (void)state;
+    static char doc[12000];
+    for (int at = 3980; at <= 4020; at++) {
+        memset(doc, ' ', sizeof doc);
+        memcpy(doc, "<?xml version='1.0'?>\n", 22);
+        doc[100] = '\n';   /* the DOCTYPE on line 3 */
+        memcpy(doc + at, "<!DOCTYPE library [<!ENTITY a 'x'>]>", 36);
+        size_t len = (size_t)at + 36;
+        len += (size_t)snprintf(doc + len, sizeof doc - len, "\n<library name='&a;'/>\n");
+        check_file_error(doc, len, FFACE_EPARSE, 3, "entity declarations are not allowed");
+    }
+    /* A DOCTYPE early, the entity declaration pieces later: the declaration is still what is said. */
+    memset(doc, '\n', sizeof doc);
+    memcpy(doc, "<!DOCTYPE library [", 19);
+    memcpy(doc + 9000, "<!ENTITY a 'x'>]><library name='x'/>", 36);
+    check_file_error(doc, 9036, FFACE_EPARSE, 9000 - 19 + 1, "entity declarations are not allowed");
+    const char doctype[] = "<?xml version='1.0'?>\n\n<!DOCTYPE library SYSTEM 'http://example.com/x.dtd'>\n<library name='x'/>";
+    check_file_error(doctype, strlen(doctype), FFACE_EPARSE, 3, "a DOCTYPE is not allowed");
+    check_file_error(" \n\n ", 4, FFACE_EPARSE, 1, "Document is empty");
+    const char invalid[] = "<library name='x'>\n<fap/>\n</library>";
+    check_file_error(invalid, strlen(invalid), FFACE_ESCHEMA, 2, "<fap> lacks the required attribute 'num'");
+}
+
+/* A file beyond FFACE_XML_MAX_BYTES is refused once that much has been read. */
+static void test_file_too_large(void **state)
+{
+    (void)state;
+    /* Comments, well-formed all the way: libxml2's own limit on one text node (10 MB) stays away. */
+    static const char comment[] = "<!-- a comment of sixty-four bytes, over and over and over. -->\n";
+    size_t len = FFACE_XML_MAX_BYTES + 64;
+    char *doc = malloc(len);
+    memcpy(doc, "<library name='x'>", 18);
+    for (size_t at = 18; at < len; at += 64)
+        memcpy(doc + at, comment, at + 64 <= len ? 64 : len - at);
+    check_file_error(doc, len, FFACE_ERANGE, 0, "file larger than");
+    free(doc);
 }
 
 static void test_hostile_inputs(void **state)
@@ -425,6 +482,8 @@ int main(void)
         cmocka_unit_test(test_reader_errors),
         cmocka_unit_test(test_streaming_precedence),
         cmocka_unit_test(test_lines_beyond_65535),
+        cmocka_unit_test(test_file_refuses_dtd_in_every_piece),
+        cmocka_unit_test(test_file_too_large),
         cmocka_unit_test(test_hostile_inputs),
         cmocka_unit_test(test_never_prints),
         cmocka_unit_test(test_add_find_and_free),
