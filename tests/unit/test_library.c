@@ -318,12 +318,14 @@ static void check_file_error(const char *text, size_t len, int code, long line, 
 }
 
 /* Entity declarations and DOCTYPEs are refused before libxml2 sees them when the file is read in
- * pieces too, wherever the declaration falls relative to the pieces libxml2 asks for (4000 bytes). */
+ * pieces too, wherever a declaration falls relative to the pieces libxml2's reader asks for (4 bytes,
+ * then 4096 at a time, in libxml2 2.9: pieces end at 4, 4100, 8196...): the loop puts "<!DOCTYPE"
+ * (at) and "<!ENTITY" (at + 19) across the end at 4100, and the file after it starts across 4. */
 static void test_file_refuses_dtd_in_every_piece(void **state)
 {
     (void)state;
     static char doc[12000];
-    for (int at = 3980; at <= 4020; at++) {
+    for (int at = 4060; at <= 4105; at++) {
         memset(doc, ' ', sizeof doc);
         memcpy(doc, "<?xml version='1.0'?>\n", 22);
         doc[100] = '\n';   /* the DOCTYPE on line 3 */
