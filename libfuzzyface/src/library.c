@@ -123,27 +123,49 @@ void fface_xml_collect(void *ctx, xmlErrorPtr e)
         keep_error(&r->malformed, e);
 }
 
-void fface_xml_dtd_watch(struct fface_dtd_watch *w, const char *data, size_t len)
+/* Lines and non-blank bytes of data[from, to), which holds no '<'. */
+static void watch_plain(struct fface_dtd_watch *w, const char *data, size_t from, size_t to)
+{
+    for (const char *p = data + from, *end = data + to; (p = memchr(p, '\n', (size_t)(end - p))); p++)
+        w->line++;
+    for (size_t i = from; !w->nonblank && i < to; i++)
+        w->nonblank = data[i] != ' ' && data[i] != '\t' && data[i] != '\n' && data[i] != '\r';
+}
+
+/* One byte while a match may be under way. */
+static void watch_byte(struct fface_dtd_watch *w, char c)
 {
     static const char *const needles[2] = {"<!ENTITY", "<!DOCTYPE"};
+    for (int k = 0; k < 2; k++) {
+        /* A mismatch restarts the match, at 1 when c is the '<' both needles start with (neither
+         * holds another '<', so no longer restart is possible). */
+        size_t m = c == needles[k][w->matched[k]] ? w->matched[k] + 1 : c == '<';
+        if (!needles[k][m]) {
+            long *at = k == 0 ? &w->entity_line : &w->doctype_line;
+            if (!*at)
+                *at = w->line;
+            m = 0;
+        }
+        w->matched[k] = m;
+    }
+    w->line += c == '\n';
+    w->nonblank |= c != ' ' && c != '\t' && c != '\n' && c != '\r';
+}
+
+void fface_xml_dtd_watch(struct fface_dtd_watch *w, const char *data, size_t len)
+{
     if (w->line == 0)
         w->line = 1;
     for (size_t i = 0; i < len; i++) {
-        char c = data[i];
-        for (int k = 0; k < 2; k++) {
-            /* A mismatch restarts the match, at 1 when c is the '<' both needles start with (neither
-             * holds another '<', so no longer restart is possible). */
-            size_t m = c == needles[k][w->matched[k]] ? w->matched[k] + 1 : c == '<';
-            if (!needles[k][m]) {
-                long *at = k == 0 ? &w->entity_line : &w->doctype_line;
-                if (!*at)
-                    *at = w->line;
-                m = 0;
-            }
-            w->matched[k] = m;
+        if (!w->matched[0] && !w->matched[1]) {
+            /* Nothing under way: what comes before the next '<' cannot start a match. */
+            const char *lt = memchr(data + i, '<', len - i);
+            size_t next = lt ? (size_t)(lt - data) : len;
+            watch_plain(w, data, i, next);
+            if ((i = next) == len)
+                break;
         }
-        w->line += c == '\n';
-        w->nonblank |= c != ' ' && c != '\t' && c != '\n' && c != '\r';
+        watch_byte(w, data[i]);
     }
 }
 

@@ -535,6 +535,32 @@ static int feed_stop(struct file_feed *f, int code, const char *message)
     return -1;
 }
 
+static int feed_too_large(struct file_feed *f)
+{
+    char message[64];
+    snprintf(message, sizeof message, "file larger than %u bytes", (unsigned)FFACE_XML_MAX_BYTES);
+    return feed_stop(f, FFACE_ERANGE, message);
+}
+
+/* Watch the rest of the file without giving it to libxml2: after a DOCTYPE, for an entity
+ * declaration (the worse news, reported first), and when libxml2 has stopped at an error, for a
+ * declaration (reported before any parse error, as for a document in memory). */
+static void feed_drain(struct file_feed *f)
+{
+    char rest[4096];
+    size_t m;
+    while (!f->refused && !f->watch.entity_line && (m = fread(rest, 1, sizeof rest, f->fp)) > 0) {
+        if ((f->total += m) > FFACE_XML_MAX_BYTES)
+            feed_too_large(f);
+        else
+            fface_xml_dtd_watch(&f->watch, rest, m);
+    }
+    if (!f->refused && ferror(f->fp))
+        feed_stop(f, FFACE_EIO, "read error");
+    if (!f->refused && fface_xml_dtd_verdict(&f->watch, f->name, 0, &f->why))
+        f->refused = 1;
+}
+
 static int feed_read(void *ctx, char *buf, int len)
 {
     struct file_feed *f = ctx;
@@ -543,22 +569,12 @@ static int feed_read(void *ctx, char *buf, int len)
     size_t n = len > 0 ? fread(buf, 1, (size_t)len, f->fp) : 0;
     if (n == 0 && ferror(f->fp))
         return feed_stop(f, FFACE_EIO, "read error");
-    f->total += n;
-    if (f->total > FFACE_XML_MAX_BYTES) {
-        char message[64];
-        snprintf(message, sizeof message, "file larger than %u bytes", (unsigned)FFACE_XML_MAX_BYTES);
-        return feed_stop(f, FFACE_ERANGE, message);
-    }
+    if ((f->total += n) > FFACE_XML_MAX_BYTES)
+        return feed_too_large(f);
     fface_xml_dtd_watch(&f->watch, buf, n);
     if (f->watch.entity_line || f->watch.doctype_line) {
-        /* libxml2 gets none of this piece; after a DOCTYPE the rest is only watched, for an entity
-         * declaration (the worse news, reported first). */
-        char rest[4096];
-        size_t m;
-        while (!f->watch.entity_line && (m = fread(rest, 1, sizeof rest, f->fp)) > 0)
-            fface_xml_dtd_watch(&f->watch, rest, m);
-        f->refused = 1;
-        fface_xml_dtd_verdict(&f->watch, f->name, 0, &f->why);
+        /* libxml2 gets none of this piece. */
+        feed_drain(f);
         return -1;
     }
     return (int)n;
@@ -582,6 +598,8 @@ static xmlTextReaderPtr open_reader(const struct source *src, const char *name)
 static int outcome(const struct stream *st, const struct source *src, int ret, int valid, fface_error *err)
 {
     const struct fface_xml_report *report = &st->report;
+    if (src->feed && ret != 0)
+        feed_drain(src->feed);
     if (src->feed && src->feed->refused) {
         if (err)
             *err = src->feed->why;

@@ -341,6 +341,11 @@ static void test_file_refuses_dtd_in_every_piece(void **state)
     check_file_error(doc, 9036, FFACE_EPARSE, 9000 - 19 + 1, "entity declarations are not allowed");
     const char doctype[] = "<?xml version='1.0'?>\n\n<!DOCTYPE library SYSTEM 'http://example.com/x.dtd'>\n<library name='x'/>";
     check_file_error(doctype, strlen(doctype), FFACE_EPARSE, 3, "a DOCTYPE is not allowed");
+    /* libxml2 stops at the stray 'x' long before the declaration: it is still found and reported. */
+    memset(doc, ' ', sizeof doc);
+    memcpy(doc, "x\n", 2);
+    memcpy(doc + 9000, "<!ENTITY a 'x'>", 15);
+    check_file_error(doc, 9015, FFACE_EPARSE, 2, "entity declarations are not allowed");
     check_file_error(" \n\n ", 4, FFACE_EPARSE, 1, "Document is empty");
     const char invalid[] = "<library name='x'>\n<fap/>\n</library>";
     check_file_error(invalid, strlen(invalid), FFACE_ESCHEMA, 2, "<fap> lacks the required attribute 'num'");
@@ -350,15 +355,28 @@ static void test_file_refuses_dtd_in_every_piece(void **state)
 static void test_file_too_large(void **state)
 {
     (void)state;
-    /* Comments, well-formed all the way: libxml2's own limit on one text node (10 MB) stays away. */
-    static const char comment[] = "<!-- a comment of sixty-four bytes, over and over and over. -->\n";
-    size_t len = FFACE_XML_MAX_BYTES + 64;
-    char *doc = malloc(len);
-    memcpy(doc, "<library name='x'>", 18);
-    for (size_t at = 18; at < len; at += 64)
-        memcpy(doc + at, comment, at + 64 <= len ? 64 : len - at);
-    check_file_error(doc, len, FFACE_ERANGE, 0, "file larger than");
-    free(doc);
+    /* Well-formed all the way, in 1 KB units of an element and a comment (an element now and then
+     * lets libxml2's push parser drop what it has parsed; comments alone it keeps). The second
+     * 'a' is a duplicate: the size is still what is reported, as the weightier problem. */
+    static char block[1 << 16];
+    memset(block, ' ', sizeof block);
+    for (size_t at = 0; at < sizeof block; at += 1024) {
+        memcpy(block + at, "<expression name='a'/><!--", 26);
+        memcpy(block + at + 1020, "-->\n", 4);
+    }
+    char path[256];
+    fface_test_tmpfile("<library name='x'>", 18, path, sizeof path);
+    FILE *fp = fopen(path, "ab");
+    assert_non_null(fp);
+    for (size_t n = 0; n <= FFACE_XML_MAX_BYTES; n += sizeof block)
+        assert_int_equal(fwrite(block, 1, sizeof block, fp), sizeof block);
+    fclose(fp);
+    fface_library *lib = NULL;
+    fface_error err;
+    assert_int_equal(fface_library_load(path, &lib, &err), FFACE_ERANGE);
+    unlink(path);
+    assert_null(lib);
+    assert_non_null(strstr(err.message, "file larger than"));
 }
 
 static void test_hostile_inputs(void **state)
