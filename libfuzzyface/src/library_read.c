@@ -413,7 +413,7 @@ static int end_element(struct stream *st, enum elem which)
     }
 }
 
-/* ---- The loop ---- */
+/* ---- libxml2's errors ---- */
 
 /* libxml2's push parser, which the reader drives, prints some errors (an encoding failure inside
  * xmlParseChunk) through the generic handler rather than the structured one: they are dropped here,
@@ -475,6 +475,8 @@ static int blank(const char *data, size_t len)
             return 0;
     return 1;
 }
+
+/* ---- The loop ---- */
 
 /* Handle the node the reader is on: a start tag now, an end (or an empty element's end) one read
  * later, text as it comes. */
