@@ -431,7 +431,7 @@ static size_t heap_pop(const fface_engine_workspace *ws, bool hi, size_t *h, siz
 static void activate_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
     /* the scan as data flow, not branches (which rule is the extreme one varies from input to
-     * input): best is a placeholder until a rule is taken */
+     * input): best holds the first rule until a rule is taken */
     bool hi = b->activation == ACT_HIGHEST, none = true;
     size_t best = b->first_rule;
     double bd = 0.0;

@@ -19,25 +19,10 @@
 #endif
 
 #include "fuzzyface/complex.h"
+#include "bench_clock.h"
 #include "fuzzyface/face.h"
 
 #define NEXPR 100
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* CPU time of the whole process (all threads): on a shared machine the wall-clock rate of a
- * parallel run depends on the other load, the rate per CPU-second does not. */
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* 100 expressions: the library's own, then blends w*a + (1-w)*b of two random library expressions
  * (GSL RNG, fixed seed), so that similarity vectors and rule degrees vary as in real libraries. */
@@ -73,7 +58,7 @@ static double run_direct(const fface_complex *ctx, const fface_library *lib, con
                          int nthreads, long *count)
 {
     long n = 0;
-    double t0 = now();
+    double t0 = bench_wall_seconds();
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp parallel num_threads(nthreads) reduction(+ : n)
 #endif
@@ -90,7 +75,7 @@ static double run_direct(const fface_complex *ctx, const fface_library *lib, con
         fface_complex_result_free(res);
         fface_complex_workspace_free(ws);
     }
-    double dt = now() - t0;
+    double dt = bench_wall_seconds() - t0;
     *count = n;
     return dt;
 }
@@ -100,7 +85,7 @@ static double run_profiles(const fface_complex *ctx, const fface_library *lib, c
 {
     fface_complex_profile *prof = malloc(lib->n * sizeof *prof);
     long n = 0;
-    double t0 = now();
+    double t0 = bench_wall_seconds();
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp parallel num_threads(nthreads) reduction(+ : n)
 #endif
@@ -123,7 +108,7 @@ static double run_profiles(const fface_complex *ctx, const fface_library *lib, c
         fface_complex_result_free(res);
         fface_complex_workspace_free(ws);
     }
-    double dt = now() - t0;
+    double dt = bench_wall_seconds() - t0;
     free(prof);
     *count = n;
     return dt;
@@ -137,13 +122,13 @@ typedef struct rate {
 
 #define RATE(call, min_time, out)                                                                 \
     do {                                                                                          \
-        double total = 0, c0 = cpu_now();                                                         \
+        double total = 0, c0 = bench_cpu_seconds();                                                         \
         long made = 0, c;                                                                         \
         while (total < (min_time)) {                                                              \
             total += (call);                                                                      \
             made += c;                                                                            \
         }                                                                                         \
-        double cpu = cpu_now() - c0;                                                              \
+        double cpu = bench_cpu_seconds() - c0;                                                              \
         (out) = (rate){(double)made / total, (double)made / cpu, cpu / total};                   \
     } while (0)
 

@@ -19,24 +19,9 @@
 #include <omp.h>
 #endif
 
+#include "bench_clock.h"
 #include "fuzzyface/face.h"
 #include "fuzzyface/similarity.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* CPU time of the whole process (all threads): on a shared machine, pairs per CPU-second say what
- * the code costs when wall time says how busy the machine was. */
-static double cpu_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static double maxrss_mb(void)
 {
@@ -154,12 +139,12 @@ static double run(const fface_library *lib, const fface_expr **ptr, size_t nrows
                   sink *s, double *cpu)
 {
     fface_error err;
-    double t0 = now(), c0 = cpu_now();
+    double t0 = bench_wall_seconds(), c0 = bench_cpu_seconds();
     int status = fface_similarity_matrix(ptr, nrows, ptr, lib->n, o, NULL, threads, on_row, s, &err);
     if (status != FFACE_OK)
         die(err.message);
-    *cpu = cpu_now() - c0;
-    return now() - t0;
+    *cpu = bench_cpu_seconds() - c0;
+    return bench_wall_seconds() - t0;
 }
 
 int main(int argc, char **argv)
@@ -191,9 +176,9 @@ int main(int argc, char **argv)
     if (fface_ranges_load("greta2007", &greta, &err) != FFACE_OK)
         die(err.message);
     uint64_t *masks = malloc((size_t)n * sizeof *masks);
-    double t0 = now();
+    double t0 = bench_wall_seconds();
     fface_library *lib = synthetic((size_t)n, &greta, masks);
-    double t_build = now() - t0;
+    double t_build = bench_wall_seconds() - t0;
     double rss_lib = maxrss_mb();
     if (save) {
         FILE *fp = fopen(save, "w");
