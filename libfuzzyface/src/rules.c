@@ -370,14 +370,9 @@ static void block_degrees(const fface_engine *e, fface_engine_workspace *ws, con
 {
     const rules_rule *r = &e->rules[b->first_rule];
     double *deg = ws->rule_degree + b->first_rule;
-    for (size_t i = 0; i < b->nrules; i++) {
-        if (r[i].chain) {
-            ws->rule_fired[b->first_rule + i] = false;
-            deg[i] = r[i].weight * chain_degree(&r[i], ws->mcache);
-        } else {
-            activate_rule(e, ws, b->first_rule + i, b);
-        }
-    }
+    memset(ws->rule_fired + b->first_rule, 0, b->nrules * sizeof *ws->rule_fired);
+    for (size_t i = 0; i < b->nrules; i++)
+        deg[i] = r[i].chain ? r[i].weight * chain_degree(&r[i], ws->mcache) : activate_rule(e, ws, b->first_rule + i, b);
 }
 
 /* The degree of rule ri of block b, computed now unless block_degrees did. */
@@ -481,8 +476,30 @@ static bool threshold_passes(const rules_block *b, double d)
     }
 }
 
+/* First 1 / Last 1 on a block that reads no output (every degree is computed already): the
+ * first rule in scan order whose degree is positive and at least the threshold (within macheps)
+ * fires, and nothing after it. This is activate_block's general scan stopped at its first trigger,
+ * with the same tests in the same order, so the same rule fires; only the per-rule dispatch on
+ * the activation kind is gone. */
+static void activate_first_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
+{
+    const double *deg = ws->rule_degree + b->first_rule;
+    bool last = b->activation == ACT_LAST;
+    for (size_t i = 0; i < b->nrules; i++) {
+        size_t k = last ? b->nrules - 1 - i : i;
+        if (rules_is_positive(deg[k]) && rules_is_ge_num(deg[k], b->act_threshold)) {
+            trigger(e, ws, b->first_rule + k, b);
+            return;
+        }
+    }
+}
+
 static void activate_block(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
+    if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && b->act_count == 1 && !b->reads_outputs) {
+        activate_first_one(e, ws, b);
+        return;
+    }
     if (b->activation == ACT_HIGHEST || b->activation == ACT_LOWEST) {
         activate_ranked(e, ws, b);
         return;
@@ -539,7 +556,8 @@ static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, 
     const rules_var *v = &e->outputs[j];
     if (!v->enabled)
         return;
-    if (isfinite(ws->value[j]))
+    /* the last finite value is read only by lock-previous */
+    if (v->lock_previous && isfinite(ws->value[j]))
         ws->previous[j] = ws->value[j];
     double result;
     if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE && v->all_constant)
