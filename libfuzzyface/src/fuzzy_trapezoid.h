@@ -39,25 +39,27 @@ static inline double abs_integral(double e0, double e1)
  * the four cut ends are linear in t, the lo rising and the hi falling, so L is non-increasing and
  * positive exactly on [0, T), where T is the first t at which hiA meets loB or hiB meets loA (or 1).
  * On [0, T], min and max of two linear functions integrate as (f + g)/2 -/+ |f - g|/2, and |f - g|
- * is linear. Abscissae are taken relative to a1 so that large FAP values lose no digits. Typical
- * pairs cost one division or none. */
+ * is linear. Abscissae are taken relative to a1 so that large FAP values lose no digits.
+ * The cut ends of the taller set at level alpha move by its slopes times k = hm / hM. Rather than
+ * divide for k before T can be found, every length is multiplied by hM, which leaves T unchanged:
+ * a slope times k hM is the slope times the other set's height (k hM = hA hB / h), so the
+ * multiplication needs no quotient, and the result, in lengths times hM, is multiplied by k at the
+ * end, whose division then runs beside the rest instead of before it (on the "mixed" workload of
+ * bench_fuzzy, 49-50 -> 57 M pairs/s). The products cannot overflow (heights are at most 1), and
+ * where they underflow the area itself, the height times a length, is as small. Typical pairs cost
+ * the division for k (exactly 1 for equal heights) and no other. */
 static inline double trapezoid_intersection(const fface_point *A, const fface_point *B)
 {
     double a1 = A[0].x, d1 = A[3].x - a1, a2 = B[0].x - a1, d2 = B[3].x - a1;
-    double e1 = d1 - a2, e2 = d2;   /* hiA - loB and hiB - loA at t = 0 */
-    if (!(e1 > 0 && e2 > 0))
+    if (!(d1 - a2 > 0 && d2 > 0))
         return 0;   /* the supports at most touch */
-    /* Scale the taller set's slopes to the common height: one division, and none for equal heights
-     * (the lower set's factor is exactly 1). */
-    double ha = A[1].mu, hb = B[1].mu, hm = ha, ka = 1, kb = 1;
-    if (ha < hb)
-        kb = ha / hb;
-    else if (hb < ha) {
-        hm = hb;
-        ka = hb / ha;
-    }
-    double ua = (A[1].x - A[0].x) * ka, va = (A[3].x - A[2].x) * ka;
-    double ub = (B[1].x - B[0].x) * kb, vb = (B[3].x - B[2].x) * kb;
+    double ha = A[1].mu, hb = B[1].mu, hM = max2(ha, hb), k = min2(ha, hb) / hM;
+    double ua = (A[1].x - A[0].x) * hb, va = (A[3].x - A[2].x) * hb;
+    double ub = (B[1].x - B[0].x) * ha, vb = (B[3].x - B[2].x) * ha;
+    d1 *= hM;
+    a2 *= hM;
+    d2 *= hM;
+    double e1 = d1 - a2, e2 = d2;   /* hiA - loB and hiB - loA at t = 0 */
     double t = 1, s1 = va + ub, s2 = vb + ua;
     if (e1 < s1)
         t = e1 / s1;
@@ -67,7 +69,7 @@ static inline double trapezoid_intersection(const fface_point *A, const fface_po
     /* Means of four terms are summed in quarters, so that they cannot overflow. */
     double top = 0.25 * d1 + 0.25 * d2 + 0.25 * hia + 0.25 * hib - 0.5 * abs_integral(d1 - d2, hia - hib);
     double bottom = 0.25 * a2 + 0.25 * loa + 0.25 * lob + 0.5 * abs_integral(-a2, loa - lob);
-    return hm * t * max2(top - bottom, 0);
+    return k * t * max2(top - bottom, 0);
 }
 
 /* The shape every constructor writes, (a,0) (b,h) (c,h) (d,0); tested with & rather than && so that
