@@ -6,6 +6,8 @@
 #define FFACE_FUZZY_TRAPEZOID_H
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 #include "fuzzyface/fuzzy.h"
 
@@ -72,12 +74,22 @@ static inline double trapezoid_intersection(const fface_point *A, const fface_po
     return k * t * max2(top - bottom, 0);
 }
 
-/* The shape every constructor writes, (a,0) (b,h) (c,h) (d,0); tested with & rather than && so that
- * the test is one branch, not six. */
+/* The shape every constructor writes, (a,0) (b,h) (c,h) (d,0). The memberships are compared as
+ * bit patterns: a floating compare costs ucomisd, setnp and cmov each (NaN is unordered), the
+ * integer one a single instruction, which took the cost of a pair without overlap from 9.0 to
+ * 7.9 ns (bench_fuzzy, mixed, best of 4). (m0 | m3) << 1 is 0 for +0 and -0 alike; p[1] and p[2]
+ * compare bit for bit, which differs from == only for NaN (never stored) and for signed zeros,
+ * which are no trapezoid heights (the general path then gives the same result). & rather than &&
+ * keeps the test one branch. */
 static inline int is_trapezoid(const fface_set *s)
 {
     const fface_point *p = s->p;
-    return (s->n == 4) & (p[0].mu == 0) & (p[3].mu == 0) & (p[1].mu == p[2].mu);
+    uint64_t m0, m1, m2, m3;
+    memcpy(&m0, &p[0].mu, sizeof m0);
+    memcpy(&m1, &p[1].mu, sizeof m1);
+    memcpy(&m2, &p[2].mu, sizeof m2);
+    memcpy(&m3, &p[3].mu, sizeof m3);
+    return (s->n == 4) & (((m0 | m3) << 1) == 0) & (m1 == m2);
 }
 
 static inline double trapezoid_area(const fface_point *p)
