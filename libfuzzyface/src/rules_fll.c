@@ -474,6 +474,11 @@ static int parse_term(parser *p, long col, rules_var *v)
         return nomem(p);
     rc = read_term_params(p, t);
     t->ramp_dir = rules_is_eq(t->p[0], t->p[1]) ? 0 : rules_is_lt(t->p[0], t->p[1]) ? 1 : -1;
+    if (rc == 0 && (t->kind == TERM_RECTANGLE || t->kind == TERM_RAMP))
+        for (int i = 0; i < 2; i++) {
+            t->tol_ge[i] = rules_tol_bound(t->p[i]);
+            t->tol_le[i] = -rules_tol_bound(-t->p[i]);
+        }
     return rc ? rc : check_order(p, t);
 }
 

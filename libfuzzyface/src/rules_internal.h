@@ -59,6 +59,10 @@ typedef struct rules_term {
     double height;    /* 1 unless given */
     bool has_height;
     int ramp_dir;     /* Ramp: fuzzylite's tests of start against end, made once: 0 equal, 1 rising, -1 falling */
+    /* Rectangle and Ramp: the tolerant comparisons of x with p[i] as plain ones (rules_tol_bound):
+     * x > p[i] or within macheps of it  <=>  x >= tol_ge[i];
+     * x < p[i] or within macheps of it  <=>  x <= tol_le[i]. */
+    double tol_ge[2], tol_le[2];
     double *xy;       /* Discrete: x0 y0 x1 y1 ...; Linear: coefficients */
     size_t nxy;       /* number of doubles in xy */
     long line, column;
@@ -325,32 +329,37 @@ static inline double rules_trapezoid(const rules_term *t, double x)
     return h * 0.0;
 }
 
+/* The smallest double x for which x > v or |x - v| < macheps (fuzzylite's tolerant x >= v), for
+ * v finite: that test is monotone in x (x - v rounds monotonically), so it holds exactly on
+ * [rules_tol_bound(v), +inf]. By symmetry the tolerant x <= v holds exactly on
+ * [-inf, -rules_tol_bound(-v)]. Computed once per term parameter (rules_terms.c). */
+double rules_tol_bound(double v);
+
+/* Ramp and Rectangle compare x with their (finite) parameters through tol_ge and tol_le, which
+ * give the results of fuzzylite's tolerant tests for every x, infinities included. */
 static inline double rules_ramp(const rules_term *t, double x)
 {
-    /* Ramp's parameters are finite */
     double s = t->p[0], e = t->p[1], h = t->height;
     if (t->ramp_dir == 0)
         return h * 0.0;
     if (t->ramp_dir > 0) {
-        if (x < s || rules_x_eq_finite(x, s))
+        if (x <= t->tol_le[0]) /* x < s or x == s within macheps */
             return h * 0.0;
-        if (x > e || rules_x_eq_finite(x, e))
+        if (x >= t->tol_ge[1]) /* x > e or x == e within macheps */
             return h * 1.0;
         return h * (x - s) / (e - s);
     }
-    if (x > s || rules_x_eq_finite(x, s))
+    if (x >= t->tol_ge[0])
         return h * 0.0;
-    if (x < e || rules_x_eq_finite(x, e))
+    if (x <= t->tol_le[1])
         return h * 1.0;
     return h * (s - x) / (s - e);
 }
 
 static inline double rules_rectangle(const rules_term *t, double x)
 {
-    /* Rectangle's parameters are finite */
     /* h * 1.0 or h * 0.0 as a product by the test's value: no branch on where x falls */
-    double s = t->p[0], e = t->p[1];
-    bool in = ((x > s) | rules_x_eq_finite(x, s)) & ((x < e) | rules_x_eq_finite(x, e));
+    bool in = (x >= t->tol_ge[0]) & (x <= t->tol_le[1]);
     return t->height * (double)in;
 }
 

@@ -6,6 +6,8 @@
 #include "rules_internal.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <string.h>
 
 /* The class functions below are called with an x that is not NaN (rules_term_membership tests
  * it first) and compare it with parameters that are not NaN (the parser rejects them), hence
@@ -152,6 +154,43 @@ static double smooth(const rules_term *t, double x)
     default:
         return gaussian_product(t, x);
     }
+}
+
+/* fuzzylite's tolerant x >= v (Op::isGE for x not NaN), for a finite v. */
+static bool tol_ge(double x, double v)
+{
+    return x > v || rules_x_eq_finite(x, v);
+}
+
+/* Doubles (not NaN) in order as integers, and back: -0 and +0 both map to 0. */
+static int64_t double_order(double x)
+{
+    int64_t i;
+    memcpy(&i, &x, sizeof i);
+    return i < 0 ? -(i & INT64_MAX) : i;
+}
+
+static double order_double(int64_t i)
+{
+    int64_t bits = i < 0 ? (-i) | INT64_MIN : i;
+    double x;
+    memcpy(&x, &bits, sizeof x);
+    return x;
+}
+
+double rules_tol_bound(double v)
+{
+    /* bisection over the doubles in order: the test fails at -inf and passes at v (the
+     * distance between the two is taken unsigned: it can exceed INT64_MAX) */
+    int64_t lo = double_order(-INFINITY), hi = double_order(v);
+    while ((uint64_t)hi - (uint64_t)lo > 1) {
+        int64_t mid = lo + (int64_t)(((uint64_t)hi - (uint64_t)lo) / 2);
+        if (tol_ge(order_double(mid), v))
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return order_double(hi);
 }
 
 double rules_term_membership(const rules_term *t, double x, const double *inputs, size_t ninputs)
