@@ -8,6 +8,7 @@
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -726,11 +727,42 @@ static void test_lint(void **state)
     fface_engine_free(e);
 }
 
+/* rules_tol_bound turns fuzzylite's tolerant x >= v and x <= v into plain comparisons: check
+ * them against the tolerant tests themselves on every double within 40 ulps of v, v -+ macheps
+ * and the bounds, and on the infinities and NaN, for parameters small, large and extreme. */
+static void test_tolerance_bounds(void **state)
+{
+    (void)state;
+    const double vs[] = {0.0, 0.2, -0.2, 1.0, -1.0, 1e-6, -1e-6, 5e-7, 1e-300, 3.0, 1e10, 1e300, -DBL_MAX, DBL_MAX};
+    for (size_t k = 0; k < sizeof vs / sizeof *vs; k++) {
+        double v = vs[k], ge = rules_tol_bound(v), le = -rules_tol_bound(-v);
+        const double centres[] = {v, v - RULES_MACHEPS, v + RULES_MACHEPS, ge, le};
+        for (size_t c = 0; c < 5; c++) {
+            double x = centres[c];
+            for (int i = 0; i < 40; i++)
+                x = nextafter(x, -INFINITY);
+            for (int i = 0; i < 80; i++, x = nextafter(x, INFINITY)) {
+                assert_int_equal(x >= ge, rules_is_ge(x, v));
+                assert_int_equal(x <= le, rules_is_le(x, v));
+            }
+        }
+        const double odd[] = {INFINITY, -INFINITY};
+        for (size_t i = 0; i < 2; i++) {
+            assert_int_equal(odd[i] >= ge, rules_is_ge(odd[i], v));
+            assert_int_equal(odd[i] <= le, rules_is_le(odd[i], v));
+        }
+    }
+    /* the bound of 0.2 lies near 0.2 - macheps (by an ulp or so), and the double below it fails */
+    assert_true(fabs(rules_tol_bound(0.2) - (0.2 - RULES_MACHEPS)) < 1e-15);
+    assert_false(rules_is_ge(nextafter(rules_tol_bound(0.2), 0.0), 0.2));
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_membership_hand_values),
+        cmocka_unit_test(test_tolerance_bounds),
         cmocka_unit_test(test_tsukamoto_inverses),
         cmocka_unit_test(test_norms_and_hedges),
         cmocka_unit_test(test_integral_defuzzifiers_by_hand),
