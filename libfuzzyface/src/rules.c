@@ -496,10 +496,6 @@ static void activate_first_one(const fface_engine *e, fface_engine_workspace *ws
 
 static void activate_block(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
-    if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && b->act_count == 1 && !b->reads_outputs) {
-        activate_first_one(e, ws, b);
-        return;
-    }
     if (b->activation == ACT_HIGHEST || b->activation == ACT_LOWEST) {
         activate_ranked(e, ws, b);
         return;
@@ -509,6 +505,10 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
             degree_of(e, ws, ri, b);
             trigger(e, ws, ri, b);
         }
+        return;
+    }
+    if ((b->activation == ACT_FIRST || b->activation == ACT_LAST) && b->act_count == 1 && !b->reads_outputs) {
+        activate_first_one(e, ws, b);
         return;
     }
     int activated = 0;
