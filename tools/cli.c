@@ -50,20 +50,17 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
     return CLI_USAGE;
 }
 
-int cli_out_open(cli_out *out, const char *path)
+/* Create out->tmp beside path with the mode a plain fopen would give; returns its descriptor or -1
+ * (message printed, out cleaned up). */
+static int create_temp_beside(cli_out *out, const char *path)
 {
-    memset(out, 0, sizeof *out);
-    if (!path || strcmp(path, "-") == 0) {
-        out->fp = stdout;
-        return CLI_OK;
-    }
     size_t n = strlen(path) + 16;
     out->path = malloc(strlen(path) + 1);
     out->tmp = malloc(n);
     if (!out->path || !out->tmp) {
         cli_out_abort(out);
         cli_error("out of memory");
-        return CLI_FAIL;
+        return -1;
     }
     strcpy(out->path, path);
     snprintf(out->tmp, n, "%s.tmpXXXXXX", path);
@@ -73,7 +70,7 @@ int cli_out_open(cli_out *out, const char *path)
         free(out->tmp);
         out->tmp = NULL;
         cli_out_abort(out);
-        return CLI_FAIL;
+        return -1;
     }
     /* mkstemp creates the file 0600; give the final file the mode a plain fopen would. */
     mode_t mask = umask(0);
@@ -82,8 +79,21 @@ int cli_out_open(cli_out *out, const char *path)
         cli_error("%s: cannot set the mode of the output: %s", path, strerror(errno));
         close(fd);
         cli_out_abort(out);
-        return CLI_FAIL;
+        return -1;
     }
+    return fd;
+}
+
+int cli_out_open(cli_out *out, const char *path)
+{
+    memset(out, 0, sizeof *out);
+    if (!path || strcmp(path, "-") == 0) {
+        out->fp = stdout;
+        return CLI_OK;
+    }
+    int fd = create_temp_beside(out, path);
+    if (fd < 0)
+        return CLI_FAIL;
     out->fp = fdopen(fd, "w");
     if (!out->fp) {
         close(fd);
@@ -91,6 +101,16 @@ int cli_out_open(cli_out *out, const char *path)
         cli_out_abort(out);
         return CLI_FAIL;
     }
+    return CLI_OK;
+}
+
+int cli_out_reserve(cli_out *out, const char *path)
+{
+    memset(out, 0, sizeof *out);
+    int fd = create_temp_beside(out, path);
+    if (fd < 0)
+        return CLI_FAIL;
+    close(fd);
     return CLI_OK;
 }
 
@@ -105,9 +125,12 @@ int cli_out_commit(cli_out *out)
         memset(out, 0, sizeof *out);
         return status;
     }
-    bool bad = ferror(out->fp) != 0;
-    bad |= fclose(out->fp) != 0;
-    out->fp = NULL;
+    bool bad = false;
+    if (out->fp) {   /* NULL after cli_out_reserve: another program wrote out->tmp */
+        bad = ferror(out->fp) != 0;
+        bad |= fclose(out->fp) != 0;
+        out->fp = NULL;
+    }
     if (bad || rename(out->tmp, out->path) != 0) {
         cli_error("%s: cannot write output: %s", out->path, strerror(errno));
         cli_out_abort(out);

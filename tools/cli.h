@@ -43,6 +43,9 @@ typedef struct cli_out {
 } cli_out;
 
 int cli_out_open(cli_out *out, const char *path);     /* CLI_OK or CLI_FAIL (message printed) */
+/* For outputs another program writes (gnuplot): create the empty temporary out->tmp (out->fp stays
+ * NULL) for it to write into; cli_out_commit renames it into place. path must be a file name. */
+int cli_out_reserve(cli_out *out, const char *path);
 int cli_out_commit(cli_out *out);                     /* flush, close, rename; CLI_OK or CLI_FAIL */
 void cli_out_abort(cli_out *out);                     /* close and remove the temporary file */
 

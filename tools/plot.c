@@ -400,39 +400,22 @@ static int render(const plot_args *pa, const plot_input *in)
         return CLI_FAIL;
     }
     /* gnuplot draws into a temporary beside the image, renamed only when the run succeeded. */
-    size_t n = strlen(pa->output) + 16;
-    char *tmp_image = malloc(n), script[] = "/tmp/fuzzyface-plot-XXXXXX";
-    if (!tmp_image) {
-        cli_error("out of memory");
+    cli_out image;
+    char script[] = "/tmp/fuzzyface-plot-XXXXXX";
+    if (cli_out_reserve(&image, pa->output) != CLI_OK)
         return CLI_FAIL;
-    }
-    snprintf(tmp_image, n, "%s.tmpXXXXXX", pa->output);
-    int fd = mkstemp(tmp_image);
-    if (fd < 0) {
-        cli_error("%s: cannot create output: %s", pa->output, strerror(errno));
-        free(tmp_image);
-        return CLI_FAIL;
-    }
-    /* mkstemp creates the file 0600; the image gets the mode any new file would (0666 & ~umask). */
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    close(fd);
-    o.output = tmp_image;
+    o.output = image.tmp;
     int status = temp_script(in, &o, script);
     if (status == CLI_OK) {
-        status = draw(gnuplot, script, tmp_image, pa->output);
+        status = draw(gnuplot, script, image.tmp, pa->output);
         unlink(script);
         if (status != CLI_OK)
             keep_script(in, &o, pa->output);
-        else if (rename(tmp_image, pa->output) != 0) {
-            cli_error("%s: cannot write output: %s", pa->output, strerror(errno));
-            status = CLI_FAIL;
-        }
+        else
+            status = cli_out_commit(&image);
     }
     if (status != CLI_OK)
-        unlink(tmp_image);
-    free(tmp_image);
+        cli_out_abort(&image);
     return status;
 }
 
