@@ -38,3 +38,23 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyfaceConfig.cmake ${CMAKE_CURRENT_
 file(RELATIVE_PATH FFACE_PC_UP "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file(${PROJECT_SOURCE_DIR}/cmake/fuzzyface.pc.in ${CMAKE_CURRENT_BINARY_DIR}/fuzzyface.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fuzzyface.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# Consumers of the core, each its own target (DESIGN.md): they bring the heavy dependencies, the core
+# never links them. Static libraries used by the command; not installed (their headers are, under
+# fuzzyface/anim/ and fuzzyface/render.h, for reading the command's data structures).
+pkg_check_modules(ESPEAK_NG REQUIRED IMPORTED_TARGET GLOBAL espeak-ng)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET GLOBAL sndfile)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
+
+file(GLOB FFACE_ANIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/anim/*.c)
+add_library(fuzzyface-anim STATIC ${FFACE_ANIM_SOURCES})
+target_include_directories(fuzzyface-anim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(fuzzyface-anim PUBLIC fuzzyface
+  PRIVATE LibXml2::LibXml2 PkgConfig::ESPEAK_NG PkgConfig::SNDFILE GSL::gsl m fface_flags)
+
+file(GLOB FFACE_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.c)
+if(FFACE_RENDER_SOURCES)
+  add_library(fuzzyface-render STATIC ${FFACE_RENDER_SOURCES})
+  target_include_directories(fuzzyface-render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(fuzzyface-render PUBLIC fuzzyface PRIVATE LibXml2::LibXml2 PkgConfig::CAIRO m fface_flags)
+endif()

@@ -14,6 +14,9 @@ packages=(
   libcmocka-dev                            # unit tests
   libjansson-dev                           # JSON
   libsndfile1-dev                          # wav
+  libespeak-ng-dev espeak-ng-data          # speech synthesis with word and phoneme events (animate)
+  libcairo2-dev                            # face drawing (render)
+  ffmpeg                                   # video encoding and ffprobe (render, external programs)
   gnuplot-nox                              # plots (external program)
   fuzzylite                                # independent oracle for the rule engine (not linked)
   valgrind                                 # leak checks of the CLI examples
