@@ -311,6 +311,22 @@ static void trigger_hedged(const fface_engine *e, fface_engine_workspace *ws, co
     }
 }
 
+/* Rule ri of a compiled block fires with its positive degree: its conclusions, read from the
+ * block's flat arrays, join the outputs' aggregates. */
+static inline void trigger_flat(fface_engine_workspace *ws, size_t ri, const rules_block *b, double degree)
+{
+    const rules_flat *f = &b->flat;
+    const size_t i = ri - b->first_rule;
+    ws->rule_fired[ri] = true;
+    for (uint32_t c = f->cstart[i]; c < f->cstart[i + 1]; c++) {
+        uint32_t j = f->cout[c];
+        rules_activated *a = &ws->act[j][ws->nact[j]++];
+        a->term = f->cterm[c];
+        a->degree = degree;
+        a->implication = b->implication;
+    }
+}
+
 /* Rule ri fires when its degree is positive: its conclusions join the outputs' aggregates. */
 static inline void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
 {
@@ -318,6 +334,10 @@ static inline void trigger(const fface_engine *e, fface_engine_workspace *ws, si
     double degree = ws->rule_degree[ri];
     if (!rules_is_positive(degree))
         return;
+    if (b->flat.ok) {
+        trigger_flat(ws, ri, b, degree);
+        return;
+    }
     ws->rule_fired[ri] = true;
     if (!r->plain_conclusions) {
         trigger_hedged(e, ws, r, degree, b);
@@ -364,6 +384,59 @@ static double activate_rule(const fface_engine *e, fface_engine_workspace *ws, s
     return ws->rule_degree[ri] = r->weight * antecedent(e, ws, r, b);
 }
 
+/* The degrees of a compiled block, every step folded with op (a constant where inlined, so that
+ * each norm gets a loop of its own); NORM_NONE reads each step's own norm. */
+static inline void flat_degrees_op(const rules_flat *f, size_t n, const double *restrict m, double *restrict deg,
+                                   norm_kind op)
+{
+    const uint32_t *restrict start = f->start, *restrict slot = f->slot;
+    for (size_t i = 0; i < n; i++) {
+        uint32_t k = start[i], end = start[i + 1];
+        double d = m[slot[k]];
+        for (k++; k < end; k++)
+            d = norm_fast(op != NORM_NONE ? op : f->step_op[k], d, m[slot[k]]);
+        deg[i] = f->unit_weights ? d : f->weight[i] * d;
+    }
+}
+
+/* The degrees of a compiled block of fixed width W (a constant where inlined: the fold is
+ * unrolled), every step folded with op. */
+static inline void flat_degrees_fixed(const rules_flat *f, size_t n, const double *restrict m, double *restrict deg,
+                                      norm_kind op, uint32_t w)
+{
+    const uint32_t *restrict slot = f->slot;
+    const double *restrict weight = f->weight;
+    const bool unit = f->unit_weights;
+    for (size_t i = 0; i < n; i++, slot += w) {
+        double d = m[slot[0]];
+        for (uint32_t k = 1; k < w; k++)
+            d = norm_fast(op, d, m[slot[k]]);
+        deg[i] = unit ? d : weight[i] * d;
+    }
+}
+
+static void flat_degrees(const rules_flat *f, size_t n, const double *m, double *deg)
+{
+    if (f->width == 1) {
+        flat_degrees_fixed(f, n, m, deg, NORM_NONE, 1);
+        return;
+    }
+    if (f->width == 2 && f->op == TNORM_MINIMUM) {
+        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 2);
+        return;
+    }
+    if (f->width == 3 && f->op == TNORM_MINIMUM) {
+        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 3);
+        return;
+    }
+    switch (f->op) {
+    case TNORM_MINIMUM: flat_degrees_op(f, n, m, deg, TNORM_MINIMUM); break;
+    case SNORM_MAXIMUM: flat_degrees_op(f, n, m, deg, SNORM_MAXIMUM); break;
+    case TNORM_ALGEBRAIC_PRODUCT: flat_degrees_op(f, n, m, deg, TNORM_ALGEBRAIC_PRODUCT); break;
+    default: flat_degrees_op(f, n, m, deg, NORM_NONE); break;
+    }
+}
+
 /* Every rule's degree in one loop, chains inline: valid when the block reads no output (then
  * no trigger can change a degree computed after it). */
 static void block_degrees(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
@@ -371,6 +444,10 @@ static void block_degrees(const fface_engine *e, fface_engine_workspace *ws, con
     const rules_rule *r = &e->rules[b->first_rule];
     double *deg = ws->rule_degree + b->first_rule;
     memset(ws->rule_fired + b->first_rule, 0, b->nrules * sizeof *ws->rule_fired);
+    if (b->flat.ok) {
+        flat_degrees(&b->flat, b->nrules, ws->mcache, deg);
+        return;
+    }
     for (size_t i = 0; i < b->nrules; i++)
         deg[i] = r[i].chain ? r[i].weight * chain_degree(&r[i], ws->mcache) : activate_rule(e, ws, b->first_rule + i, b);
 }
@@ -500,6 +577,12 @@ static void activate_block(const fface_engine *e, fface_engine_workspace *ws, co
         activate_ranked(e, ws, b);
         return;
     }
+    if (b->activation == ACT_GENERAL && b->flat.ok) {
+        for (size_t ri = b->first_rule; ri < b->first_rule + b->nrules; ri++)
+            if (rules_is_positive(ws->rule_degree[ri]))
+                trigger_flat(ws, ri, b, ws->rule_degree[ri]);
+        return;
+    }
     if (b->activation == ACT_GENERAL) {
         for (size_t ri = b->first_rule; ri < b->first_rule + b->nrules; ri++) {
             degree_of(e, ws, ri, b);
@@ -583,9 +666,9 @@ static void memberships(const fface_engine *e, fface_engine_workspace *ws)
     double *m = ws->mcache;
     size_t s = 0;
     for (; s < e->slot_end[TERM_TRIANGLE]; s++)
-        m[s] = rules_triangle(tp[s], in[var[s]]);
+        m[s] = rules_triangle_finite(tp[s], in[var[s]]);
     for (; s < e->slot_end[TERM_TRAPEZOID]; s++)
-        m[s] = rules_trapezoid(tp[s], in[var[s]]);
+        m[s] = rules_trapezoid_finite(tp[s], in[var[s]]);
     for (; s < e->slot_end[TERM_RECTANGLE]; s++)
         m[s] = rules_rectangle(tp[s], in[var[s]]);
     for (; s < e->slot_end[TERM_RAMP]; s++)

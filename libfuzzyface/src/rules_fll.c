@@ -474,8 +474,8 @@ static int parse_term(parser *p, long col, rules_var *v)
         return nomem(p);
     rc = read_term_params(p, t);
     t->ramp_dir = rules_is_eq(t->p[0], t->p[1]) ? 0 : rules_is_lt(t->p[0], t->p[1]) ? 1 : -1;
-    if (rc == 0 && (t->kind == TERM_RECTANGLE || t->kind == TERM_RAMP))
-        for (int i = 0; i < 2; i++) {
+    if (rc == 0 && t->kind <= TERM_RAMP) /* Triangle, Trapezoid, Rectangle, Ramp */
+        for (size_t i = 0; i < t->np && i < 4; i++) {
             t->tol_ge[i] = rules_tol_bound(t->p[i]);
             t->tol_le[i] = -rules_tol_bound(-t->p[i]);
         }
@@ -752,6 +752,7 @@ void rules_engine_destroy(fface_engine *e)
     for (size_t b = 0; b < e->nblocks; b++) {
         free(e->blocks[b].name);
         free(e->blocks[b].description);
+        rules_flat_free(&e->blocks[b].flat);
     }
     for (size_t r = 0; r < e->nrules; r++) {
         free(e->rules[r].text);
@@ -1181,5 +1182,7 @@ static int finish(parser *p)
                                     e->outputs[ru->concl[c].var].enabled;
         rc = build_chain(p, ru);
     }
+    if (!rc && rules_flat_build(e))
+        return nomem(p);
     return rc;
 }

@@ -8,6 +8,7 @@
 #include <math.h>
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "fuzzyface/rules.h"
 
@@ -59,10 +60,11 @@ typedef struct rules_term {
     double height;    /* 1 unless given */
     bool has_height;
     int ramp_dir;     /* Ramp: fuzzylite's tests of start against end, made once: 0 equal, 1 rising, -1 falling */
-    /* Rectangle and Ramp: the tolerant comparisons of x with p[i] as plain ones (rules_tol_bound):
+    /* Triangle, Trapezoid, Rectangle and Ramp: the tolerant comparisons of x with p[i] as plain
+     * ones (rules_tol_bound):
      * x > p[i] or within macheps of it  <=>  x >= tol_ge[i];
      * x < p[i] or within macheps of it  <=>  x <= tol_le[i]. */
-    double tol_ge[2], tol_le[2];
+    double tol_ge[4], tol_le[4];
     double *xy;       /* Discrete: x0 y0 x1 y1 ...; Linear: coefficients */
     size_t nxy;       /* number of doubles in xy */
     long line, column;
@@ -142,6 +144,26 @@ typedef struct rules_rule {
     size_t nchain;
 } rules_rule;
 
+/* A rule block compiled into flat arrays (rules_flat.c) for the evaluation's inner loops: rule
+ * i of the block (counted from its first rule) reads the memberships of slot[start[i]] ..
+ * slot[start[i + 1] - 1], folded from the left with op (or step_op[k] for the k-th slot when the
+ * steps differ), then multiplied by weight[i] unless every weight is 1 (a product by 1 returns
+ * its operand, NaN and signed zeros included); it concludes on output cout[c], term cterm[c],
+ * for c in cstart[i] .. cstart[i + 1] - 1. Built for a block that reads no output and whose
+ * rules all have a chain (rules_rule) and plain conclusions; ok is false otherwise. */
+typedef struct rules_flat {
+    bool ok;
+    norm_kind op;        /* the norm of every step after a rule's first, or NORM_NONE when they differ */
+    bool unit_weights;
+    /* When not 0, every rule reads exactly width slots, rule i's at slot[width * i] on (start is
+     * then width * i): the block's chains all have that length, or op is Minimum or Maximum and
+     * the shorter ones repeat their last slot (op(d, d) is d for those two, NaN included). */
+    uint32_t width;
+    uint32_t *start, *slot, *cstart, *cout, *cterm;
+    norm_kind *step_op;
+    double *weight;
+} rules_flat;
+
 typedef struct rules_block {
     char *name;
     char *description;
@@ -157,6 +179,7 @@ typedef struct rules_block {
     /* Whether an antecedent reads an output variable (whose degree the block's own triggers
      * change); when not, every rule's degree can be computed before any rule is triggered. */
     bool reads_outputs;
+    rules_flat flat;
 } rules_block;
 
 struct fface_engine {
@@ -363,6 +386,49 @@ static inline double rules_rectangle(const rules_term *t, double x)
     return t->height * (double)in;
 }
 
+/* rules_triangle and rules_trapezoid for a finite x, their tolerant tests made through the
+ * bounds tol_ge and tol_le (as Ramp and Rectangle do): the same branches are taken, hence the
+ * same expressions evaluated. An infinite parameter is its own bound for a finite x (no finite
+ * x is within macheps of it), which rules_tol_bound returns for it. */
+static inline double rules_triangle_finite(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
+    if (x < t->tol_ge[0] || x > t->tol_le[2])
+        return h * 0.0;
+    if (x >= t->tol_ge[1] && x <= t->tol_le[1]) /* within macheps of b */
+        return h * 1.0;
+    if (x < b) {
+        if (a == -INFINITY)
+            return h * 1.0;
+        return h * (x - a) / (b - a);
+    }
+    if (c == INFINITY)
+        return h * 1.0;
+    return h * (c - x) / (c - b);
+}
+
+static inline double rules_trapezoid_finite(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], d = t->p[3], h = t->height;
+    if (x < t->tol_ge[0] || x > t->tol_le[3])
+        return h * 0.0;
+    if (x < t->tol_ge[1]) {
+        if (a == -INFINITY)
+            return h * 1.0;
+        return h * rules_op_min(1.0, (x - a) / (b - a));
+    }
+    if (x <= t->tol_le[2])
+        return h * 1.0;
+    if (x < t->tol_ge[3]) {
+        if (d == INFINITY)
+            return h * 1.0;
+        return h * (d - x) / (d - c);
+    }
+    if (d == INFINITY)
+        return h * 1.0;
+    return h * 0.0;
+}
+
 /* Gaussian and Bell, inline for the evaluation's loops of one class (rules_terms.c uses them too). */
 static inline double rules_gaussian(const rules_term *t, double x)
 {
@@ -457,5 +523,10 @@ void rules_format_fixed(double x, int decimals, char *buf, size_t n);
 
 /* rules_fll.c */
 void rules_engine_destroy(fface_engine *e);
+
+/* rules_flat.c: compile every eligible block of e (see rules_flat); FFACE_ENOMEM on allocation
+ * failure, else FFACE_OK. rules_flat_free releases one block's arrays (a no-op when not built). */
+int rules_flat_build(fface_engine *e);
+void rules_flat_free(rules_flat *f);
 
 #endif
