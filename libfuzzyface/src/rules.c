@@ -6,6 +6,7 @@
 #include "rules_internal.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -328,16 +329,10 @@ static inline void trigger_flat(fface_engine_workspace *ws, size_t ri, const rul
 }
 
 /* Rule ri fires when its degree is positive: its conclusions join the outputs' aggregates. */
-static inline void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+static void trigger_rule(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b,
+                         double degree)
 {
     const rules_rule *r = &e->rules[ri];
-    double degree = ws->rule_degree[ri];
-    if (!rules_is_positive(degree))
-        return;
-    if (b->flat.ok) {
-        trigger_flat(ws, ri, b, degree);
-        return;
-    }
     ws->rule_fired[ri] = true;
     if (!r->plain_conclusions) {
         trigger_hedged(e, ws, r, degree, b);
@@ -350,6 +345,18 @@ static inline void trigger(const fface_engine *e, fface_engine_workspace *ws, si
         a->degree = degree;
         a->implication = b->implication;
     }
+}
+
+/* Small enough to be inlined where it is called: the rule's own path is out of line. */
+static inline void trigger(const fface_engine *e, fface_engine_workspace *ws, size_t ri, const rules_block *b)
+{
+    double degree = ws->rule_degree[ri];
+    if (!rules_is_positive(degree))
+        return;
+    if (b->flat.ok)
+        trigger_flat(ws, ri, b, degree);
+    else
+        trigger_rule(e, ws, ri, b, degree);
 }
 
 /* The norms rule bases use most, inline; the others through rules_norm. */
@@ -500,8 +507,30 @@ static size_t heap_pop(const fface_engine_workspace *ws, bool hi, size_t *h, siz
 /* Highest 1 / Lowest 1: after pushes only, the queue's top is the first rule (in file order) of
  * the extreme degree, since a pushed rule climbs past a parent only when strictly before it. So
  * one scan gives the rule the queue would, ties included. */
+/* Highest 1 on a block whose degrees are all computed: the same scan, in which a degree is
+ * taken when above the best so far, the best starting just below macheps (d > that bound is
+ * d >= macheps, which is rules_is_positive, for the first rule taken; NaN is never taken). */
+static void activate_highest_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
+{
+    const double *deg = ws->rule_degree + b->first_rule;
+    const size_t n = b->nrules;
+    size_t best = n;
+    double bd = nextafter(RULES_MACHEPS, 0.0);
+    for (size_t i = 0; i < n; i++) {
+        bool take = deg[i] > bd;
+        best = take ? i : best;
+        bd = take ? deg[i] : bd;
+    }
+    if (best < n)
+        trigger(e, ws, b->first_rule + best, b);
+}
+
 static void activate_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
+    if (b->activation == ACT_HIGHEST && !b->reads_outputs) {
+        activate_highest_one(e, ws, b);
+        return;
+    }
     /* the scan as data flow, not branches (which rule is the extreme one varies from input to
      * input): best holds the first rule until a rule is taken */
     bool hi = b->activation == ACT_HIGHEST, none = true;
@@ -561,14 +590,19 @@ static bool threshold_passes(const rules_block *b, double d)
 static void activate_first_one(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
 {
     const double *deg = ws->rule_degree + b->first_rule;
-    bool last = b->activation == ACT_LAST;
-    for (size_t i = 0; i < b->nrules; i++) {
-        size_t k = last ? b->nrules - 1 - i : i;
-        if (rules_is_positive(deg[k]) && rules_is_ge_num(deg[k], b->act_threshold)) {
-            trigger(e, ws, b->first_rule + k, b);
-            return;
-        }
+    const double lo = b->act_bound;
+    const size_t n = b->nrules;
+    size_t k = 0;
+    if (b->activation == ACT_LAST) {
+        for (k = n; k > 0 && !(deg[k - 1] >= lo); k--)
+            ;
+        k = k > 0 ? k - 1 : n;
+    } else {
+        while (k < n && !(deg[k] >= lo))
+            k++;
     }
+    if (k < n)
+        trigger(e, ws, b->first_rule + k, b);
 }
 
 static void activate_block(const fface_engine *e, fface_engine_workspace *ws, const rules_block *b)
@@ -682,14 +716,21 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
 {
     if (!e || !inputs || !outputs || !ws || ws->engine != e)
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "engine, inputs, outputs and a workspace of this engine are needed");
+    /* one test for all the inputs (they are finite but in a bad call) */
+    bool finite = true;
     for (size_t i = 0; i < e->ninputs; i++)
+        finite = finite & (fabs(inputs[i]) <= DBL_MAX);
+    for (size_t i = 0; !finite && i < e->ninputs; i++)
         if (!isfinite(inputs[i]))
             return fface_error_set(err, FFACE_EINVAL, e->file, 0, 0, "input '%s' is %g: expected a finite number",
                                    e->inputs[i].name, inputs[i]);
-    for (size_t i = 0; i < e->ninputs; i++) {
-        const rules_var *v = &e->inputs[i];
-        ws->in[i] = v->lock_range ? bound(inputs[i], v->min, v->max) : inputs[i];
-    }
+    if (e->lock_inputs)
+        for (size_t i = 0; i < e->ninputs; i++) {
+            const rules_var *v = &e->inputs[i];
+            ws->in[i] = v->lock_range ? bound(inputs[i], v->min, v->max) : inputs[i];
+        }
+    else
+        memcpy(ws->in, inputs, e->ninputs * sizeof *ws->in);
     /* every membership an antecedent reads, once */
     memberships(e, ws);
     for (size_t j = 0; j < e->noutputs; j++)
@@ -709,7 +750,10 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
         }
     }
     for (size_t j = 0; j < e->noutputs; j++) {
-        defuzzify_output(e, ws, j);
+        if (e->outputs[j].const_weighted && ws->nact[j] > 0)
+            ws->value[j] = weighted_constants(&e->outputs[j], ws->act[j], ws->nact[j]);
+        else
+            defuzzify_output(e, ws, j);
         outputs[j] = ws->value[j];
     }
     return FFACE_OK;

@@ -1,4 +1,5 @@
-/* Rule blocks compiled into flat arrays for the evaluation (see rules_flat in rules_internal.h):
+/* Rule blocks compiled into flat arrays for the evaluation (see rules_flat in rules_internal.h),
+ * and the flags that let the evaluation skip what an engine does not use:
  * each rule's slots, step norms, weight and conclusions laid out contiguously, so that the inner
  * loops of rules.c read a few arrays in order instead of following each rule's structures. The
  * arrays only re-index what the parser built (rules_rule's chain and conclusions): the same
@@ -6,6 +7,7 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rules_internal.h"
 
+#include <math.h>
 #include <stdlib.h>
 
 void rules_flat_free(rules_flat *f)
@@ -102,9 +104,19 @@ static void flat_fill(const fface_engine *e, const rules_block *b, rules_flat *f
 
 int rules_flat_build(fface_engine *e)
 {
+    for (size_t i = 0; i < e->ninputs; i++)
+        e->lock_inputs = e->lock_inputs || e->inputs[i].lock_range;
+    for (size_t j = 0; j < e->noutputs; j++) {
+        rules_var *v = &e->outputs[j];
+        v->const_weighted = v->enabled && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE && v->all_constant &&
+                            !v->lock_previous && !v->lock_range;
+    }
     for (size_t bi = 0; bi < e->nblocks; bi++) {
         rules_block *b = &e->blocks[bi];
         rules_flat *f = &b->flat;
+        /* rules_is_ge_num(d, v) is fuzzylite's tolerant d >= v, which holds exactly from
+         * rules_tol_bound(v) on (the threshold is finite); rules_is_positive(d) is d >= macheps */
+        b->act_bound = fmax(RULES_MACHEPS, rules_tol_bound(b->act_threshold));
         size_t ns, nc, nr = b->nrules;
         rules_flat_free(f);
         norm_kind op = block_op(e, b);

@@ -96,6 +96,9 @@ typedef struct rules_var {
     size_t *grid_lo, *grid_hi;
     bool grid_finite; /* every tabulated membership is finite (enables the fast aggregates) */
     bool all_constant; /* every term is Constant: a weighted defuzzifier reads their values */
+    /* Enabled, weighted defuzzifier over Constant terms, neither lock-previous nor lock-range:
+     * its value is the weighted sum or average and nothing else (rules_flat_build sets it). */
+    bool const_weighted;
 } rules_var;
 
 /* A proposition "var is hedges term" of a rule. */
@@ -180,6 +183,9 @@ typedef struct rules_block {
      * change); when not, every rule's degree can be computed before any rule is triggered. */
     bool reads_outputs;
     rules_flat flat;
+    /* First / Last: a degree d is taken when rules_is_positive(d) and rules_is_ge_num(d,
+     * act_threshold), that is when d >= act_bound (rules_flat_build; NaN fails both). */
+    double act_bound;
 } rules_block;
 
 struct fface_engine {
@@ -198,6 +204,7 @@ struct fface_engine {
     const rules_term **slot_tp; /* the term of each slot */
     size_t slot_end[TERM_NKINDS]; /* slots are grouped by class: those of class k end here */
     size_t max_block_rules;  /* most rules in one block */
+    bool lock_inputs;        /* some input has lock-range (rules_flat_build sets it) */
 };
 
 /* One activated term of an output's aggregate. */
