@@ -409,11 +409,10 @@ static inline void flat_degrees_op(const rules_flat *f, size_t n, const double *
 /* The degrees of a compiled block of fixed width W (a constant where inlined: the fold is
  * unrolled), every step folded with op. */
 static inline void flat_degrees_fixed(const rules_flat *f, size_t n, const double *restrict m, double *restrict deg,
-                                      norm_kind op, uint32_t w)
+                                      norm_kind op, uint32_t w, bool unit)
 {
     const uint32_t *restrict slot = f->slot;
     const double *restrict weight = f->weight;
-    const bool unit = f->unit_weights;
     for (size_t i = 0; i < n; i++, slot += w) {
         double d = m[slot[0]];
         for (uint32_t k = 1; k < w; k++)
@@ -422,20 +421,31 @@ static inline void flat_degrees_fixed(const rules_flat *f, size_t n, const doubl
     }
 }
 
+static void flat_degrees_any(const rules_flat *f, size_t n, const double *m, double *deg);
+
+/* flat_degrees_fixed with the width, the norm and the weights' test as constants: one loop each
+ * for the shapes rule bases have most (a width of 1, 2 or 3 folded with Minimum). */
 static void flat_degrees(const rules_flat *f, size_t n, const double *m, double *deg)
 {
-    if (f->width == 1) {
-        flat_degrees_fixed(f, n, m, deg, NORM_NONE, 1);
-        return;
-    }
-    if (f->width == 2 && f->op == TNORM_MINIMUM) {
-        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 2);
-        return;
-    }
-    if (f->width == 3 && f->op == TNORM_MINIMUM) {
-        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 3);
-        return;
-    }
+    bool unit = f->unit_weights, min = f->op == TNORM_MINIMUM;
+    if (f->width == 1 && unit)
+        flat_degrees_fixed(f, n, m, deg, NORM_NONE, 1, true);
+    else if (f->width == 1)
+        flat_degrees_fixed(f, n, m, deg, NORM_NONE, 1, false);
+    else if (f->width == 2 && min && unit)
+        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 2, true);
+    else if (f->width == 2 && min)
+        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 2, false);
+    else if (f->width == 3 && min && unit)
+        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 3, true);
+    else if (f->width == 3 && min)
+        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 3, false);
+    else
+        flat_degrees_any(f, n, m, deg);
+}
+
+static void flat_degrees_any(const rules_flat *f, size_t n, const double *m, double *deg)
+{
     switch (f->op) {
     case TNORM_MINIMUM: flat_degrees_op(f, n, m, deg, TNORM_MINIMUM); break;
     case SNORM_MAXIMUM: flat_degrees_op(f, n, m, deg, SNORM_MAXIMUM); break;
