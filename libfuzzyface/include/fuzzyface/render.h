@@ -1,0 +1,204 @@
+/* fuzzyface-render: a headless face renderer driven by MPEG-4 FAPs (the consumer library `render`).
+ *
+ * Three layers:
+ *   - a face model (fface_face): the feature points of a neutral face read from an XML file
+ *     (datasets/face/face.xml, schema face.rng, format in docs/render.md), the FAPU measured on it,
+ *     the point each FAP moves and the weights of the points that follow it, and a drawing;
+ *   - a pose (fface_face_pose): the model deformed by one FAP frame: each FAP moves its point by
+ *     value x FAPU along the standard's direction (fap.h), followers by weight x that, eyes turned
+ *     by FAP 23-26, the head turned in 3D by FAP 48-50 about the model's pivot and projected;
+ *   - drawing (fface_renderer, fface_render_write): smooth contours and filled regions with cairo,
+ *     to an RGB raster (video frames), PNG, SVG or PDF, with an optional overlay of circles (the
+ *     facial areas of a complex expression, as in Figure 5 of the paper).
+ *
+ * The header does not expose cairo: callers need neither its headers nor its types. The library
+ * never prints, never exits and never runs another program (video encoding is the tool's).
+ * Coordinates: model units (millimetres for the bundled face), x to the face's left (the viewer's
+ * right), y up, z toward the viewer.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef FFACE_RENDER_H
+#define FFACE_RENDER_H
+
+#include <stddef.h>
+#include <stdio.h>
+#include "fuzzyface/error.h"
+#include "fuzzyface/face.h"
+#include "fuzzyface/fap.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ------------------------------------------------------------------------------------------ */
+/* The face model */
+
+typedef struct fface_face fface_face;
+
+/* Read a face model (validated against datasets/face/face.rng, then checked: see docs/render.md).
+ * Errors with file:line: FFACE_EIO, FFACE_EPARSE (not well-formed, entity declarations),
+ * FFACE_ESCHEMA, FFACE_EDUP (a point id, region name, FAP or eye side given twice),
+ * FFACE_ENOTFOUND (a reference to an unknown point or region, a FAPU point missing),
+ * FFACE_ERANGE (a weight outside [-4, 4], min >= max, a size <= 0, too many points, a FAP that
+ * needs a point without one or the reverse, degenerate FAPU distances), FFACE_ENOMEM.
+ * *out is the caller's (fface_face_free); untouched on failure. */
+int fface_face_load(const char *path, fface_face **out, fface_error *err);
+/* The same from memory; name labels errors. */
+int fface_face_load_memory(const char *data, size_t len, const char *name, fface_face **out,
+                           fface_error *err);
+/* The bundled model, datasets/face/face.xml of the data directory. */
+int fface_face_load_default(fface_face **out, fface_error *err);
+/* Free a model; NULL is a no-op. */
+void fface_face_free(fface_face *face);
+
+/* The model's name (the name attribute of <face>). */
+const char *fface_face_name(const fface_face *face);
+/* The neutral-face distances measured on the model's feature points (ES0 = |3.5-3.6|, IRISD0 =
+ * |3.1-3.3|, ENS0 = vertical 3.5 to 9.15, MNS0 = vertical 9.15 to 2.2, MW0 = |8.3-8.4|) and the
+ * FAPU computed from them with fface_fapu_from_distances. Either pointer may be NULL. */
+void fface_face_fapu(const fface_face *face, fface_face_distances *d, fface_fapu *u);
+/* Number of points, the index of a point by id (-1 when unknown), the id of index i (NULL when
+ * out of range) and its neutral position (xyz; FFACE_EINVAL when out of range). */
+size_t fface_face_npoints(const fface_face *face);
+long fface_face_point_find(const fface_face *face, const char *id);
+const char *fface_face_point_id(const fface_face *face, size_t i);
+int fface_face_point_neutral(const fface_face *face, size_t i, double xyz[3]);
+/* The plausible range [*lo, *hi] of FAP fap on this model, to which pose values are clamped.
+ * FFACE_ENOTFOUND when the model does not render that FAP (FAP 1, 2, the tongue...). */
+int fface_face_fap_range(const fface_face *face, int fap, double *lo, double *hi);
+
+/* ------------------------------------------------------------------------------------------ */
+/* Poses */
+
+typedef struct fface_face_pose fface_face_pose;
+
+/* A pose of face (the neutral face until set). face must outlive it. NULL when out of memory. */
+fface_face_pose *fface_face_pose_alloc(const fface_face *face);
+/* Free a pose; NULL is a no-op. */
+void fface_face_pose_free(fface_face_pose *pose);
+
+/* Deform the neutral face by the active FAPs of frame (inactive FAPs count as 0, the neutral
+ * value; FAP 1 and 2 and the FAPs the model does not render are ignored). A value outside the
+ * model's range, or not finite, is clamped to the range (NaN to 0); clamped, when not NULL, has
+ * FFACE_NFAPS + 1 slots and gets 1 for each FAP clamped, 0 for the others. Returns the number of
+ * FAPs clamped. Then the order constraints are applied (a lower point never above its upper
+ * point: both go to their mean height) and the head rotation. Never allocates. */
+int fface_face_pose_set(fface_face_pose *pose, const fface_fap_frame *frame, unsigned char *clamped);
+
+/* A frame holding the crisp apex values of expression e (each FAP of e active, the others not). */
+void fface_render_frame_from_expr(const fface_expr *e, fface_fap_frame *frame);
+
+/* Point i after the FAPs, before the head rotation (xyz), and after the rotation, projected on
+ * the picture plane (xy, model units). FFACE_EINVAL when i is out of range. */
+int fface_face_pose_point(const fface_face_pose *pose, size_t i, double xyz[3]);
+int fface_face_pose_view(const fface_face_pose *pose, size_t i, double xy[2]);
+/* Where the iris of eye side (0 left, 1 right) is drawn: its centre on the picture plane and its
+ * horizontal and vertical radii (the iris foreshortened by the eye and head angles). FFACE_EINVAL
+ * for an eye the model lacks. */
+int fface_face_pose_iris(const fface_face_pose *pose, int side, double centre[2], double radii[2]);
+
+/* ------------------------------------------------------------------------------------------ */
+/* Facial areas on the picture */
+
+typedef struct fface_render_circle {
+    double x, y, r;     /* centre and radius on the picture plane, model units */
+} fface_render_circle;
+
+/* The circles that mark area `area` (0-based) of map m on the pose: the points its FAPs move
+ * (each FAP's point, its followers of weight >= 0.5, an eye's iris for eye FAPs), one circle
+ * around them all, or one per side when none lies on the midline (brows, eyes, cheeks).
+ * margin (model units, >= 0) is added to each radius. Writes at most cap circles and returns how
+ * many the area has (0: the model has no point for any FAP of the area). */
+size_t fface_face_area_circles(const fface_face_pose *pose, const fface_areamap *m, int area,
+                               double margin, fface_render_circle *out, size_t cap);
+
+/* ------------------------------------------------------------------------------------------ */
+/* Drawing */
+
+typedef enum {
+    FFACE_RENDER_PNG,
+    FFACE_RENDER_SVG,
+    FFACE_RENDER_PDF
+} fface_render_format;
+
+/* The format a file name asks for by its extension (.png, .svg, .pdf, any case).
+ * FFACE_EUNSUPPORTED for another or no extension (*fmt untouched). */
+int fface_render_format_from_path(const char *path, fface_render_format *fmt);
+
+typedef enum {
+    FFACE_RENDER_FILLED,   /* filled regions with their outlines (the model's colours) */
+    FFACE_RENDER_LINES     /* line drawing: every contour stroked in the line colour, no fill */
+} fface_render_style;
+
+#define FFACE_RENDER_MAX_SIDE 8192   /* largest width or height, pixels */
+
+typedef struct fface_render_opts {
+    int width, height;          /* pixels (PNG, raster) or points (SVG, PDF), 1..FFACE_RENDER_MAX_SIDE */
+    double background[4];       /* r, g, b, alpha in [0, 1]; alpha 0 = transparent */
+    fface_render_style style;
+    double line_width;          /* multiplier of the model's line widths, in (0, 20] */
+    double line_color[4];       /* the strokes of FFACE_RENDER_LINES */
+} fface_render_opts;
+
+/* Defaults: 512 x 512, opaque white, filled, line width x1, black lines. */
+void fface_render_opts_init(fface_render_opts *o);
+/* FFACE_EINVAL (err says which field) for sizes, colours or widths out of range. */
+int fface_render_opts_check(const fface_render_opts *o, fface_error *err);
+/* Parse a colour: "#rgb", "#rrggbb", "#rrggbbaa", "none" (transparent), or one of the names
+ * white, black, grey, gray. FFACE_EINVAL for anything else (rgba untouched). */
+int fface_render_parse_color(const char *s, double rgba[4]);
+
+/* An overlay drawn over the face: circles with a label each, and a legend. */
+#define FFACE_RENDER_MAX_MARKS 64
+#define FFACE_RENDER_MAX_LEGEND 8
+typedef struct fface_render_mark {
+    fface_render_circle circle;
+    double rgba[4];
+    int dashed;                 /* 1: a dashed circle */
+    char label[16];             /* drawn beside the circle ("F1"); may be "" */
+} fface_render_mark;
+typedef struct fface_render_overlay {
+    size_t n, nlegend;
+    fface_render_mark mark[FFACE_RENDER_MAX_MARKS];
+    struct {
+        double rgba[4];
+        char text[96];
+    } legend[FFACE_RENDER_MAX_LEGEND];
+} fface_render_overlay;
+
+/* Empty the overlay. */
+void fface_render_overlay_clear(fface_render_overlay *ov);
+/* Append a circle / a legend line. FFACE_ERANGE when full. label and text are truncated to fit. */
+int fface_render_overlay_add(fface_render_overlay *ov, const fface_render_circle *c, const double rgba[4],
+                             int dashed, const char *label);
+int fface_render_overlay_legend(fface_render_overlay *ov, const double rgba[4], const char *text);
+
+/* A raster renderer: one image of opts' size, reused frame after frame (video). */
+typedef struct fface_renderer fface_renderer;
+
+/* A renderer of face at opts (copied; checked as fface_render_opts_check). face must outlive it.
+ * FFACE_EINVAL, FFACE_ENOMEM. *out is the caller's (fface_renderer_free). */
+int fface_renderer_alloc(const fface_face *face, const fface_render_opts *opts, fface_renderer **out,
+                         fface_error *err);
+void fface_renderer_free(fface_renderer *r);
+
+/* Draw pose (of the renderer's face) and the overlay (may be NULL) into the raster.
+ * FFACE_EINVAL for a pose of another face; FFACE_ENOMEM when cairo fails. */
+int fface_renderer_draw(fface_renderer *r, const fface_face_pose *pose, const fface_render_overlay *ov,
+                        fface_error *err);
+/* The raster as packed 8-bit RGB, row after row, width x height x 3 bytes into rgb (alpha is
+ * dropped: a transparent background comes out black). */
+void fface_renderer_rgb(const fface_renderer *r, unsigned char *rgb);
+/* Write the raster as PNG to fp (not closed). FFACE_EIO when writing fails. */
+int fface_renderer_write_png(const fface_renderer *r, FILE *fp, fface_error *err);
+
+/* Draw pose and overlay (may be NULL) in format fmt to fp (not closed): PNG through a raster,
+ * SVG and PDF as vector drawings. FFACE_EINVAL (options, a pose of another face), FFACE_EIO,
+ * FFACE_ENOMEM. */
+int fface_render_write(const fface_face_pose *pose, const fface_render_opts *opts,
+                       const fface_render_overlay *ov, fface_render_format fmt, FILE *fp,
+                       fface_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
