@@ -1,0 +1,125 @@
+/* The line reader of the behaviour planners' data files (behaviour_csv.h).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "behaviour_csv.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void fface_csv_init(fface_csv *r, const char *data, size_t len, const char *name)
+{
+    memset(r, 0, sizeof *r);
+    r->p = data;
+    r->end = data + len;
+    r->name = name ? name : "<memory>";
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r'))
+        s[--n] = '\0';
+    return s;
+}
+
+/* Copy the next physical line into r->buf; 0 at the end of the input. */
+static int take_line(fface_csv *r, int *got, fface_error *err)
+{
+    *got = 0;
+    if (r->p >= r->end)
+        return FFACE_OK;
+    const char *nl = memchr(r->p, '\n', (size_t)(r->end - r->p));
+    size_t n = (size_t)((nl ? nl : r->end) - r->p);
+    r->line++;
+    if (n > FFACE_CSV_LINE_MAX)
+        return fface_error_set(err, FFACE_EPARSE, r->name, r->line, 0, "line longer than %d bytes",
+                               FFACE_CSV_LINE_MAX);
+    if (memchr(r->p, '\0', n))
+        return fface_error_set(err, FFACE_EPARSE, r->name, r->line, 0, "NUL byte: not a text file");
+    memcpy(r->buf, r->p, n);
+    r->buf[n] = '\0';
+    r->p += n + (nl ? 1 : 0);
+    *got = 1;
+    return FFACE_OK;
+}
+
+int fface_csv_next(fface_csv *r, int *got, fface_error *err)
+{
+    for (;;) {
+        int rc = take_line(r, got, err);
+        if (rc || !*got)
+            return rc;
+        char *s = trim(r->buf);
+        if (*s == '\0' || *s == '#')
+            continue;
+        r->nfields = 0;
+        for (;;) {
+            if (r->nfields == FFACE_CSV_FIELDS_MAX)
+                return fface_error_set(err, FFACE_EPARSE, r->name, r->line, 0, "more than %d fields",
+                                       FFACE_CSV_FIELDS_MAX);
+            char *comma = strchr(s, ',');
+            if (comma)
+                *comma = '\0';
+            r->field[r->nfields++] = trim(s);
+            if (!comma)
+                break;
+            s = comma + 1;
+        }
+        return FFACE_OK;
+    }
+}
+
+int fface_csv_is(const fface_csv *r, const char *header)
+{
+    int f = 0;
+    const char *h = header;
+    while (f < r->nfields) {
+        size_t n = strcspn(h, ",");
+        if (strlen(r->field[f]) != n || strncmp(r->field[f], h, n) != 0)
+            return 0;
+        f++;
+        h += n;
+        if (*h == '\0')
+            return f == r->nfields;
+        h++;
+    }
+    return 0;
+}
+
+int fface_csv_number(const fface_csv *r, int f, const char *what, double *x, fface_error *err)
+{
+    const char *s = f < r->nfields ? r->field[f] : "";
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || !isfinite(v))
+        return fface_error_set(err, FFACE_EPARSE, r->name, r->line, 0, "%s: '%.40s' is not a finite number", what, s);
+    *x = v;
+    return FFACE_OK;
+}
+
+int fface_csv_slurp(const char *path, char **data, size_t *len, fface_error *err)
+{
+    FILE *fp = fopen(path, "rb");
+    if (!fp)
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot open");
+    char *buf = malloc((size_t)FFACE_CSV_FILE_MAX + 1);
+    if (!buf) {
+        fclose(fp);
+        return fface_error_set(err, FFACE_ENOMEM, path, 0, 0, "out of memory");
+    }
+    size_t n = fread(buf, 1, (size_t)FFACE_CSV_FILE_MAX + 1, fp);
+    int bad = ferror(fp);
+    fclose(fp);
+    if (bad || n > (size_t)FFACE_CSV_FILE_MAX) {
+        free(buf);
+        return bad ? fface_error_set(err, FFACE_EIO, path, 0, 0, "read error")
+                   : fface_error_set(err, FFACE_ERANGE, path, 0, 0, "larger than %ld bytes", FFACE_CSV_FILE_MAX);
+    }
+    buf[n] = '\0';
+    *data = buf;
+    *len = n;
+    return FFACE_OK;
+}
