@@ -1,0 +1,266 @@
+/* `fuzzyface animate`: the whole pipeline of the paper's §3-4. APML in; speech (espeak-ng), head,
+ * gaze, face and lips; a .fap file, a wav of the same duration and, when asked, a JSON timeline.
+ * Every output is written to a temporary file and renamed only when all of them are complete.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "animate_timeline.h"
+#include "cli.h"
+#include "complex_cli.h"
+#include "fuzzyface/anim/apml.h"
+#include "fuzzyface/anim/lips.h"
+#include "fuzzyface/anim/plan.h"
+#include "fuzzyface/anim/speech.h"
+
+static const char usage_text[] =
+    "Usage: fuzzyface animate INPUT.apml -o OUT.fap [--wav OUT.wav] [--timeline FILE.json] [options]\n"
+    "       fuzzyface animate --voices\n"
+    "Animate an APML document (datasets/apml/apml.dtd, docs/animate-input.md): speech with espeak-ng,\n"
+    "head movements, gaze, facial expressions (plain, or complex:masked(A,B) / fake(E) /\n"
+    "inhibited(E) through the complex-expression rules) and lips, synchronised with the speech. The\n"
+    ".fap file (68-flag form, read by Xface and Greta) and the wav have the same duration (within\n"
+    "one frame).\n\n"
+    "Outputs (each written to a temporary file, all renamed into place only when all succeeded):\n"
+    "  -o, --output FILE       the .fap file (\"-\": stdout)\n"
+    "  --wav FILE              the speech, 16-bit mono wav\n"
+    "  --timeline FILE         the computed timings and keyframes as JSON (words, phonemes,\n"
+    "                          communicative functions, head moves and keys, gaze intervals,\n"
+    "                          expressions with their attack/decay/sustain/release times)\n\n"
+    "Options:\n"
+    "  --fps F                 frames per second (default 25)\n"
+    "  --seed N                seed of the gaze model's random numbers (default 1)\n"
+    "  --voice NAME            espeak-ng voice or language (default: the document's xml:lang, else en)\n"
+    "  --wpm N                 speaking rate, words per minute, 80..450 (default 175)\n"
+    "  --expressivity SPEC     the document's expressivity below its own and its tags' attributes,\n"
+    "                          e.g. SPC=0.6,TMP=-0.4 (OAC in [0,1]; SPC TMP FLD PWR REP in [-1,1])\n"
+    "  --no-coarticulation     keep every return to rest between head movements and to neutral\n"
+    "                          between expressions (the paper's Figure 3, before)\n"
+    "  --no-head, --no-gaze, --no-face, --no-lips   leave that model's FAPs out\n"
+    "  --library LIB           expression library (default: the bundled one)\n"
+    "  --rules DIR             rule folder of the complex expressions (default: the bundled rules/)\n"
+    "  --voices                list espeak-ng's languages and exit\n"
+    "  -h, --help              show this help\n\n"
+    "Exit status: 0 success, 1 bad input or failure (APML not well formed or failing the DTD, an\n"
+    "unknown affect or expression, no such voice; no output file is written), 2 usage error.\n";
+
+enum { OPT_WAV = 400, OPT_TIMELINE, OPT_FPS, OPT_SEED, OPT_VOICE, OPT_WPM, OPT_EXPR, OPT_NOCOART, OPT_NOHEAD,
+       OPT_NOGAZE, OPT_NOFACE, OPT_NOLIPS, OPT_LIB, OPT_RULES, OPT_VOICES };
+
+typedef struct args {
+    const char *input, *output, *wav, *timeline, *voice, *library, *rules;
+    double fps;
+    long seed, wpm;
+    fface_expressivity expr;
+    int coarticulation, head, gaze, face, lips, voices;
+} args;
+
+static int parse_option(int c, const char *arg, args *a)
+{
+    fface_error err;
+    switch (c) {
+    case 'o': a->output = arg; break;
+    case OPT_WAV: a->wav = arg; break;
+    case OPT_TIMELINE: a->timeline = arg; break;
+    case OPT_VOICE: a->voice = arg; break;
+    case OPT_LIB: a->library = arg; break;
+    case OPT_RULES: a->rules = arg; break;
+    case OPT_NOCOART: a->coarticulation = 0; break;
+    case OPT_NOHEAD: a->head = 0; break;
+    case OPT_NOGAZE: a->gaze = 0; break;
+    case OPT_NOFACE: a->face = 0; break;
+    case OPT_NOLIPS: a->lips = 0; break;
+    case OPT_VOICES: a->voices = 1; break;
+    case OPT_FPS:
+        if (!cli_parse_double(arg, &a->fps) || a->fps <= 0 || a->fps > 1000)
+            return cli_usage_error("animate", "--fps: '%s' is not a number in (0, 1000]", arg);
+        break;
+    case OPT_SEED:
+        if (!cli_parse_long(arg, &a->seed) || a->seed < 0)
+            return cli_usage_error("animate", "--seed: '%s' is not a non-negative integer", arg);
+        break;
+    case OPT_WPM:
+        if (!cli_parse_long(arg, &a->wpm) || a->wpm < 80 || a->wpm > 450)
+            return cli_usage_error("animate", "--wpm: '%s' is not an integer in 80..450", arg);
+        break;
+    case OPT_EXPR:
+        if (fface_expressivity_parse(arg, &a->expr, &err))
+            return cli_usage_error("animate", "--expressivity: column %ld: %s", err.column, err.message);
+        break;
+    default: return CLI_USAGE;
+    }
+    return CLI_OK;
+}
+
+static int parse_args(int argc, char **argv, args *a)
+{
+    static const struct option longopts[] = {
+        {"output", required_argument, NULL, 'o'},       {"wav", required_argument, NULL, OPT_WAV},
+        {"timeline", required_argument, NULL, OPT_TIMELINE}, {"fps", required_argument, NULL, OPT_FPS},
+        {"seed", required_argument, NULL, OPT_SEED},     {"voice", required_argument, NULL, OPT_VOICE},
+        {"wpm", required_argument, NULL, OPT_WPM},       {"expressivity", required_argument, NULL, OPT_EXPR},
+        {"no-coarticulation", no_argument, NULL, OPT_NOCOART}, {"no-head", no_argument, NULL, OPT_NOHEAD},
+        {"no-gaze", no_argument, NULL, OPT_NOGAZE},      {"no-face", no_argument, NULL, OPT_NOFACE},
+        {"no-lips", no_argument, NULL, OPT_NOLIPS},      {"library", required_argument, NULL, OPT_LIB},
+        {"rules", required_argument, NULL, OPT_RULES},   {"voices", no_argument, NULL, OPT_VOICES},
+        {"help", no_argument, NULL, 'h'},                {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    a->fps = 25;
+    a->seed = 1;
+    a->wpm = 175;
+    a->expr = fface_expressivity_neutral();
+    a->coarticulation = a->head = a->gaze = a->face = a->lips = 1;
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        if (c == ':') return cli_usage_error("animate", "option '%s' needs a value", argv[optind - 1]);
+        if (c == '?') return cli_usage_error("animate", "unknown option '%s'", argv[optind - 1]);
+        int rc = parse_option(c, optarg, a);
+        if (rc) return rc;
+    }
+    if (a->voices) return optind < argc ? cli_usage_error("animate", "--voices takes no input") : CLI_OK;
+    if (optind >= argc) return cli_usage_error("animate", "missing the APML input");
+    if (optind + 1 < argc) return cli_usage_error("animate", "unexpected argument '%s'", argv[optind + 1]);
+    a->input = argv[optind];
+    if (!a->output) return cli_usage_error("animate", "-o OUT.fap is required");
+    if (a->wav && (strcmp(a->wav, "-") == 0 || (strcmp(a->output, "-") != 0 && strcmp(a->wav, a->output) == 0)))
+        return cli_usage_error("animate", "--wav needs a file name of its own");
+    if (a->timeline && strcmp(a->timeline, "-") == 0 && strcmp(a->output, "-") == 0)
+        return cli_usage_error("animate", "the .fap file and the timeline cannot both go to stdout");
+    return CLI_OK;
+}
+
+/* Everything a run holds, freed in one place. */
+typedef struct run {
+    cx_session cx;
+    fface_apml_doc *doc;
+    fface_speech *speech;
+    fface_cf_list cfs;
+    fface_plan *plan;
+    fface_fap_anim *anim, *mouth;
+    fface_lips *lips;
+} run;
+
+static void run_free(run *r)
+{
+    fface_fap_anim_free(r->mouth);
+    fface_fap_anim_free(r->anim);
+    fface_lips_free(r->lips);
+    fface_plan_free(r->plan);
+    fface_cf_list_clear(&r->cfs);
+    fface_speech_free(r->speech);
+    fface_apml_free(r->doc);
+    cx_session_close(&r->cx);
+}
+
+/* APML -> speech -> timed functions; the affects are checked before anything is synthesised. */
+static int read_and_speak(const args *a, run *r, fface_error *err)
+{
+    int rc = fface_apml_load(a->input, &r->doc, err);
+    if (!rc) rc = fface_apml_check_library(r->doc, r->cx.lib, err);
+    fface_speech_opts so;
+    fface_speech_opts_default(&so);
+    so.voice = a->voice;
+    so.wpm = (int)a->wpm;
+    if (!rc) rc = fface_speech_synthesize(r->doc, &so, &r->speech, err);
+    if (!rc) rc = fface_speech_time(r->doc, r->speech, &a->expr, &r->cfs, err);
+    return rc;
+}
+
+/* Behaviour plan sampled into frames, then the lips mixed in on the mouth. */
+static int plan_and_sample(const args *a, run *r, fface_error *err)
+{
+    fface_plan_opts po;
+    fface_plan_opts_default(&po);
+    po.fps = a->fps;
+    po.seed = (unsigned long)a->seed;
+    po.library = r->cx.lib;
+    po.complex = r->cx.ctx;
+    po.complex_opts = r->cx.setup.opts;
+    po.coarticulation = a->coarticulation;
+    po.head = a->head;
+    po.gaze = a->gaze;
+    po.face = a->face;
+    po.consistency = a->head && a->gaze;
+    int rc = fface_plan_compute(&r->cfs, &po, &r->plan, err);
+    if (rc) return rc;
+    r->anim = fface_fap_anim_alloc(r->doc->name, a->fps, r->plan->nframes);
+    if (!r->anim) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    rc = fface_plan_sample(r->plan, r->anim, err);
+    if (rc || !a->lips) return rc;
+    rc = fface_lips_load(NULL, &r->lips, err);
+    if (!rc && !(r->mouth = fface_fap_anim_alloc(NULL, a->fps, r->plan->nframes)))
+        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    if (!rc) rc = fface_lips_apply(r->lips, r->speech->phonemes, r->speech->nphonemes, r->mouth, err);
+    for (long f = 0; !rc && f < r->anim->nframes; f++) fface_plan_mix_lips(&r->anim->frames[f], &r->mouth->frames[f]);
+    return rc;
+}
+
+/* The three outputs, each to its temporary file; renamed together at the end. */
+static int write_outputs(const args *a, const run *r)
+{
+    cli_out fap = {0}, wav = {0}, tl = {0};
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = cli_out_open(&fap, a->output);
+    if (!rc && a->wav) rc = cli_out_reserve(&wav, a->wav);
+    if (!rc && a->timeline) rc = cli_out_open(&tl, a->timeline);
+    if (!rc && fface_fap_anim_write(r->anim, fap.fp, &err)) rc = cli_report(&err);
+    if (!rc && a->wav && fface_speech_save_wav(r->speech, wav.tmp, &err)) rc = cli_report(&err);
+    if (!rc && a->timeline) {
+        animate_timeline tlin = {.input = a->input, .doc = r->doc, .speech = r->speech, .cfs = &r->cfs,
+                                 .plan = r->plan, .fps = a->fps, .seed = (unsigned long)a->seed};
+        if (animate_timeline_write(tl.fp, &tlin)) {
+            cli_error("%s: cannot write the timeline", a->timeline);
+            rc = CLI_FAIL;
+        }
+    }
+    if (!rc) rc = cli_out_commit(&fap);
+    if (!rc && a->wav) rc = cli_out_commit(&wav);
+    if (!rc && a->timeline) rc = cli_out_commit(&tl);
+    if (rc) {
+        cli_out_abort(&fap);
+        cli_out_abort(&wav);
+        cli_out_abort(&tl);
+    }
+    return rc;
+}
+
+static int list_voices(void)
+{
+    char buf[8192];
+    size_t count = 0;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_speech_voices(buf, sizeof buf, &count, &err)) return cli_report(&err);
+    printf("%zu languages: %s\n", count, buf);
+    return CLI_OK;
+}
+
+int fface_cmd_animate(int argc, char **argv)
+{
+    if (cli_wants_help(argc, argv)) {
+        fputs(usage_text, stdout);
+        return CLI_OK;
+    }
+    args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc) return rc;
+    if (a.voices) return list_voices();
+    cx_setup setup;
+    cx_setup_init(&setup);
+    setup.library = a.library;
+    setup.rules = a.rules;
+    run r;
+    memset(&r, 0, sizeof r);
+    if (cx_session_open(&r.cx, &setup)) return CLI_FAIL;
+    fface_error err;
+    fface_error_clear(&err);
+    rc = read_and_speak(&a, &r, &err);
+    if (!rc) rc = plan_and_sample(&a, &r, &err);
+    rc = rc ? cli_report(&err) : write_outputs(&a, &r);
+    run_free(&r);
+    return rc;
+}
