@@ -474,12 +474,10 @@ static int parse_term(parser *p, long col, rules_var *v)
         return nomem(p);
     rc = read_term_params(p, t);
     t->ramp_dir = rules_is_eq(t->p[0], t->p[1]) ? 0 : rules_is_lt(t->p[0], t->p[1]) ? 1 : -1;
-    if (rc == 0 && t->kind <= TERM_RAMP) /* Triangle, Trapezoid, Rectangle, Ramp */
-        for (size_t i = 0; i < t->np && i < 4; i++) {
-            t->tol_ge[i] = rules_tol_bound(t->p[i]);
-            t->tol_le[i] = -rules_tol_bound(-t->p[i]);
-        }
-    return rc ? rc : check_order(p, t);
+    if (rc)
+        return rc;
+    rules_term_prepare(t);
+    return check_order(p, t);
 }
 
 /* ---- sections ----------------------------------------------------------------------------- */

@@ -65,6 +65,19 @@ typedef struct rules_term {
      * x > p[i] or within macheps of it  <=>  x >= tol_ge[i];
      * x < p[i] or within macheps of it  <=>  x <= tol_le[i]. */
     double tol_ge[4], tol_le[4];
+    int pow_n;        /* Bell: its exponent 2 * slope when that is an integer in [1, 64], else 0 */
+    /* Tsukamoto's inverses, inline (rules_tsukamoto_fast), read values computed once at load with
+     * the expressions fuzzylite evaluates each time (so they are the same doubles):
+     * SShape, ZShape: k[0] = end - start, k[1] = 0.5 * (start + end), and the bounds
+     *   tol_le[0] of start, tol_le[1] of k[1], tol_ge[2] of end;
+     * Concave: k[0] = inflection - end, k[1] = 2 * end, k[2] = height * (end - inflection),
+     *   k[3] = 2.0 * end - inflection, k[4] = height * (inflection - end),
+     *   k[5] = inflection - 2.0 * end, rising: inflection <= end within macheps,
+     *   and the bounds tol_ge[1] and tol_le[1] of end;
+     * Sigmoid: k[0] = -slope, rising: slope >= 0 within macheps, and the bounds tol_ge[2] and
+     *   tol_le[2] of 1 and tol_ge[3], tol_le[3] of 0. */
+    double k[6];
+    bool rising;
     double *xy;       /* Discrete: x0 y0 x1 y1 ...; Linear: coefficients */
     size_t nxy;       /* number of doubles in xy */
     long line, column;
@@ -443,10 +456,14 @@ static inline double rules_gaussian(const rules_term *t, double x)
     return t->height * exp((-(x - p[0]) * (x - p[0])) / (2.0 * p[1] * p[1]));
 }
 
+/* pow(u, n) for an integer n in [1, 64], bit for bit (rules_terms.c). */
+double rules_pow_int(double u, int n);
+
 static inline double rules_bell(const rules_term *t, double x)
 {
     const double *p = t->p;
-    return t->height * (1.0 / (1.0 + pow(fabs((x - p[0]) / p[1]), 2.0 * p[2])));
+    double u = fabs((x - p[0]) / p[1]);
+    return t->height * (1.0 / (1.0 + (t->pow_n ? rules_pow_int(u, t->pow_n) : pow(u, 2.0 * p[2]))));
 }
 
 /* rules_term_membership with the piecewise-linear classes inline (the hot ones in rule bases). */
@@ -468,19 +485,88 @@ static inline double rules_membership_fast(const rules_term *t, double x, const 
 
 double rules_term_tsukamoto(const rules_term *t, double w, double min, double max, const double *inputs,
                             size_t ninputs);
+/* The values a term's evaluation reads besides its parameters (tolerance bounds, pow_n, k,
+ * rising), from its kind and parameters; the parser calls it once per term. */
+void rules_term_prepare(rules_term *t);
 double rules_hedge(hedge_kind h, double x);
 /* Whether the term is piecewise linear (the exact centroid handles it), and its breakpoints. */
 bool rules_term_piecewise_linear(const rules_term *t);
 size_t rules_term_vertex_count(const rules_term *t);
 size_t rules_term_vertices(const rules_term *t, double *out);
 
-/* rules_term_tsukamoto with Ramp's inverse inline: Op::scale(w, 0, 1, start, end). */
+/* SShape's and ZShape's memberships for x not NaN through the values of rules_term's k and
+ * bounds: the tests and expressions of rules_terms.c's s_shape and z_shape. */
+static inline double rules_s_shape_k(const rules_term *t, double x)
+{
+    double h = t->height;
+    if (x <= t->tol_le[0])
+        return h * 0.0;
+    if (x <= t->tol_le[1])
+        return h * (2.0 * pow((x - t->p[0]) / t->k[0], 2));
+    if (x < t->tol_ge[2])
+        return h * (1.0 - 2.0 * pow((x - t->p[1]) / t->k[0], 2));
+    return h * 1.0;
+}
+
+static inline double rules_z_shape_k(const rules_term *t, double x)
+{
+    double h = t->height;
+    if (x <= t->tol_le[0])
+        return h * 1.0;
+    if (x <= t->tol_le[1])
+        return h * (1.0 - 2.0 * pow((x - t->p[0]) / t->k[0], 2));
+    if (x < t->tol_ge[2])
+        return h * (2.0 * pow((x - t->p[1]) / t->k[0], 2));
+    return h * 0.0;
+}
+
+/* SShape / ZShape: of the two points whose memberships are w, the one whose membership comes
+ * closer to w (fuzzylite's SShape::tsukamoto, ZShape::tsukamoto). */
+static inline double rules_shape_tsukamoto(const rules_term *t, double w)
+{
+    const double d = t->k[0];
+    bool s = t->kind == TERM_SSHAPE;
+    double a = t->p[0] + sqrt((s ? 0.5 * w : -0.5 * (w - 1.0)) * d * d);
+    double b = t->p[1] + sqrt((s ? -0.5 * (w - 1.0) : 0.5 * w) * d * d);
+    double ma = isnan(a) ? NAN : s ? rules_s_shape_k(t, a) : rules_z_shape_k(t, a);
+    double mb = isnan(b) ? NAN : s ? rules_s_shape_k(t, b) : rules_z_shape_k(t, b);
+    return fabs(w - ma) < fabs(w - mb) ? a : b;
+}
+
+/* Concave's membership for x not NaN (rules_terms.c's concave), and its inverse as fuzzylite 6.0
+ * writes it (the membership of the degree itself; see rules_term_tsukamoto). */
+static inline double rules_concave_k(const rules_term *t, double x)
+{
+    if (t->rising) {
+        if (x < t->tol_ge[1]) /* x < end, not within macheps */
+            return t->k[2] / (t->k[3] - x);
+    } else if (x > t->tol_le[1]) {
+        return t->k[4] / (t->k[5] + x);
+    }
+    return t->height * 1.0;
+}
+
+static inline double rules_sigmoid_tsukamoto(const rules_term *t, double w, double min, double max)
+{
+    if (w >= t->tol_ge[2] && w <= t->tol_le[2]) /* w == 1 within macheps (NaN fails) */
+        return t->rising ? max : min;
+    if (w >= t->tol_ge[3] && w <= t->tol_le[3]) /* w == 0 within macheps */
+        return t->rising ? min : max;
+    return t->p[0] + (log(1.0 / w - 1.0) / t->k[0]);
+}
+
+/* rules_term_tsukamoto with the inverses of the monotonic classes inline, the same results: Ramp
+ * is Op::scale(w, 0, 1, start, end). */
 static inline double rules_tsukamoto_fast(const rules_term *t, double w, double min, double max,
                                           const double *inputs, size_t ninputs)
 {
-    if (t->kind == TERM_RAMP)
-        return (t->p[1] - t->p[0]) / (1.0 - 0.0) * (w - 0.0) + t->p[0];
-    return rules_term_tsukamoto(t, w, min, max, inputs, ninputs);
+    switch (t->kind) {
+    case TERM_RAMP: return (t->p[1] - t->p[0]) / (1.0 - 0.0) * (w - 0.0) + t->p[0];
+    case TERM_SSHAPE: case TERM_ZSHAPE: return rules_shape_tsukamoto(t, w);
+    case TERM_SIGMOID: return rules_sigmoid_tsukamoto(t, w, min, max);
+    case TERM_CONCAVE: return t->k[0] / (isnan(w) ? NAN : rules_concave_k(t, w)) + t->k[1] - t->p[0];
+    default: return rules_term_tsukamoto(t, w, min, max, inputs, ninputs);
+    }
 }
 
 /* WeightedAverage / WeightedSum over the activated terms (fuzzylite's order): z is the term's

@@ -5,6 +5,7 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rules_internal.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -191,6 +192,92 @@ double rules_tol_bound(double v)
             lo = mid;
     }
     return order_double(hi);
+}
+
+static void set_bounds(rules_term *t, int i, double v)
+{
+    t->tol_ge[i] = rules_tol_bound(v);
+    t->tol_le[i] = -rules_tol_bound(-v);
+}
+
+void rules_term_prepare(rules_term *t)
+{
+    const double *p = t->p;
+    switch (t->kind) {
+    case TERM_TRIANGLE: case TERM_TRAPEZOID: case TERM_RECTANGLE: case TERM_RAMP:
+        for (size_t i = 0; i < t->np && i < 4; i++)
+            set_bounds(t, (int)i, p[i]);
+        break;
+    case TERM_BELL:
+        if (2.0 * p[2] >= 1.0 && 2.0 * p[2] <= 64.0 && 2.0 * p[2] == (double)(int)(2.0 * p[2]))
+            t->pow_n = (int)(2.0 * p[2]);
+        break;
+    case TERM_SSHAPE: case TERM_ZSHAPE:
+        t->k[0] = p[1] - p[0];
+        t->k[1] = 0.5 * (p[0] + p[1]);
+        set_bounds(t, 0, p[0]);
+        set_bounds(t, 1, t->k[1]);
+        set_bounds(t, 2, p[1]);
+        break;
+    case TERM_CONCAVE:
+        t->k[0] = p[0] - p[1];
+        t->k[1] = 2 * p[1];
+        t->k[2] = t->height * (p[1] - p[0]);
+        t->k[3] = 2.0 * p[1] - p[0];
+        t->k[4] = t->height * (p[0] - p[1]);
+        t->k[5] = p[0] - 2.0 * p[1];
+        t->rising = rules_num_le(p[0], p[1]);
+        set_bounds(t, 1, p[1]);
+        break;
+    case TERM_SIGMOID:
+        t->k[0] = -p[1];
+        t->rising = rules_is_ge(p[1], 0.0);
+        set_bounds(t, 2, 1.0);
+        set_bounds(t, 3, 0.0);
+        break;
+    default:
+        break;
+    }
+}
+
+/* u^n in long double by repeated squaring: at most 12 products for n <= 64, each with a relative
+ * error of at most 2^-64 when long double has a 64-bit significand, hence within 2^-60 of u^n. */
+static long double pow_int_long(long double u, int n)
+{
+    long double r = 1.0L;
+    for (; n > 0; n >>= 1, u *= u)
+        if (n & 1)
+            r *= u;
+    return r;
+}
+
+/* glibc's pow (the ARM optimised routine, glibc 2.28 on) is within 0.54 ULP of the exact value
+ * (its worst case, stated in its source). When the exact u^n lies within 0.46 ULP of a double H
+ * that is not a power of two, H is then the only double within 0.54 ULP of it (its neighbours
+ * are a whole ULP away), so pow returns H. u^n is found in long double (within 2^-60 of it,
+ * that is within 2^-7 ULP of a double), rounded to the nearest double H, and H is returned when
+ * the long double lies within 7/16 ULP of H (7/16 + 1/128 < 0.46); else, in about one case in
+ * eight, pow decides. The range test keeps u^n normal and the products clear of overflow. */
+double rules_pow_int(double u, int n)
+{
+#if LDBL_MANT_DIG >= 64
+    if (u >= 0x1p-14 && u <= 0x1p14) {
+        long double v = pow_int_long(u, n);
+        double h = (double)v;
+        uint64_t bits;
+        memcpy(&bits, &h, sizeof bits);
+        uint64_t exp = bits >> 52, mant = bits & ((UINT64_C(1) << 52) - 1);
+        if (mant != 0 && exp > 52) {
+            uint64_t ubits = (exp - 52) << 52; /* ULP of h: 2^(exponent - 52) */
+            double ulp;
+            memcpy(&ulp, &ubits, sizeof ulp);
+            long double dist = v - (long double)h; /* exact: h is v rounded */
+            if (fabsl(dist) <= 0.4375L * ulp)
+                return h;
+        }
+    }
+#endif
+    return pow(u, (double)n);
 }
 
 double rules_term_membership(const rules_term *t, double x, const double *inputs, size_t ninputs)
