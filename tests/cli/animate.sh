@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# CLI tests of `fuzzyface animate`: every bundled example animates, the wav and the .fap last the
+# same time, a seed gives the same files, expressivity and coarticulation act as documented, and bad
+# input leaves no file behind.
+source "$FFACE_SRC/tests/cli/lib.sh"
+DATA="$SRC/tests/cli/data/anim"
+EX="$SRC/datasets/examples"
+
+# seconds of a wav, read back by ffprobe (an independent reader)
+wav_seconds() { ffprobe -v error -show_entries format=duration -of csv=p=0 "$1"; }
+# frames and fps of a .fap file, from its header line "2.1 NAME FPS NFRAMES"
+fap_frames() { head -1 "$1" | awk '{print $NF}'; }
+fap_fps() { head -1 "$1" | awk '{print $(NF-1)}'; }
+# largest |value| of FAP N over a .fap file, from `fuzzyface fap info`
+fap_peak() {
+  "$FF" fap info "$1" | awk -v n="$2" '$1 == n { a = $5 < 0 ? -$5 : $5; b = $6 < 0 ? -$6 : $6; print (a > b ? a : b) }'
+}
+# the integer value of "KEY": N in a JSON timeline (first occurrence)
+json_int() { grep -m1 "\"$2\":" "$1" | sed 's/.*: *\([0-9-]*\).*/\1/'; }
+
+# ---- help and usage ----
+expect_status 0 "$FF" animate --help && expect_stdout '^Usage: fuzzyface animate INPUT.apml -o OUT.fap'
+expect_stdout 'Exit status: 0 success, 1 bad input'
+expect_status 2 "$FF" animate "$EX/greeting.apml" && expect_stderr '-o OUT.fap is required'
+expect_status 2 "$FF" animate -o "$WORK/x.fap" && expect_stderr 'missing the APML input'
+expect_status 2 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --fps 0 && expect_stderr '--fps'
+expect_status 2 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --wpm 20 && expect_stderr '--wpm'
+expect_status 2 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --expressivity SPC=2 \
+  && expect_stderr 'SPC = 2 is outside \[-1, 1\]'
+expect_status 2 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --expressivity XYZ=1 \
+  && expect_stderr "unknown expressivity parameter 'XYZ'"
+expect_status 2 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --wav "$WORK/x.fap" \
+  && expect_stderr 'a file name of its own'
+expect_status 2 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --bogus && expect_stderr "unknown option '--bogus'"
+expect_no_file "$WORK/x.fap"
+expect_status 0 "$FF" animate --voices && expect_stdout '^[0-9]+ languages: .*en-us'
+
+# ---- every bundled example: the .fap is valid, its duration is the wav's within one frame ----
+for apml in "$EX"/*.apml; do
+  name=$(basename "$apml" .apml)
+  expect_status 0 "$FF" animate "$apml" -o "$WORK/$name.fap" --wav "$WORK/$name.wav" --timeline "$WORK/$name.json"
+  expect_status 0 "$FF" fap validate "$WORK/$name.fap"
+  frames=$(fap_frames "$WORK/$name.fap"); fps=$(fap_fps "$WORK/$name.fap"); wav=$(wav_seconds "$WORK/$name.wav")
+  checks=$((checks + 1))
+  awk -v n="$frames" -v f="$fps" -v w="$wav" 'BEGIN { d = n / f - w; exit !(w > 0.5 && d >= 0 && d < 1 / f) }' \
+    || fail "$name: $frames frames at $fps fps vs wav of $wav s"
+  checks=$((checks + 1))
+  [ "$(json_int "$WORK/$name.json" frames)" = "$frames" ] || fail "$name: the timeline's frame count is not the file's"
+done
+# the head, the eyes, the face and the lips move in the greeting (nod, gaze, joy, speech)
+expect_status 0 "$FF" fap info "$WORK/greeting.fap"
+for fap in 3 12 23 48; do
+  checks=$((checks + 1))
+  peak=$(fap_peak "$WORK/greeting.fap" $fap)
+  [ -n "$peak" ] && [ "$peak" -gt 0 ] || fail "greeting: FAP $fap does not move (peak '$peak')"
+done
+# --fps: 50 frames per second, twice the frames (within one)
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/g50.fap" --fps 50
+checks=$((checks + 1))
+f25=$(fap_frames "$WORK/greeting.fap"); f50=$(fap_frames "$WORK/g50.fap")
+[ $((f50 - 2 * f25)) -le 1 ] && [ $((2 * f25 - f50)) -le 2 ] || fail "--fps 50: $f50 frames vs $f25 at 25"
+
+# ---- reproducible: a seed gives the same files; another seed another gaze ----
+# (seed 1 looks away at 2.25 s and again at 3.20 s, seed 2 only at 3.39 s)
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/s1.fap" --wav "$WORK/s1.wav" --seed 1
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/s2.fap" --wav "$WORK/s2.wav" --seed 1
+expect_status 0 cmp "$WORK/s1.fap" "$WORK/s2.fap"
+expect_status 0 cmp "$WORK/s1.wav" "$WORK/s2.wav"
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/s3.fap" --seed 2
+expect_status 1 cmp -s "$WORK/s1.fap" "$WORK/s3.fap"
+
+# ---- expressivity: higher SPC, a larger nod; higher TMP, a shorter one ----
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/spc-lo.fap" --no-gaze --expressivity SPC=-1
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/spc-hi.fap" --no-gaze --expressivity SPC=1
+checks=$((checks + 1))
+lo=$(fap_peak "$WORK/spc-lo.fap" 48); hi=$(fap_peak "$WORK/spc-hi.fap" 48)
+[ "$hi" -gt "$lo" ] || fail "SPC: peak FAP 48 $hi at SPC=1 is not above $lo at SPC=-1"
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --timeline "$WORK/tmp-lo.json" --expressivity TMP=-1
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/x.fap" --timeline "$WORK/tmp-hi.json" --expressivity TMP=1
+checks=$((checks + 1))
+# the nod of the greeting: "start" and "end" of the first head move
+nod_len() { awk '/"moves"/ { m = 1 } m && /"start"/ { s = $2 } m && /"end"/ { print $2 - s; exit }' "$1" | tr -d ,; }
+short=$(nod_len "$WORK/tmp-hi.json"); long=$(nod_len "$WORK/tmp-lo.json")
+awk -v a="$short" -v b="$long" 'BEGIN { exit !(a > 0 && a < b) }' || fail "TMP: nod of $short s at TMP=1, $long s at TMP=-1"
+
+# ---- coarticulation (§4.2): two nods closer than 0.2 s are joined, the two rest keys between deleted ----
+expect_status 0 "$FF" animate "$DATA/close-nods.apml" -o "$WORK/co.fap" --timeline "$WORK/co.json"
+expect_status 0 "$FF" animate "$DATA/close-nods.apml" -o "$WORK/noco.fap" --timeline "$WORK/noco.json" --no-coarticulation
+checks=$((checks + 2))
+[ "$(json_int "$WORK/co.json" deleted_by_coarticulation)" = 2 ] || fail "coarticulation did not delete 2 rest keys"
+[ "$(json_int "$WORK/noco.json" deleted_by_coarticulation)" = 0 ] || fail "--no-coarticulation deleted keys"
+expect_status 1 cmp -s "$WORK/co.fap" "$WORK/noco.fap"
+# the paper's Figure 3: FAP 48 before and after coarticulation, one plot
+expect_status 0 "$FF" plot fap "$WORK/noco.fap" "$WORK/co.fap" --faps 48 --script-only -o "$WORK/fig3.gp"
+
+# ---- models off: their FAPs are absent ----
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/nohead.fap" --no-head --no-gaze --no-lips
+expect_status 0 "$FF" fap info "$WORK/nohead.fap"
+# (FAP 48 is the head's, 23 the eyes', 16 push_b_lip only the lips'; joy's own FAP 3 stays)
+checks=$((checks + 1)); grep -Eq '^ +(48|23|16) ' "$WORK/out" && fail "--no-head --no-gaze --no-lips still writes FAP 48, 23 or 16"
+expect_status 0 "$FF" fap info "$WORK/nohead.fap" && expect_stdout '^ +41 +lift_l_cheek'
+
+# ---- bad input: file:line, exit 1, no output files at all ----
+bad() {  # bad FILE PATTERN
+  expect_status 1 "$FF" animate "$1" -o "$WORK/bad.fap" --wav "$WORK/bad.wav" --timeline "$WORK/bad.json"
+  expect_stderr "$2"
+  expect_no_file "$WORK/bad.fap"; expect_no_file "$WORK/bad.wav"; expect_no_file "$WORK/bad.json"
+}
+bad "$DATA/not-well-formed.apml" 'not-well-formed.apml:4:[0-9]+: .*mismatch'
+bad "$DATA/bad-dtd.apml" 'bad-dtd.apml:4: not valid APML .*wink'
+bad "$DATA/unknown-affect.apml" "unknown-affect.apml:5: .*no expression 'schadenfreude'"
+bad "$DATA/unknown-complex.apml" "unknown-complex.apml:6: .*no expression 'glee'"
+bad "$DATA/bad-complex-type.apml" "bad-complex-type.apml:4: .*unknown complex affect 'hidden'"
+bad "$WORK/missing.apml" 'missing.apml'
+expect_status 1 "$FF" animate "$EX/greeting.apml" -o "$WORK/bad.fap" --wav "$WORK/bad.wav" --voice zz-nowhere
+expect_stderr "no espeak-ng voice for 'zz-nowhere'; the [0-9]+ languages are: .*en-us"
+expect_no_file "$WORK/bad.fap"; expect_no_file "$WORK/bad.wav"
+# an existing output survives a failure untouched
+echo keep > "$WORK/keep.fap"
+expect_status 1 "$FF" animate "$DATA/bad-dtd.apml" -o "$WORK/keep.fap"
+expect_status 0 grep -qx keep "$WORK/keep.fap"
+# an output folder that does not exist: a clear error, nothing else written
+expect_status 1 "$FF" animate "$EX/greeting.apml" -o "$WORK/nodir.fap" --wav "$WORK/no/such/dir/x.wav"
+expect_stderr 'no/such/dir'
+expect_no_file "$WORK/nodir.fap"
+
+# ---- the voice follows xml:lang ----
+expect_status 0 "$FF" animate "$DATA/french.apml" -o "$WORK/fr.fap" --timeline "$WORK/fr.json"
+expect_status 0 grep -q '"voice": "French' "$WORK/fr.json"
+
+# ---- valgrind: no leak or memory error on success and on a failure ----
+cache="${FFACE_BUILD:-}/CMakeCache.txt"
+if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
+  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
+  expect_status 0 "${VG[@]}" "$FF" animate "$EX/masked.apml" -o "$WORK/vg.fap" --wav "$WORK/vg.wav" --timeline "$WORK/vg.json"
+  expect_status 1 "${VG[@]}" "$FF" animate "$DATA/unknown-complex.apml" -o "$WORK/vg2.fap"
+else
+  echo "skipped the valgrind checks: valgrind absent or an instrumented build"
+fi
+finish
