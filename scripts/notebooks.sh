@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerate notebooks-output/: the similarity table of the bundled library (CSV + heatmap), the
 # membership plots of disappointment vs sadness and vs joy, the paper's Figure 5 and 6 cases
-# (masked, inhibited, fake) with their area diagrams and explanations, and the index README.md.
+# (masked, inhibited, fake) with their area diagrams and explanations, the paper's Figure 3 (head
+# movements before and after coarticulation), and the index README.md.
 # Nothing in notebooks-output/ is edited by hand: this script writes all of it.
 #
 # Usage: scripts/notebooks.sh [--check] [--bin FUZZYFACE]
@@ -76,6 +77,15 @@ case_files figure5-masked-disappointment-joy masked --felt disappointment --fake
 case_files figure6-inhibited-contempt inhibited contempt
 case_files figure6-fake-sadness fake sadness
 
+# 4. The paper's Figure 3: head rotation (FAP 48-50) of two close nods before and after the
+#    coarticulation (`fuzzyface animate`, gaze off so that only the head model moves the head).
+"$ff" animate "$here/datasets/examples/figure3-nods.apml" --no-gaze --no-coarticulation -o figure3-before.fap \
+  --timeline figure3-before.json
+"$ff" animate "$here/datasets/examples/figure3-nods.apml" --no-gaze -o figure3-after.fap --timeline figure3-after.json
+figure figure3-coarticulation fap figure3-before.fap figure3-after.fap --faps 48-50 \
+  --title "Figure 3: two nods before and after coarticulation (FAP 48-50)"
+rm -f figure3-before.fap figure3-after.fap
+
 # ---- the index ----
 sim() {   # sim ROW COL: the value of similarity.csv
   awk -F, -v r="$1" -v c="$2" 'NR == 1 { for (i = 2; i <= NF; i++) col[$i] = i; next }
@@ -144,6 +154,16 @@ Result: [JSON](figure6-inhibited-contempt.json), explanation: [text](figure6-inh
 Fake sadness (neutral masked by sadness) shows $(areas_of figure6-fake-sadness fake) and leaves
 neutral the areas SFRfake says a posed sadness lacks: $(areas_of figure6-fake-sadness neutral).
 Result: [JSON](figure6-fake-sadness.json), explanation: [text](figure6-fake-sadness.txt).
+
+## Figure 3: head movements before and after coarticulation
+
+![FAP 48-50 of two close nods](figure3-coarticulation.png)
+
+\`fuzzyface animate datasets/examples/figure3-nods.apml\`: two strong emphases on neighbouring
+words, each a nod. Without coarticulation (first curves) the head returns to rest between them; with
+it (second curves) the $(grep -m1 '"deleted_by_coarticulation"' figure3-after.json | tr -dc 0-9)
+rest keyframes between the nods, closer than 0.2 s, are deleted and the head moves on from one nod
+to the next. Timelines: [before](figure3-before.json), [after](figure3-after.json).
 EOF
 } >README.md
 

@@ -84,8 +84,8 @@ short=$(nod_len "$WORK/tmp-hi.json"); long=$(nod_len "$WORK/tmp-lo.json")
 awk -v a="$short" -v b="$long" 'BEGIN { exit !(a > 0 && a < b) }' || fail "TMP: nod of $short s at TMP=1, $long s at TMP=-1"
 
 # ---- coarticulation (§4.2): two nods closer than 0.2 s are joined, the two rest keys between deleted ----
-expect_status 0 "$FF" animate "$DATA/close-nods.apml" -o "$WORK/co.fap" --timeline "$WORK/co.json"
-expect_status 0 "$FF" animate "$DATA/close-nods.apml" -o "$WORK/noco.fap" --timeline "$WORK/noco.json" --no-coarticulation
+expect_status 0 "$FF" animate "$EX/figure3-nods.apml" -o "$WORK/co.fap" --timeline "$WORK/co.json"
+expect_status 0 "$FF" animate "$EX/figure3-nods.apml" -o "$WORK/noco.fap" --timeline "$WORK/noco.json" --no-coarticulation
 checks=$((checks + 2))
 [ "$(json_int "$WORK/co.json" deleted_by_coarticulation)" = 2 ] || fail "coarticulation did not delete 2 rest keys"
 [ "$(json_int "$WORK/noco.json" deleted_by_coarticulation)" = 0 ] || fail "--no-coarticulation deleted keys"
