@@ -363,6 +363,10 @@ static int collect(const fface_cf_list *list, resolver *rs, const fface_face_tim
         const fface_cf *cf = &list->items[i];
         if (cf->kind != FFACE_CF_AFFECT)
             continue;
+        if (!(cf->end > cf->start)) {   /* nothing to show, and it must not cut the one before */
+            p->dropped_empty++;
+            continue;
+        }
         const fface_face_timing_row *row = fface_face_timing_find(timing, cf->type);
         if (!fface_expressivity_active(&cf->expr, row->activation)) {
             p->dropped_oac++;
@@ -383,7 +387,8 @@ static int collect(const fface_cf_list *list, resolver *rs, const fface_face_tim
         s->row = row;
         n++;
     }
-    /* A later expression replaces the current one: each ends at the next one's start. */
+    /* A later expression replaces the current one: each ends at the next one's start (of two that
+     * start together, the later in the list stays). */
     size_t kept = 0;
     for (size_t i = 0; i < n; i++) {
         const fface_cf *cf = &list->items[x[i].show.cf];

@@ -79,7 +79,7 @@ typedef struct fface_face_plan {
     unsigned char used[FFACE_NFAPS + 1];   /* FAPs some expression moves */
     size_t deleted;                        /* keys deleted by the coarticulation */
     size_t dropped_oac;                    /* affects below the OAC threshold */
-    size_t dropped_empty;                  /* affects left no time by the next one */
+    size_t dropped_empty;                  /* affects of empty span, or left no time by the next one */
 } fface_face_plan;
 
 /* FAPs the face model never writes: the eyeballs (23-26, the gaze model's) and the head (48-50). */
