@@ -7,6 +7,9 @@
 
 #include <math.h>
 #include <stdlib.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 /* The aggregate at x: aggregation folded from 0 over implication(term(x), degree), in the order
  * the rules fired (fuzzylite's Aggregated::membership). */
@@ -119,6 +122,29 @@ static bool grid_fast(const aggregate *g)
     return true;
 }
 
+/* One activated term folded into agg over [a, b): agg = max(agg, min(mu, d)) (MAX_MIN),
+ * max(agg, mu * d) (MAX_PROD) or agg + m - agg * m with m = min(mu, d) (ASUM_MIN). With SSE2
+ * two samples at a time: minpd and maxpd return their first operand when it compares less
+ * (greater), which are the expressions of the scalar loop, so the results are the same bits. */
+static inline void fold_fast(fast_pair pair, const double *restrict mu, double d, size_t a, size_t b,
+                             double *restrict agg)
+{
+    size_t i = a;
+#ifdef __SSE2__
+    const __m128d dv = _mm_set1_pd(d);
+    for (; i + 2 <= b; i += 2) {
+        __m128d y = _mm_loadu_pd(agg + i), u = _mm_loadu_pd(mu + i);
+        __m128d m = pair == FAST_MAX_PROD ? _mm_mul_pd(u, dv) : _mm_min_pd(u, dv);
+        y = pair == FAST_ASUM_MIN ? _mm_sub_pd(_mm_add_pd(y, m), _mm_mul_pd(y, m)) : _mm_max_pd(y, m);
+        _mm_storeu_pd(agg + i, y);
+    }
+#endif
+    for (; i < b; i++) {
+        double m = pair == FAST_MAX_PROD ? mu[i] * d : mu[i] < d ? mu[i] : d;
+        agg[i] = pair == FAST_ASUM_MIN ? agg[i] + m - (agg[i] * m) : agg[i] > m ? agg[i] : m;
+    }
+}
+
 static void grid_aggregate_fast(const aggregate *g, size_t lo, size_t hi, double *restrict agg)
 {
     const rules_var *out = g->out;
@@ -131,24 +157,9 @@ static void grid_aggregate_fast(const aggregate *g, size_t lo, size_t hi, double
         const double *restrict mu = out->grid_mu + t * n;
         const double d = g->act[k].degree;
         switch (fast_pair_of(g, k)) {
-        case FAST_MAX_MIN:
-            for (size_t i = a; i < b; i++) {
-                double m = mu[i] < d ? mu[i] : d;
-                agg[i] = agg[i] > m ? agg[i] : m;
-            }
-            break;
-        case FAST_MAX_PROD:
-            for (size_t i = a; i < b; i++) {
-                double m = mu[i] * d;
-                agg[i] = agg[i] > m ? agg[i] : m;
-            }
-            break;
-        default:
-            for (size_t i = a; i < b; i++) {
-                double m = mu[i] < d ? mu[i] : d;
-                agg[i] = agg[i] + m - (agg[i] * m);
-            }
-            break;
+        case FAST_MAX_MIN: fold_fast(FAST_MAX_MIN, mu, d, a, b, agg); break;
+        case FAST_MAX_PROD: fold_fast(FAST_MAX_PROD, mu, d, a, b, agg); break;
+        default: fold_fast(FAST_ASUM_MIN, mu, d, a, b, agg); break;
         }
     }
 }
@@ -241,28 +252,45 @@ static void maximum_scan_init(maximum_scan *m, defuzz_kind k, double min, double
     *m = (maximum_scan){.kind = k, .ymax = -1.0, .xsmallest = min, .xlargest = max, .same_plateau = false};
 }
 
+/* rules_is_gt(y, ymax), rules_is_eq(y, ymax) and rules_is_lt(y, ymax) with ymax never NaN (it
+ * starts at -1 and takes only values y above it): the clause for two NaNs is then false, and a
+ * NaN y fails all three, as it does in fuzzylite. */
+static inline bool scan_eq(double y, double ymax) { return y == ymax || fabs(y - ymax) < RULES_MACHEPS; }
+static inline bool scan_gt(double y, double ymax) { return y > ymax && !(fabs(y - ymax) < RULES_MACHEPS); }
+static inline bool scan_lt(double y, double ymax) { return y < ymax && !(fabs(y - ymax) < RULES_MACHEPS); }
+
 static inline void maximum_scan_step(maximum_scan *m, double x, double y)
 {
     if (m->kind == DEFUZZ_SMALLEST_OF_MAXIMUM) {
-        if (rules_is_gt(y, m->ymax)) {
+        if (scan_gt(y, m->ymax)) {
             m->xsmallest = x;
             m->ymax = y;
         }
     } else if (m->kind == DEFUZZ_LARGEST_OF_MAXIMUM) {
-        if (rules_is_ge(y, m->ymax)) {
+        if (scan_gt(y, m->ymax) || scan_eq(y, m->ymax)) {
             m->xlargest = x;
             m->ymax = y;
         }
-    } else if (rules_is_gt(y, m->ymax)) {
+    } else if (scan_gt(y, m->ymax)) {
         m->ymax = y;
         m->xsmallest = x;
         m->xlargest = x;
         m->same_plateau = true;
-    } else if (m->same_plateau && rules_is_eq(y, m->ymax)) {
+    } else if (m->same_plateau && scan_eq(y, m->ymax)) {
         m->xlargest = x;
-    } else if (rules_is_lt(y, m->ymax)) {
+    } else if (scan_lt(y, m->ymax)) {
         m->same_plateau = false;
     }
+}
+
+/* The scan over n samples with the kind fixed (a constant where inlined: one loop per kind). */
+static inline void maximum_scan_run(maximum_scan *m, defuzz_kind k, const double *xs, const double *ys, size_t n)
+{
+    maximum_scan s = *m;
+    s.kind = k;
+    for (size_t i = 0; i < n; i++)
+        maximum_scan_step(&s, xs[i], ys[i]);
+    *m = s;
 }
 
 static double maximum_scan_result(const maximum_scan *m)
@@ -285,8 +313,12 @@ static double maximum_grid(const aggregate *g, defuzz_kind k, double *agg)
         grid_aggregate(g, 0, n, agg);
     maximum_scan scan;
     maximum_scan_init(&scan, k, out->min, out->max);
-    for (size_t i = 0; i < n; i++)
-        maximum_scan_step(&scan, xs[i], agg[i]);
+    if (k == DEFUZZ_SMALLEST_OF_MAXIMUM)
+        maximum_scan_run(&scan, DEFUZZ_SMALLEST_OF_MAXIMUM, xs, agg, n);
+    else if (k == DEFUZZ_LARGEST_OF_MAXIMUM)
+        maximum_scan_run(&scan, DEFUZZ_LARGEST_OF_MAXIMUM, xs, agg, n);
+    else
+        maximum_scan_run(&scan, DEFUZZ_MEAN_OF_MAXIMUM, xs, agg, n);
     return maximum_scan_result(&scan);
 }
 
