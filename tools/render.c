@@ -1,0 +1,335 @@
+/* `fuzzyface render`: pictures and videos of the face from FAPs (a .fap animation, an expression of
+ * a library, or a complex expression as `fuzzyface complex --format json` writes it, with its
+ * facial areas circled by source as in Figure 5 of the paper).
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include <getopt.h>
+#include <jansson.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "render_cli.h"
+#include "fuzzyface/face.h"
+
+static const char usage_text[] =
+    "Usage: fuzzyface render FILE.fap -o DIR [--force]           one PNG per frame: DIR/frame_NNNNN.png\n"
+    "       fuzzyface render FILE.fap -o OUT.mp4 [--wav SPEECH.wav] video through ffmpeg (.mp4 .mkv .mov)\n"
+    "       fuzzyface render FILE.fap --frame N -o FACE.png          frame number N only\n"
+    "       fuzzyface render expression LIB EXPR -o FACE.png         an expression's apex values\n"
+    "       fuzzyface render complex RESULT.json -o FACE.png [--areas]\n"
+    "Draw the face model (datasets/face/face.xml) moved by MPEG-4 FAPs. Pictures are PNG, SVG or PDF\n"
+    "by the extension of -o. RESULT.json is the output of `fuzzyface complex --format json`; --areas\n"
+    "circles each facial area by its source (felt blue, fake red, neutral grey dashed). FAP values\n"
+    "outside the model's ranges are clamped, with a warning naming the FAP and the frame. A video's\n"
+    "duration is its frame count / fps; the wav is cut or padded with silence to it. When ffmpeg is\n"
+    "missing or fails, nothing is written at OUT and the frames go to OUT.frames/ instead (exit 1).\n"
+    "Every output is written under a temporary name and renamed when complete.\n\n"
+    "Options:\n"
+    "  -o, --output PATH     the picture, video or folder to write (required)\n"
+    "  --force               replace an existing folder of frames\n"
+    "  --frame N             render the frame numbered N (as written in FILE.fap)\n"
+    "  --wav FILE            audio to mux into the video\n"
+    "  --areas               (complex) circle the facial areas by source, with a legend\n"
+    "  --area-map NAME       (complex) the area map of datasets/areas.xml (default masking)\n"
+    RC_HELP
+    "  --quiet               no progress bar\n"
+    "  -h, --help            show this help\n\n"
+    "Exit status: 0 success, 1 bad input or failure (unreadable input, existing folder, ffmpeg missing\n"
+    "or failing), 2 usage error.\n";
+
+enum { OPT_FORCE = 256, OPT_FRAME, OPT_WAV, OPT_AREAS, OPT_AREAMAP, OPT_QUIET };
+
+typedef struct args {
+    rc_setup setup;
+    const char *output, *wav, *area_map;
+    const char *pos[4];
+    int npos;
+    bool force, areas, has_frame;
+    long frame;
+} args;
+
+static int parse_args(int argc, char **argv, args *a)
+{
+    static const struct option longopts[] = {
+        {"output", required_argument, NULL, 'o'}, {"force", no_argument, NULL, OPT_FORCE},
+        {"frame", required_argument, NULL, OPT_FRAME}, {"wav", required_argument, NULL, OPT_WAV},
+        {"areas", no_argument, NULL, OPT_AREAS}, {"area-map", required_argument, NULL, OPT_AREAMAP},
+        {"quiet", no_argument, NULL, OPT_QUIET}, {"help", no_argument, NULL, 'h'}, RC_LONGOPTS, {NULL, 0, NULL, 0}};
+    memset(a, 0, sizeof *a);
+    rc_setup_init(&a->setup);
+    a->area_map = "masking";
+    opterr = 0;
+    optind = 1;
+    int c, rc = CLI_OK;
+    while (rc == CLI_OK && (c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'o': a->output = optarg; break;
+        case OPT_FORCE: a->force = true; break;
+        case OPT_WAV: a->wav = optarg; break;
+        case OPT_AREAS: a->areas = true; break;
+        case OPT_AREAMAP: a->area_map = optarg; break;
+        case OPT_QUIET: a->setup.quiet = true; break;
+        case OPT_FRAME:
+            if (!cli_parse_long(optarg, &a->frame) || a->frame < 0)
+                return cli_usage_error("render", "--frame: '%s' is not a frame number", optarg);
+            a->has_frame = true;
+            break;
+        case ':': return cli_usage_error("render", "option '%s' needs a value", argv[optind - 1]);
+        case '?': return cli_usage_error("render", "unknown option '%s'", argv[optind - 1]);
+        default: rc = rc_parse_common("render", c, optarg, &a->setup); break;
+        }
+    }
+    if (rc != CLI_OK)
+        return rc;
+    for (int i = optind; i < argc; i++) {
+        if (a->npos == 4)
+            return cli_usage_error("render", "unexpected argument '%s'", argv[i]);
+        a->pos[a->npos++] = argv[i];
+    }
+    if (!a->npos)
+        return cli_usage_error("render", "missing the input (FILE.fap, expression LIB EXPR or complex RESULT.json)");
+    if (!a->output || !*a->output)
+        return cli_usage_error("render", "-o PATH is required");
+    return CLI_OK;
+}
+
+/* ---- render FILE.fap ---- */
+
+static int one_frame(const args *a, const fface_face *face, const fface_fap_anim *anim, rc_warner *w)
+{
+    for (long i = 0; i < anim->nframes; i++)
+        if (anim->frames[i].number == a->frame) {
+            fface_face_pose *pose = fface_face_pose_alloc(face);
+            if (!pose) {
+                cli_error("out of memory");
+                return CLI_FAIL;
+            }
+            rc_pose_frame(face, pose, &anim->frames[i], a->frame, w);
+            int rc = rc_write_picture(&a->setup, pose, NULL, a->output);
+            fface_face_pose_free(pose);
+            return rc;
+        }
+    cli_error("%s: no frame numbered %ld (%ld frames, numbered %ld..%ld)", a->pos[0], a->frame, anim->nframes,
+              anim->nframes ? anim->frames[0].number : 0, anim->nframes ? anim->frames[anim->nframes - 1].number : 0);
+    return CLI_FAIL;
+}
+
+static int render_fap(const args *a, const fface_face *face)
+{
+    if (a->npos != 1)
+        return cli_usage_error("render", "unexpected argument '%s'", a->pos[1]);
+    bool video = rc_is_video(a->output);
+    fface_render_format fmt;
+    bool picture = fface_render_format_from_path(a->output, &fmt) == FFACE_OK;
+    if (a->has_frame && !picture)
+        return cli_usage_error("render", "--frame needs a picture (-o FACE.png, .svg or .pdf)");
+    if (!a->has_frame && picture)
+        return cli_usage_error("render", "-o %s is one picture: give --frame N, or a folder or a video", a->output);
+    if (a->wav && !video)
+        return cli_usage_error("render", "--wav needs a video output (.mp4, .mkv, .mov)");
+    fface_fap_anim *anim;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_fap_anim_load(a->pos[0], &anim, &err))
+        return cli_report(&err);
+    rc_warner w = {a->pos[0], 0, 0};
+    int rc;
+    if (a->has_frame) {
+        rc = one_frame(a, face, anim, &w);
+    } else if (video) {
+        size_t n = strlen(a->output) + 8;
+        char *fallback = malloc(n);
+        if (fallback)
+            snprintf(fallback, n, "%s.frames", a->output);
+        rc = fallback ? rc_write_video(&a->setup, face, anim, a->output, a->wav, fallback, a->force, &w)
+                      : (cli_error("out of memory"), CLI_FAIL);
+        free(fallback);
+    } else {
+        rc = rc_write_frames(&a->setup, face, anim, a->output, a->force, &w);
+    }
+    rc_warner_finish(&w);
+    fface_fap_anim_free(anim);
+    return rc;
+}
+
+/* ---- render expression LIB EXPR ---- */
+
+static int render_expression(const args *a, const fface_face *face)
+{
+    if (a->npos != 3)
+        return cli_usage_error("render", "expression needs LIB and EXPR");
+    fface_library *lib;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_library_load(a->pos[1], &lib, &err))
+        return cli_report(&err);
+    const fface_expr *e = fface_library_find(lib, a->pos[2]);
+    int rc = CLI_FAIL;
+    fface_face_pose *pose = fface_face_pose_alloc(face);
+    if (!e) {
+        cli_error("%s: no expression named '%s'", a->pos[1], a->pos[2]);
+    } else if (!pose) {
+        cli_error("out of memory");
+    } else {
+        fface_fap_frame frame;
+        fface_render_frame_from_expr(e, &frame);
+        rc_warner w = {a->pos[2], 0, 0};
+        rc_pose_frame(face, pose, &frame, 0, &w);
+        rc = rc_write_picture(&a->setup, pose, NULL, a->output);
+    }
+    fface_face_pose_free(pose);
+    fface_library_free(lib);
+    return rc;
+}
+
+/* ---- render complex RESULT.json ---- */
+
+/* The apex values of the result's "faps" into frame; CLI_OK or CLI_FAIL (message names the entry). */
+static int json_faps(const char *path, const json_t *root, fface_fap_frame *frame)
+{
+    const json_t *faps = json_object_get(root, "faps");
+    fface_fap_frame_clear(frame);
+    if (!json_is_array(faps)) {
+        cli_error("%s: no \"faps\" array (is it `fuzzyface complex --format json` output?)", path);
+        return CLI_FAIL;
+    }
+    for (size_t i = 0; i < json_array_size(faps); i++) {
+        const json_t *f = json_array_get(faps, i);
+        const json_t *num = json_object_get(f, "fap"), *val = json_object_get(f, "value");
+        json_int_t k = json_is_integer(num) ? json_integer_value(num) : -1;
+        if (k < FFACE_FAP_FIRST || k > FFACE_NFAPS || !json_is_number(val)) {
+            cli_error("%s: faps[%zu]: needs \"fap\" (an integer 3..68) and a numeric \"value\"", path, i);
+            return CLI_FAIL;
+        }
+        frame->value[k] = json_number_value(val);
+        frame->active[k] = 1;
+    }
+    return CLI_OK;
+}
+
+/* The FAPs of the result must sit in the areas the map gives them. */
+static int check_map(const char *path, const json_t *root, const fface_areamap *m)
+{
+    const json_t *faps = json_object_get(root, "faps");
+    for (size_t i = 0; i < json_array_size(faps); i++) {
+        const json_t *f = json_array_get(faps, i);
+        const char *area = json_string_value(json_object_get(f, "area"));
+        int k = (int)json_integer_value(json_object_get(f, "fap"));
+        int in = fface_areamap_area_of(m, k);
+        if (area && (in < 0 || strcmp(m->area_name[in], area) != 0)) {
+            cli_error("%s: FAP %d is in area '%s' there but in '%s' in map '%s' (choose the map with --area-map)", path,
+                      k, area, in < 0 ? "none" : m->area_name[in], m->name);
+            return CLI_FAIL;
+        }
+    }
+    return CLI_OK;
+}
+
+static const double blue[4] = {0.10, 0.35, 0.85, 1}, red[4] = {0.85, 0.12, 0.12, 1}, grey[4] = {0.45, 0.45, 0.45, 1};
+
+static int add_area(const char *path, const json_t *ar, size_t i, const fface_face_pose *pose, const fface_areamap *m,
+                    fface_render_overlay *ov, int used[3])
+{
+    const char *name = json_string_value(json_object_get(ar, "area"));
+    const char *src = json_string_value(json_object_get(ar, "source"));
+    long idx = fface_areamap_index(m, name);
+    int kind = !src ? -1 : strcmp(src, "felt") == 0 ? 0 : strcmp(src, "fake") == 0 ? 1 : strcmp(src, "neutral") == 0 ? 2 : -1;
+    if (idx < 0 || kind < 0) {
+        cli_error("%s: areas[%zu]: needs an \"area\" of map '%s' and a \"source\" felt, fake or neutral", path, i,
+                  m->name);
+        return CLI_FAIL;
+    }
+    used[kind] = 1;
+    fface_render_circle c[4];
+    size_t n = fface_face_area_circles(pose, m, (int)idx, 2.5, c, 4);
+    char label[24];
+    snprintf(label, sizeof label, "F%d", (int)idx + 1);   /* idx < FFACE_MAX_AREAS */
+    for (size_t k = 0; k < n && k < 4; k++)
+        fface_render_overlay_add(ov, &c[k], kind == 0 ? blue : kind == 1 ? red : grey, kind == 2, label);
+    return CLI_OK;
+}
+
+static int areas_overlay(const args *a, const json_t *root, const fface_face_pose *pose, fface_render_overlay *ov)
+{
+    fface_areamap m;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_areamap_default(a->area_map, &m, &err))
+        return cli_report(&err);
+    const json_t *areas = json_object_get(root, "areas");
+    if (!json_is_array(areas)) {
+        cli_error("%s: no \"areas\" array", a->pos[1]);
+        return CLI_FAIL;
+    }
+    if (check_map(a->pos[1], root, &m) != CLI_OK)
+        return CLI_FAIL;
+    int used[3] = {0, 0, 0};
+    for (size_t i = 0; i < json_array_size(areas); i++)
+        if (add_area(a->pos[1], json_array_get(areas, i), i, pose, &m, ov, used) != CLI_OK)
+            return CLI_FAIL;
+    const char *felt = json_string_value(json_object_get(root, "felt"));
+    const char *fake = json_string_value(json_object_get(root, "fake"));
+    char text[96];
+    if (used[0]) {
+        snprintf(text, sizeof text, "felt: %s", felt ? felt : "?");
+        fface_render_overlay_legend(ov, blue, text);
+    }
+    if (used[1]) {
+        snprintf(text, sizeof text, "fake: %s", fake ? fake : "?");
+        fface_render_overlay_legend(ov, red, text);
+    }
+    if (used[2])
+        fface_render_overlay_legend(ov, grey, "neutral");
+    return CLI_OK;
+}
+
+static int render_complex(const args *a, const fface_face *face)
+{
+    if (a->npos != 2)
+        return cli_usage_error("render", "complex needs RESULT.json");
+    json_error_t jerr;
+    json_t *root = json_load_file(a->pos[1], JSON_REJECT_DUPLICATES, &jerr);
+    if (!root) {
+        cli_error("%s:%d:%d: %s", a->pos[1], jerr.line, jerr.column, jerr.text);
+        return CLI_FAIL;
+    }
+    fface_fap_frame frame;
+    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_render_overlay *ov = calloc(1, sizeof *ov);
+    int rc = !pose || !ov ? (cli_error("out of memory"), CLI_FAIL) : json_faps(a->pos[1], root, &frame);
+    if (rc == CLI_OK) {
+        rc_warner w = {a->pos[1], 0, 0};
+        rc_pose_frame(face, pose, &frame, 0, &w);
+        if (a->areas)
+            rc = areas_overlay(a, root, pose, ov);
+    }
+    if (rc == CLI_OK)
+        rc = rc_write_picture(&a->setup, pose, a->areas ? ov : NULL, a->output);
+    free(ov);
+    fface_face_pose_free(pose);
+    json_decref(root);
+    return rc;
+}
+
+int fface_cmd_render(int argc, char **argv)
+{
+    if (cli_wants_help(argc, argv)) {
+        fputs(usage_text, stdout);
+        return CLI_OK;
+    }
+    args a;
+    int rc = parse_args(argc, argv, &a);
+    if (rc != CLI_OK)
+        return rc;
+    bool is_expr = strcmp(a.pos[0], "expression") == 0, is_cx = strcmp(a.pos[0], "complex") == 0;
+    if ((is_expr || is_cx) && (a.has_frame || a.wav || rc_is_video(a.output)))
+        return cli_usage_error("render", "%s renders one picture: no --frame, --wav or video", a.pos[0]);
+    if (!is_cx && a.areas)
+        return cli_usage_error("render", "--areas is for render complex");
+    fface_face *face;
+    if (rc_load_face(&a.setup, &face) != CLI_OK)
+        return CLI_FAIL;
+    rc = is_expr ? render_expression(&a, face) : is_cx ? render_complex(&a, face) : render_fap(&a, face);
+    fface_face_free(face);
+    return rc;
+}

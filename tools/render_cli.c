@@ -1,0 +1,453 @@
+/* Rendering helpers of the command (render_cli.h): picture options, clamping warnings, pictures, PNG
+ * frame folders and video through ffmpeg.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "render_cli.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+void rc_setup_init(rc_setup *s)
+{
+    memset(s, 0, sizeof *s);
+    fface_render_opts_init(&s->opts);
+    s->ffmpeg = "ffmpeg";
+}
+
+static int parse_size(const char *cmd, const char *arg, fface_render_opts *o)
+{
+    char *x = strchr(arg, 'x');
+    long w = 0, h = 0;
+    char buf[64];
+    if (x && (size_t)(x - arg) < sizeof buf) {
+        memcpy(buf, arg, (size_t)(x - arg));
+        buf[x - arg] = '\0';
+    }
+    if (!x || (size_t)(x - arg) >= sizeof buf || !cli_parse_long(buf, &w) || !cli_parse_long(x + 1, &h) || w < 1 ||
+        h < 1 || w > FFACE_RENDER_MAX_SIDE || h > FFACE_RENDER_MAX_SIDE)
+        return cli_usage_error(cmd, "--size: '%s' is not WxH with sides in 1..%d", arg, FFACE_RENDER_MAX_SIDE);
+    o->width = (int)w;
+    o->height = (int)h;
+    return CLI_OK;
+}
+
+int rc_parse_common(const char *cmd, int code, const char *arg, rc_setup *s)
+{
+    switch (code) {
+    case RC_OPT_SIZE: return parse_size(cmd, arg, &s->opts);
+    case RC_OPT_BACKGROUND:
+        if (fface_render_parse_color(arg, s->opts.background))
+            return cli_usage_error(cmd, "--background: '%s' is not a colour (#rrggbb, #rrggbbaa, a name, none)", arg);
+        return CLI_OK;
+    case RC_OPT_LINE_COLOR:
+        if (fface_render_parse_color(arg, s->opts.line_color))
+            return cli_usage_error(cmd, "--line-color: '%s' is not a colour", arg);
+        return CLI_OK;
+    case RC_OPT_STYLE:
+        if (strcmp(arg, "filled") == 0)
+            s->opts.style = FFACE_RENDER_FILLED;
+        else if (strcmp(arg, "lines") == 0)
+            s->opts.style = FFACE_RENDER_LINES;
+        else
+            return cli_usage_error(cmd, "--style: '%s' is not filled or lines", arg);
+        return CLI_OK;
+    case RC_OPT_LINE_WIDTH:
+        if (!cli_parse_double(arg, &s->opts.line_width) || s->opts.line_width <= 0 || s->opts.line_width > 20)
+            return cli_usage_error(cmd, "--line-width: '%s' is not a number in (0, 20]", arg);
+        return CLI_OK;
+    case RC_OPT_FACE: s->face_path = arg; return CLI_OK;
+    case RC_OPT_FFMPEG: s->ffmpeg = arg; return CLI_OK;
+    default: return cli_usage_error(cmd, "unknown option");
+    }
+}
+
+int rc_load_face(const rc_setup *s, fface_face **face)
+{
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = s->face_path ? fface_face_load(s->face_path, face, &err) : fface_face_load_default(face, &err);
+    return rc ? cli_report(&err) : CLI_OK;
+}
+
+static const char *video_format(const char *path)
+{
+    const char *dot = strrchr(path, '.');
+    if (!dot || strchr(dot, '/'))
+        return NULL;
+    if (strcasecmp(dot, ".mp4") == 0)
+        return "mp4";
+    if (strcasecmp(dot, ".mkv") == 0)
+        return "matroska";
+    if (strcasecmp(dot, ".mov") == 0)
+        return "mov";
+    return NULL;
+}
+
+bool rc_is_video(const char *path)
+{
+    return path && video_format(path) != NULL;
+}
+
+/* ---- clamping warnings ---- */
+
+void rc_pose_frame(const fface_face *face, fface_face_pose *pose, const fface_fap_frame *frame, long frame_number,
+                   rc_warner *w)
+{
+    unsigned char clamped[FFACE_NFAPS + 1];
+    if (fface_face_pose_set(pose, frame, clamped) == 0 || !w)
+        return;
+    for (int k = 1; k <= FFACE_NFAPS; k++) {
+        if (!clamped[k])
+            continue;
+        if (w->printed == RC_MAX_WARNINGS) {
+            w->more++;
+            continue;
+        }
+        double lo = 0, hi = 0;
+        fface_face_fap_range(face, k, &lo, &hi);
+        cli_warn("%s: frame %ld: FAP %d (%s) value %.17g clamped to [%g, %g]", w->input, frame_number, k,
+                 fface_fap_by_number(k)->name, frame->value[k], lo, hi);
+        w->printed++;
+    }
+}
+
+void rc_warner_finish(const rc_warner *w)
+{
+    if (w && w->more)
+        cli_warn("%s: %ld more clamped values not shown", w->input, w->more);
+}
+
+/* ---- pictures ---- */
+
+int rc_write_picture(const rc_setup *s, const fface_face_pose *pose, const fface_render_overlay *ov, const char *path)
+{
+    fface_render_format fmt;
+    if (fface_render_format_from_path(path, &fmt)) {
+        cli_error("%s: unknown picture format (use .png, .svg or .pdf)", path);
+        return CLI_FAIL;
+    }
+    cli_out out;
+    if (cli_out_open(&out, path) != CLI_OK)
+        return CLI_FAIL;
+    fface_error err;
+    fface_error_clear(&err);
+    if (fface_render_write(pose, &s->opts, ov, fmt, out.fp, &err)) {
+        cli_out_abort(&out);
+        snprintf(err.file, sizeof err.file, "%s", path);
+        return cli_report(&err);
+    }
+    return cli_out_commit(&out);
+}
+
+/* ---- folders of frames ---- */
+
+static char *join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+/* Remove the regular files directly in dir, then dir; a subfolder makes it fail (never recurse). */
+static int remove_flat_dir(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return -1;
+    int bad = 0;
+    for (struct dirent *e; (e = readdir(d));) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        char *p = join(dir, e->d_name);
+        bad |= !p || unlink(p) != 0;
+        free(p);
+    }
+    closedir(d);
+    return bad || rmdir(dir) != 0 ? -1 : 0;
+}
+
+/* dir without its trailing slashes (caller frees); NULL when out of memory. */
+static char *strip_slashes(const char *dir)
+{
+    size_t n = strlen(dir);
+    while (n > 1 && dir[n - 1] == '/')
+        n--;
+    char *p = malloc(n + 1);
+    if (p) {
+        memcpy(p, dir, n);
+        p[n] = '\0';
+    }
+    return p;
+}
+
+static int write_png_file(const fface_renderer *r, const char *dir, long number)
+{
+    char name[64];
+    snprintf(name, sizeof name, "frame_%05ld.png", number);
+    char *path = join(dir, name);
+    FILE *fp = path ? fopen(path, "wb") : NULL;
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = fp ? fface_renderer_write_png(r, fp, &err) : FFACE_EIO;
+    if (fp && fclose(fp) != 0 && !rc)
+        rc = FFACE_EIO;
+    if (rc)
+        cli_error("%s: cannot write: %s", path ? path : dir, err.message[0] ? err.message : strerror(errno));
+    free(path);
+    return rc ? CLI_FAIL : CLI_OK;
+}
+
+static int render_frames_into(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *tmp,
+                              rc_warner *w)
+{
+    fface_renderer *r = NULL;
+    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = !pose ? (cli_error("out of memory"), CLI_FAIL)
+                   : fface_renderer_alloc(face, &s->opts, &r, &err) ? cli_report(&err) : CLI_OK;
+    for (long i = 0; rc == CLI_OK && i < anim->nframes; i++) {
+        rc_pose_frame(face, pose, &anim->frames[i], anim->frames[i].number, w);
+        rc = fface_renderer_draw(r, pose, NULL, &err) ? cli_report(&err)
+                                                       : write_png_file(r, tmp, anim->frames[i].number);
+        cli_progress(s->quiet, "render", (size_t)i + 1, (size_t)anim->nframes);
+    }
+    fface_renderer_free(r);
+    fface_face_pose_free(pose);
+    return rc;
+}
+
+int rc_write_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *dir_arg,
+                    bool force, rc_warner *w)
+{
+    char *dir = strip_slashes(dir_arg);
+    char *tmp = dir ? malloc(strlen(dir) + 16) : NULL;
+    struct stat st;
+    int rc = CLI_OK;
+    if (!tmp) {
+        cli_error("out of memory");
+        rc = CLI_FAIL;
+    } else if (stat(dir, &st) == 0 && !force) {
+        cli_error("%s exists (use --force to replace it)", dir);
+        rc = CLI_FAIL;
+    } else {
+        snprintf(tmp, strlen(dir) + 16, "%s.tmpXXXXXX", dir);
+        if (!mkdtemp(tmp)) {
+            cli_error("%s: cannot create a temporary folder beside it: %s", dir, strerror(errno));
+            rc = CLI_FAIL;
+            tmp[0] = '\0';
+        }
+    }
+    if (rc == CLI_OK)
+        rc = render_frames_into(s, face, anim, tmp, w);
+    if (rc == CLI_OK && force && stat(dir, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(dir) != 0)) {
+        cli_error("%s: cannot replace it (not a folder of files only?)", dir);
+        rc = CLI_FAIL;
+    }
+    if (rc == CLI_OK && rename(tmp, dir) != 0) {
+        cli_error("%s: cannot rename the finished frames into place: %s", dir, strerror(errno));
+        rc = CLI_FAIL;
+    }
+    if (rc != CLI_OK && tmp && tmp[0])
+        remove_flat_dir(tmp);
+    free(tmp);
+    free(dir);
+    return rc;
+}
+
+/* ---- video ---- */
+
+/* anim itself when its frame numbers run without gaps, else resampled at its rate into *owned. */
+static const fface_fap_anim *uniform(const fface_fap_anim *anim, fface_fap_anim **owned)
+{
+    *owned = NULL;
+    for (long i = 1; i < anim->nframes; i++)
+        if (anim->frames[i].number != anim->frames[0].number + i) {
+            fface_error err;
+            fface_error_clear(&err);
+            if (fface_fap_anim_resample(anim, anim->header.fps, owned, &err)) {
+                cli_report(&err);
+                return NULL;
+            }
+            return *owned;
+        }
+    return anim;
+}
+
+typedef struct ffmpeg_job {
+    pid_t pid;
+    int fd;          /* the write end of its standard input */
+} ffmpeg_job;
+
+/* Start ffmpeg reading raw RGB frames on its standard input. -1 when fork or pipe fail. */
+static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char *wav, const char *format,
+                        const char *out, ffmpeg_job *job)
+{
+    char size[32], rate[32], dur[32], frames[32];
+    snprintf(size, sizeof size, "%dx%d", s->opts.width, s->opts.height);
+    snprintf(rate, sizeof rate, "%.17g", fps);
+    snprintf(dur, sizeof dur, "%.17g", (double)nframes / fps);
+    snprintf(frames, sizeof frames, "%ld", nframes);
+    const char *argv[48];
+    int n = 0;
+    const char *head[] = {s->ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pixel_format",
+                          "rgb24", "-video_size", size, "-framerate", rate, "-i", "pipe:0"};
+    for (size_t i = 0; i < sizeof head / sizeof head[0]; i++)
+        argv[n++] = head[i];
+    if (wav) {
+        const char *a[] = {"-i", wav, "-map", "0:v:0", "-map", "1:a:0", "-c:a", "aac", "-af", "apad"};
+        for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
+            argv[n++] = a[i];
+    }
+    const char *tail[] = {"-frames:v", frames, "-t", dur, "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt",
+                          "yuv420p", "-f", format, out, NULL};
+    for (size_t i = 0; i < sizeof tail / sizeof tail[0]; i++)
+        argv[n++] = tail[i];
+    int p[2];
+    if (pipe(p) != 0)
+        return -1;
+    job->pid = fork();
+    if (job->pid < 0) {
+        close(p[0]);
+        close(p[1]);
+        return -1;
+    }
+    if (job->pid == 0) {
+        dup2(p[0], STDIN_FILENO);
+        close(p[0]);
+        close(p[1]);
+        execvp(argv[0], (char *const *)argv);
+        _exit(127);   /* not found or not executable: the parent says so */
+    }
+    close(p[0]);
+    job->fd = p[1];
+    return 0;
+}
+
+/* Write all of buf; 0, or -1 when the reader is gone (EPIPE) or another error. */
+static int write_all(int fd, const unsigned char *buf, size_t n)
+{
+    while (n > 0) {
+        ssize_t k = write(fd, buf, n);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0)
+            return -1;
+        buf += k;
+        n -= (size_t)k;
+    }
+    return 0;
+}
+
+/* The exit status of ffmpeg as a message; CLI_OK when it succeeded. */
+static int ffmpeg_finish(const rc_setup *s, ffmpeg_job *job, int write_failed)
+{
+    if (job->fd >= 0)
+        close(job->fd);
+    job->fd = -1;
+    int status;
+    while (waitpid(job->pid, &status, 0) < 0 && errno == EINTR)
+        ;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !write_failed)
+        return CLI_OK;
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+        cli_error("cannot run '%s': not found (install ffmpeg, or give --ffmpeg PROGRAM)", s->ffmpeg);
+    else if (WIFEXITED(status))
+        cli_error("'%s' failed (exit status %d)%s", s->ffmpeg, WEXITSTATUS(status),
+                  write_failed ? " before it read every frame" : "");
+    else
+        cli_error("'%s' was killed by signal %d", s->ffmpeg, WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    return CLI_FAIL;
+}
+
+/* Render every frame into the pipe. */
+static int pipe_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, ffmpeg_job *job,
+                       rc_warner *w, int *write_failed)
+{
+    size_t bytes = (size_t)s->opts.width * (size_t)s->opts.height * 3;
+    unsigned char *rgb = malloc(bytes);
+    fface_renderer *r = NULL;
+    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = !rgb || !pose ? (cli_error("out of memory"), CLI_FAIL)
+                           : fface_renderer_alloc(face, &s->opts, &r, &err) ? cli_report(&err) : CLI_OK;
+    *write_failed = 0;
+    for (long i = 0; rc == CLI_OK && !*write_failed && i < anim->nframes; i++) {
+        rc_pose_frame(face, pose, &anim->frames[i], anim->frames[i].number, w);
+        if (fface_renderer_draw(r, pose, NULL, &err)) {
+            rc = cli_report(&err);
+            break;
+        }
+        fface_renderer_rgb(r, rgb);
+        *write_failed = write_all(job->fd, rgb, bytes) != 0;
+        cli_progress(s->quiet, "render", (size_t)i + 1, (size_t)anim->nframes);
+    }
+    fface_renderer_free(r);
+    fface_face_pose_free(pose);
+    free(rgb);
+    return rc;
+}
+
+static int encode(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *path,
+                  const char *wav, rc_warner *w)
+{
+    cli_out out;
+    if (cli_out_reserve(&out, path) != CLI_OK)
+        return CLI_FAIL;
+    ffmpeg_job job = {-1, -1};
+    /* a reader that dies must give EPIPE on write, not kill us */
+    void (*saved)(int) = signal(SIGPIPE, SIG_IGN);
+    int rc = ffmpeg_start(s, anim->nframes, anim->header.fps, wav, video_format(path), out.tmp, &job);
+    if (rc != 0) {
+        cli_error("cannot start '%s': %s", s->ffmpeg, strerror(errno));
+        rc = CLI_FAIL;
+    } else {
+        int write_failed;
+        int drawn = pipe_frames(s, face, anim, &job, w, &write_failed);
+        rc = ffmpeg_finish(s, &job, write_failed);
+        if (drawn != CLI_OK)
+            rc = CLI_FAIL;
+    }
+    signal(SIGPIPE, saved);
+    if (rc == CLI_OK)
+        return cli_out_commit(&out);
+    cli_out_abort(&out);
+    return CLI_FAIL;
+}
+
+int rc_write_video(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *path,
+                   const char *wav, const char *fallback, bool force, rc_warner *w)
+{
+    if (s->opts.width % 2 || s->opts.height % 2) {
+        cli_error("%s: video needs an even width and height (--size), not %dx%d", path, s->opts.width, s->opts.height);
+        return CLI_FAIL;
+    }
+    if (anim->nframes == 0) {
+        cli_error("%s: the animation has no frame", path);
+        return CLI_FAIL;
+    }
+    fface_fap_anim *owned;
+    const fface_fap_anim *u = uniform(anim, &owned);
+    if (!u)
+        return CLI_FAIL;
+    int rc = encode(s, face, u, path, wav, w);
+    if (rc != CLI_OK && fallback) {
+        rc_warner quiet = {w ? w->input : "", RC_MAX_WARNINGS, 0};   /* warned once already */
+        if (rc_write_frames(s, face, u, fallback, force, &quiet) == CLI_OK)
+            cli_error("%s not written; the %ld frames are in %s/ (encode them with ffmpeg -framerate %g -i "
+                      "%s/frame_%%05d.png ...)", path, u->nframes, fallback, u->header.fps, fallback);
+    }
+    fface_fap_anim_free(owned);
+    return rc;
+}

@@ -1,0 +1,82 @@
+/* What `fuzzyface render` and `fuzzyface stimuli --render` share: the picture options, the face
+ * model, rendering an animation to a folder of PNG frames or to a video through ffmpeg (an external
+ * program, run with fork + exec; raw RGB frames on its standard input), and one picture to a file.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#ifndef FFACE_TOOLS_RENDER_CLI_H
+#define FFACE_TOOLS_RENDER_CLI_H
+
+#include <getopt.h>
+#include <stdbool.h>
+
+#include "fuzzyface/fap.h"
+#include "fuzzyface/render.h"
+
+/* getopt_long codes of the picture options; RC_LONGOPTS lists their entries. */
+enum { RC_OPT_SIZE = 400, RC_OPT_BACKGROUND, RC_OPT_STYLE, RC_OPT_LINE_WIDTH, RC_OPT_LINE_COLOR, RC_OPT_FACE,
+       RC_OPT_FFMPEG, RC_OPT_LAST };
+
+#define RC_LONGOPTS                                                                                   \
+    {"size", required_argument, NULL, RC_OPT_SIZE}, {"background", required_argument, NULL, RC_OPT_BACKGROUND}, \
+    {"style", required_argument, NULL, RC_OPT_STYLE}, {"line-width", required_argument, NULL, RC_OPT_LINE_WIDTH}, \
+    {"line-color", required_argument, NULL, RC_OPT_LINE_COLOR}, {"face", required_argument, NULL, RC_OPT_FACE}, \
+    {"ffmpeg", required_argument, NULL, RC_OPT_FFMPEG}
+
+#define RC_HELP                                                                                       \
+    "  --size WxH            picture size in pixels (default 512x512; even sizes for video)\n"      \
+    "  --background COLOR    #rrggbb, #rrggbbaa, white, black, grey or none (default white)\n"        \
+    "  --style STYLE         filled (default) or lines (a line drawing)\n"                          \
+    "  --line-width X        multiply the model's line widths by X (default 1)\n"                   \
+    "  --line-color COLOR    the line colour of --style lines (default black)\n"                     \
+    "  --face MODEL.xml      the face model (default datasets/face/face.xml)\n"                       \
+    "  --ffmpeg PROGRAM      the ffmpeg to run for video (default: ffmpeg on PATH)\n"
+
+typedef struct rc_setup {
+    fface_render_opts opts;
+    const char *face_path;      /* NULL = bundled */
+    const char *ffmpeg;         /* program name or path */
+    bool quiet;
+} rc_setup;
+
+void rc_setup_init(rc_setup *s);
+/* Apply one picture option (code RC_OPT_*); CLI_OK or CLI_USAGE (message printed). */
+int rc_parse_common(const char *cmd, int code, const char *arg, rc_setup *s);
+/* Load the face model of the setup; CLI_OK or CLI_FAIL (error printed). */
+int rc_load_face(const rc_setup *s, fface_face **face);
+
+/* 1 when path names a video file (.mp4, .mkv, .mov). */
+bool rc_is_video(const char *path);
+
+/* Where clamping warnings come from: the input's name; at most RC_MAX_WARNINGS are printed, then a
+ * count of the rest. */
+#define RC_MAX_WARNINGS 20
+typedef struct rc_warner {
+    const char *input;
+    long printed, more;
+} rc_warner;
+/* Set pose from frame, printing a warning per clamped FAP ("INPUT: frame N: FAP k (name) value v
+ * clamped to [lo, hi]"); frame_number is the one reported; pose is of face. */
+void rc_pose_frame(const fface_face *face, fface_face_pose *pose, const fface_fap_frame *frame, long frame_number,
+                   rc_warner *w);
+/* Print the count of warnings left out, if any. */
+void rc_warner_finish(const rc_warner *w);
+
+/* One picture of pose in the format of path's extension, through a temporary file renamed into
+ * place; CLI_OK or CLI_FAIL (error printed). */
+int rc_write_picture(const rc_setup *s, const fface_face_pose *pose, const fface_render_overlay *ov,
+                     const char *path);
+
+/* Every frame of anim as DIR/frame_NNNNN.png (NNNNN = the frame number), built in a temporary folder
+ * beside DIR and renamed into place: DIR must not exist unless force (then a folder of files only is
+ * replaced). CLI_OK or CLI_FAIL. */
+int rc_write_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *dir,
+                    bool force, rc_warner *w);
+
+/* anim as a video at path (its frames uniform in time: resampled at its rate when the frame numbers
+ * have gaps), encoded by ffmpeg from raw RGB frames, with wav (may be NULL) muxed and cut or padded
+ * with silence to the video's duration. The file appears only when ffmpeg succeeded. When ffmpeg is
+ * missing or fails, and fallback is not NULL, the frames are written as PNG to the folder fallback
+ * (rc_write_frames, same force) and the message says so. CLI_OK or CLI_FAIL. */
+int rc_write_video(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *path,
+                   const char *wav, const char *fallback, bool force, rc_warner *w);
+
+#endif
