@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set everything up and run the main job on the bundled inputs: the complex expressions of the paper's
 # Figures 5 and 6 from the bundled library and rule bases, the similarity table they rest on, and the
-# stimuli files a perception study would use. Outputs go to demo-output/ (or $1).
+# stimuli files a perception study would use, and a spoken APML example animated with the masked
+# expression (.fap + wav). Outputs go to demo-output/ (or $1).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-"$here/demo-output"}
@@ -27,6 +28,11 @@ step "Figure 6: inhibited contempt, fake sadness"
 
 step "the FAP animation written for Figure 5"
 "$ff" fap info "$out/disappointment-masked-by-joy.fap"
+
+step "the ECA says it: APML with disappointment masked by joy, animated with speech"
+"$ff" animate "$here/datasets/examples/masked.apml" -o "$out/masked-speech.fap" --wav "$out/masked-speech.wav" \
+  --timeline "$out/masked-speech.json"
+"$ff" fap info "$out/masked-speech.fap" | head -6
 
 if command -v gnuplot >/dev/null; then
   step "area diagram of Figure 5 (gnuplot)"

@@ -79,9 +79,11 @@ case_files figure6-fake-sadness fake sadness
 
 # 4. The paper's Figure 3: head rotation (FAP 48-50) of two close nods before and after the
 #    coarticulation (`fuzzyface animate`, gaze off so that only the head model moves the head).
-"$ff" animate "$here/datasets/examples/figure3-nods.apml" --no-gaze --no-coarticulation -o figure3-before.fap \
-  --timeline figure3-before.json
-"$ff" animate "$here/datasets/examples/figure3-nods.apml" --no-gaze -o figure3-after.fap --timeline figure3-after.json
+#    Run from the repository root with a relative input: the timelines record the input as given.
+(cd "$here" && "$ff" animate datasets/examples/figure3-nods.apml --no-gaze --no-coarticulation \
+  -o "$work/figure3-before.fap" --timeline "$work/figure3-before.json")
+(cd "$here" && "$ff" animate datasets/examples/figure3-nods.apml --no-gaze -o "$work/figure3-after.fap" \
+  --timeline "$work/figure3-after.json")
 figure figure3-coarticulation fap figure3-before.fap figure3-after.fap --faps 48-50 \
   --title "Figure 3: two nods before and after coarticulation (FAP 48-50)"
 rm -f figure3-before.fap figure3-after.fap

@@ -186,7 +186,9 @@ static int plan_and_sample(const args *a, run *r, fface_error *err)
     po.consistency = a->head && a->gaze;
     int rc = fface_plan_compute(&r->cfs, &po, &r->plan, err);
     if (rc) return rc;
-    r->anim = fface_fap_anim_alloc(r->doc->name, a->fps, r->plan->nframes);
+    /* The .fap header names the animation: the input's file name, without its folders. */
+    const char *slash = strrchr(a->input, '/');
+    r->anim = fface_fap_anim_alloc(slash ? slash + 1 : a->input, a->fps, r->plan->nframes);
     if (!r->anim) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     rc = fface_plan_sample(r->plan, r->anim, err);
     if (rc || !a->lips) return rc;

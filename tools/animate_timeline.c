@@ -9,9 +9,8 @@ static json_t *words_json(const fface_apml_doc *doc, const fface_speech *sp)
 {
     json_t *arr = json_array();
     for (size_t i = 0; arr && i < doc->nwords; i++)
-        json_array_append_new(arr, json_pack("{s:s, s:f, s:f, s:f, s:I}", "text", doc->words[i].text, "start",
-                                             sp->word_start[i], "end", sp->word_end[i], "accent", sp->word_accent[i],
-                                             "line", (json_int_t)doc->words[i].line));
+        json_array_append_new(arr, json_pack("{s:s, s:f, s:f, s:f}", "text", doc->words[i].text, "start",
+                                             sp->word_start[i], "end", sp->word_end[i], "accent", sp->word_accent[i]));
     return arr;
 }
 
