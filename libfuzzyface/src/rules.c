@@ -394,7 +394,7 @@ static double activate_rule(const fface_engine *e, fface_engine_workspace *ws, s
 /* The degrees of a compiled block, every step folded with op (a constant where inlined, so that
  * each norm gets a loop of its own); NORM_NONE reads each step's own norm. */
 static inline void flat_degrees_op(const rules_flat *f, size_t n, const double *restrict m, double *restrict deg,
-                                   norm_kind op)
+                                   bool *restrict fired, norm_kind op)
 {
     const uint32_t *restrict start = f->start, *restrict slot = f->slot;
     for (size_t i = 0; i < n; i++) {
@@ -403,13 +403,14 @@ static inline void flat_degrees_op(const rules_flat *f, size_t n, const double *
         for (k++; k < end; k++)
             d = norm_fast(op != NORM_NONE ? op : f->step_op[k], d, m[slot[k]]);
         deg[i] = f->unit_weights ? d : f->weight[i] * d;
+        fired[i] = false;
     }
 }
 
 /* The degrees of a compiled block of fixed width W (a constant where inlined: the fold is
  * unrolled), every step folded with op. */
 static inline void flat_degrees_fixed(const rules_flat *f, size_t n, const double *restrict m, double *restrict deg,
-                                      norm_kind op, uint32_t w, bool unit)
+                                      bool *restrict fired, norm_kind op, uint32_t w, bool unit)
 {
     const uint32_t *restrict slot = f->slot;
     const double *restrict weight = f->weight;
@@ -418,39 +419,40 @@ static inline void flat_degrees_fixed(const rules_flat *f, size_t n, const doubl
         for (uint32_t k = 1; k < w; k++)
             d = norm_fast(op, d, m[slot[k]]);
         deg[i] = unit ? d : weight[i] * d;
+        fired[i] = false;
     }
 }
 
-static void flat_degrees_any(const rules_flat *f, size_t n, const double *m, double *deg);
+static void flat_degrees_any(const rules_flat *f, size_t n, const double *m, double *deg, bool *fired);
 
 /* flat_degrees_fixed with the width, the norm and the weights' test as constants: one loop each
  * for the shapes rule bases have most (a width of 1, 2 or 3 folded with Minimum). */
-static void flat_degrees(const rules_flat *f, size_t n, const double *m, double *deg)
+static void flat_degrees(const rules_flat *f, size_t n, const double *m, double *deg, bool *fired)
 {
     bool unit = f->unit_weights, min = f->op == TNORM_MINIMUM;
     if (f->width == 1 && unit)
-        flat_degrees_fixed(f, n, m, deg, NORM_NONE, 1, true);
+        flat_degrees_fixed(f, n, m, deg, fired, NORM_NONE, 1, true);
     else if (f->width == 1)
-        flat_degrees_fixed(f, n, m, deg, NORM_NONE, 1, false);
+        flat_degrees_fixed(f, n, m, deg, fired, NORM_NONE, 1, false);
     else if (f->width == 2 && min && unit)
-        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 2, true);
+        flat_degrees_fixed(f, n, m, deg, fired, TNORM_MINIMUM, 2, true);
     else if (f->width == 2 && min)
-        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 2, false);
+        flat_degrees_fixed(f, n, m, deg, fired, TNORM_MINIMUM, 2, false);
     else if (f->width == 3 && min && unit)
-        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 3, true);
+        flat_degrees_fixed(f, n, m, deg, fired, TNORM_MINIMUM, 3, true);
     else if (f->width == 3 && min)
-        flat_degrees_fixed(f, n, m, deg, TNORM_MINIMUM, 3, false);
+        flat_degrees_fixed(f, n, m, deg, fired, TNORM_MINIMUM, 3, false);
     else
-        flat_degrees_any(f, n, m, deg);
+        flat_degrees_any(f, n, m, deg, fired);
 }
 
-static void flat_degrees_any(const rules_flat *f, size_t n, const double *m, double *deg)
+static void flat_degrees_any(const rules_flat *f, size_t n, const double *m, double *deg, bool *fired)
 {
     switch (f->op) {
-    case TNORM_MINIMUM: flat_degrees_op(f, n, m, deg, TNORM_MINIMUM); break;
-    case SNORM_MAXIMUM: flat_degrees_op(f, n, m, deg, SNORM_MAXIMUM); break;
-    case TNORM_ALGEBRAIC_PRODUCT: flat_degrees_op(f, n, m, deg, TNORM_ALGEBRAIC_PRODUCT); break;
-    default: flat_degrees_op(f, n, m, deg, NORM_NONE); break;
+    case TNORM_MINIMUM: flat_degrees_op(f, n, m, deg, fired, TNORM_MINIMUM); break;
+    case SNORM_MAXIMUM: flat_degrees_op(f, n, m, deg, fired, SNORM_MAXIMUM); break;
+    case TNORM_ALGEBRAIC_PRODUCT: flat_degrees_op(f, n, m, deg, fired, TNORM_ALGEBRAIC_PRODUCT); break;
+    default: flat_degrees_op(f, n, m, deg, fired, NORM_NONE); break;
     }
 }
 
@@ -460,11 +462,11 @@ static void block_degrees(const fface_engine *e, fface_engine_workspace *ws, con
 {
     const rules_rule *r = &e->rules[b->first_rule];
     double *deg = ws->rule_degree + b->first_rule;
-    memset(ws->rule_fired + b->first_rule, 0, b->nrules * sizeof *ws->rule_fired);
-    if (b->flat.ok) {
-        flat_degrees(&b->flat, b->nrules, ws->mcache, deg);
+    if (b->flat.ok) { /* the flags are cleared in the same loop */
+        flat_degrees(&b->flat, b->nrules, ws->mcache, deg, ws->rule_fired + b->first_rule);
         return;
     }
+    memset(ws->rule_fired + b->first_rule, 0, b->nrules * sizeof *ws->rule_fired);
     for (size_t i = 0; i < b->nrules; i++)
         deg[i] = r[i].chain ? r[i].weight * chain_degree(&r[i], ws->mcache) : activate_rule(e, ws, b->first_rule + i, b);
 }
