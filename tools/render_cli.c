@@ -293,11 +293,10 @@ typedef struct ffmpeg_job {
 static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char *wav, const char *format,
                         const char *out, ffmpeg_job *job)
 {
-    char size[32], rate[32], dur[32], frames[32];
+    char size[32], rate[32], dur[32];
     snprintf(size, sizeof size, "%dx%d", s->opts.width, s->opts.height);
     snprintf(rate, sizeof rate, "%.17g", fps);
     snprintf(dur, sizeof dur, "%.17g", (double)nframes / fps);
-    snprintf(frames, sizeof frames, "%ld", nframes);
     const char *argv[48];
     int n = 0;
     const char *head[] = {s->ffmpeg, "-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pixel_format",
@@ -309,7 +308,9 @@ static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char 
         for (size_t i = 0; i < sizeof a / sizeof a[0]; i++)
             argv[n++] = a[i];
     }
-    const char *tail[] = {"-frames:v", frames, "-t", dur, "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt",
+    /* -t, not -frames:v, ends the output: with -frames:v ffmpeg stops once the video is complete
+     * and apad's silence never reaches the file */
+    const char *tail[] = {"-t", dur, "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt",
                           "yuv420p", "-f", format, out, NULL};
     for (size_t i = 0; i < sizeof tail / sizeof tail[0]; i++)
         argv[n++] = tail[i];

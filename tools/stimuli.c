@@ -5,6 +5,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -15,11 +16,12 @@
 
 #include "cli.h"
 #include "complex_cli.h"
+#include "render_cli.h"
 #include "fuzzyface/stimuli.h"
 
 static const char usage_text[] =
     "Usage: fuzzyface stimuli SPEC.xml -o DIR [--force] [--library LIB] [--rules DIR] [--threads N]\n"
-    "                         [--quiet]\n"
+    "                         [--render[=png,mp4]] [picture options] [--quiet]\n"
     "Generate the complex facial expressions a spec lists (format: datasets/stimuli.rng,\n"
     "example: datasets/examples/stimuli-paper.xml). DIR receives, per stimulus ID, ID.fap (the\n"
     "expression under the spec's attack-sustain-release envelope) and ID.xml (a library entry),\n"
@@ -32,18 +34,40 @@ static const char usage_text[] =
     "  --library LIB      expression library (default: the spec's, else the bundled one)\n"
     "  --rules DIR        rule folder (default: the spec's, else the bundled rules/)\n"
     "  --threads N        worker threads (default: all cores)\n"
+    "  --render[=KINDS]   also draw each stimulus (fuzzyface render): ID.png, the apex, and ID.mp4,\n"
+    "                     the .fap as a video through ffmpeg; KINDS png, mp4 or png,mp4 (default)\n"
+    RC_HELP
     "  --quiet            no progress bar\n"
     "  -h, --help         show this help\n\n"
     "Exit status: 0 success, 1 bad input or failure (spec fails its schema, unknown expression,\n"
-    "output folder exists), 2 usage error.\n";
+    "output folder exists, ffmpeg missing or failing with --render), 2 usage error.\n";
 
-enum { OPT_FORCE = 256, OPT_LIB, OPT_RULES, OPT_THREADS, OPT_QUIET };
+enum { OPT_FORCE = 256, OPT_LIB, OPT_RULES, OPT_THREADS, OPT_QUIET, OPT_RENDER };
 
 typedef struct args {
     const char *spec, *output, *library, *rules;
     int force, quiet;
     long threads;
+    int png, mp4;          /* --render */
+    rc_setup render;
 } args;
+
+/* --render[=png,mp4]: which drawings to make. */
+static int parse_render(const char *arg, args *a)
+{
+    a->png = a->mp4 = !arg;
+    for (const char *p = arg; p && *p;) {
+        size_t n = strcspn(p, ",");
+        if (n == 3 && strncmp(p, "png", 3) == 0)
+            a->png = 1;
+        else if (n == 3 && strncmp(p, "mp4", 3) == 0)
+            a->mp4 = 1;
+        else
+            return cli_usage_error("stimuli", "--render: '%s' is not png, mp4 or png,mp4", arg);
+        p += n + (p[n] == ',');
+    }
+    return CLI_OK;
+}
 
 static int parse_args(int argc, char **argv, args *a)
 {
@@ -51,8 +75,10 @@ static int parse_args(int argc, char **argv, args *a)
         {"output", required_argument, NULL, 'o'},     {"force", no_argument, NULL, OPT_FORCE},
         {"library", required_argument, NULL, OPT_LIB}, {"rules", required_argument, NULL, OPT_RULES},
         {"threads", required_argument, NULL, OPT_THREADS}, {"quiet", no_argument, NULL, OPT_QUIET},
+        {"render", optional_argument, NULL, OPT_RENDER}, RC_LONGOPTS,
         {"help", no_argument, NULL, 'h'},             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
+    rc_setup_init(&a->render);
     opterr = 0;
     optind = 1;
     int c;
@@ -67,8 +93,16 @@ static int parse_args(int argc, char **argv, args *a)
             if (!cli_parse_long(optarg, &a->threads) || a->threads < 1 || a->threads > 1024)
                 return cli_usage_error("stimuli", "--threads: '%s' is not a number in 1..1024", optarg);
             break;
+        case OPT_RENDER:
+            if (parse_render(optarg, a) != CLI_OK)
+                return CLI_USAGE;
+            break;
         case ':': return cli_usage_error("stimuli", "option '%s' needs a value", argv[optind - 1]);
-        default: return cli_usage_error("stimuli", "unknown option '%s'", argv[optind - 1]);
+        case '?': return cli_usage_error("stimuli", "unknown option '%s'", argv[optind - 1]);
+        default:
+            if (rc_parse_common("stimuli", c, optarg, &a->render) != CLI_OK)
+                return CLI_USAGE;
+            break;
         }
     }
     if (optind >= argc)
@@ -144,6 +178,61 @@ static int write_file(const char *dir, const char *id, const char *ext, const cx
     return rc;
 }
 
+/* ---- drawing (--render) ---- */
+
+/* What drawing a stimulus needs: the options and the face model, shared read-only by the threads. */
+typedef struct drawing {
+    const args *a;
+    const fface_face *face;
+} drawing;
+
+/* ID.png: the apex of the expression. */
+static int draw_png(const drawing *d, const char *dir, const char *id, const fface_expr *e, fface_error *err)
+{
+    char name[FFACE_STIMULUS_NAME_MAX + 8];
+    snprintf(name, sizeof name, "%s.png", id);
+    char *path = join(dir, name);
+    fface_face_pose *pose = fface_face_pose_alloc(d->face);
+    FILE *fp = path && pose ? fopen(path, "wb") : NULL;
+    int rc = fp ? FFACE_OK : fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot create: %s", strerror(errno));
+    if (!rc) {
+        fface_fap_frame frame;
+        fface_render_frame_from_expr(e, &frame);
+        rc_warner w = {id, 0, 0};
+        rc_pose_frame(d->face, pose, &frame, 0, &w);
+        rc = fface_render_write(pose, &d->a->render.opts, NULL, FFACE_RENDER_PNG, fp, err);
+    }
+    if (fp && fclose(fp) != 0 && !rc)
+        rc = fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write: %s", strerror(errno));
+    fface_face_pose_free(pose);
+    free(path);
+    return rc;
+}
+
+/* ID.mp4: the .fap just written, as a video (no fallback folder: a failed batch leaves nothing). */
+static int draw_mp4(const drawing *d, const char *dir, const char *id, fface_error *err)
+{
+    char name[FFACE_STIMULUS_NAME_MAX + 8];
+    snprintf(name, sizeof name, "%s.fap", id);
+    char *fap = join(dir, name);
+    snprintf(name, sizeof name, "%s.mp4", id);
+    char *mp4 = join(dir, name);
+    fface_fap_anim *anim = NULL;
+    int rc = !fap || !mp4 ? fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory")
+                          : fface_fap_anim_load(fap, &anim, err);
+    if (!rc) {
+        rc_warner w = {fap, 0, 0};
+        rc_setup quiet = d->a->render;
+        quiet.quiet = true;
+        if (rc_write_video(&quiet, d->face, anim, mp4, NULL, NULL, false, &w) != CLI_OK)
+            rc = fface_error_set(err, FFACE_EIO, mp4, 0, 0, "stimulus '%s': the video failed (see above)", id);
+    }
+    fface_fap_anim_free(anim);
+    free(fap);
+    free(mp4);
+    return rc;
+}
+
 /* What the manifest needs of one result. */
 typedef struct row {
     char felt[FFACE_STIMULUS_NAME_MAX], fake[FFACE_STIMULUS_NAME_MAX];
@@ -151,7 +240,7 @@ typedef struct row {
 } row;
 
 static int one(const fface_stimuli_spec *spec, size_t i, cx_session *s, fface_complex_workspace *ws,
-               fface_complex_result *res, const char *dir, row *out, fface_error *err)
+               fface_complex_result *res, const char *dir, const drawing *draw, row *out, fface_error *err)
 {
     const fface_stimulus *st = &spec->items[i];
     const fface_expr *felt = st->felt[0] ? fface_library_find(s->lib, st->felt) : NULL;
@@ -164,6 +253,10 @@ static int one(const fface_stimuli_spec *spec, size_t i, cx_session *s, fface_co
         rc = write_file(dir, st->id, "fap", s, res, err);
     if (!rc)
         rc = write_file(dir, st->id, "xml", s, res, err);
+    if (!rc && draw && draw->a->png)
+        rc = draw_png(draw, dir, st->id, &res->expr, err);
+    if (!rc && draw && draw->a->mp4)
+        rc = draw_mp4(draw, dir, st->id, err);
     if (rc)
         return rc;
     snprintf(out->felt, sizeof out->felt, "%s", res->felt_name);
@@ -228,7 +321,8 @@ static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const
 }
 
 /* Generate every stimulus into dir; the first failure stops the batch. */
-static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *dir, const args *a, row *rows)
+static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *dir, const args *a,
+                    const drawing *draw, row *rows)
 {
     int failed = 0;
     fface_error first;
@@ -265,7 +359,7 @@ static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *d
                 continue;
             fface_error err;
             fface_error_clear(&err);
-            int rc = one(spec, i, s, ws, res, dir, &rows[i], &err);
+            int rc = one(spec, i, s, ws, res, dir, draw, &rows[i], &err);
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp critical(stimuli_error)
 #endif
@@ -356,8 +450,17 @@ int fface_cmd_stimuli(int argc, char **argv)
         rc = !rows ? CLI_FAIL : check_names(spec, &s);
         if (rc == CLI_OK)
             rc = prepare_output(&a, &tmp);
+        fface_face *face = NULL;
+        if (rc == CLI_OK && (a.png || a.mp4))
+            rc = rc_load_face(&a.render, &face);
+        /* the threads' ffmpeg pipes must fail with EPIPE, not kill the batch; set once for all of
+         * them, so that no thread restores the default while another one writes */
+        if (a.mp4)
+            signal(SIGPIPE, SIG_IGN);
+        drawing draw = {&a, face};
         if (rc == CLI_OK)
-            rc = generate(spec, &s, tmp, &a, rows);
+            rc = generate(spec, &s, tmp, &a, face ? &draw : NULL, rows);
+        fface_face_free(face);
         if (rc == CLI_OK)
             rc = finish_output(&a, tmp);
         if (rc != CLI_OK && tmp)

@@ -278,14 +278,14 @@ static void test_area_circles(void **state)
     assert_close(c[0].x, -c[1].x, 1e-12);
     assert_close(c[0].x, 0.5 * (4.5 + 51), 1e-12);
     assert_close(c[0].y, 0.5 * (36.5 + 48.3), 1e-12);
-    assert_close(c[0].r, 0.5 * hypot(51 - 4.5, 48.3 - 36.5) + 2, 1e-12);
+    assert_close(c[0].r, 0.5 * (51 - 4.5) + 2, 1e-12);
     assert_int_equal(fface_face_area_circles(p, &m, 6, 0, c, 4), 1);
     assert_close(c[0].x, 0, 1e-12);
     assert_true(c[0].y < -35 && c[0].y > -75);
     /* eyes (F3): the irises */
     assert_int_equal(fface_face_area_circles(p, &m, 2, 0, c, 4), 2);
     assert_close(c[0].x, 32, 1e-12);
-    assert_close(c[0].r, 6.3 * sqrt(2), 1e-12);
+    assert_close(c[0].r, 6.3, 1e-12);
     assert_int_equal(fface_face_area_circles(p, &m, 2, 0, c, 0), 2);   /* the count without room */
     assert_int_equal(fface_face_area_circles(p, &m, 99, 0, c, 4), 0);
     fface_face_pose_free(p);

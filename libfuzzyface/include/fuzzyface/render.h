@@ -104,8 +104,9 @@ typedef struct fface_render_circle {
 } fface_render_circle;
 
 /* The circles that mark area `area` (0-based) of map m on the pose: the points its FAPs move
- * (each FAP's point, its followers of weight >= 0.5, an eye's iris for eye FAPs), one circle
- * around them all, or one per side when none lies on the midline (brows, eyes, cheeks).
+ * (each FAP's point, its followers of weight >= 0.5, an eye's iris for eye FAPs): one circle
+ * centred on their bounding box with a radius of half its longer side, or one per side when none
+ * lies on the midline (brows, eyes, cheeks).
  * margin (model units, >= 0) is added to each radius. Writes at most cap circles and returns how
  * many the area has (0: the model has no point for any FAP of the area). */
 size_t fface_face_area_circles(const fface_face_pose *pose, const fface_areamap *m, int area,

@@ -423,6 +423,8 @@ static cairo_status_t write_cb(void *closure, const unsigned char *data, unsigne
 int fface_renderer_write_png(const fface_renderer *r, FILE *fp, fface_error *err)
 {
     cairo_status_t st = cairo_surface_write_to_png_stream(r->surface, write_cb, fp);
+    if (st == CAIRO_STATUS_SUCCESS && (fflush(fp) != 0 || ferror(fp)))
+        st = CAIRO_STATUS_WRITE_ERROR;   /* fwrite buffers: a full disk shows at the flush */
     if (st != CAIRO_STATUS_SUCCESS)
         return fface_error_set(err, FFACE_EIO, NULL, 0, 0, "cannot write PNG: %s", cairo_status_to_string(st));
     return FFACE_OK;
@@ -441,6 +443,8 @@ static int write_vector(const fface_face_pose *pose, const fface_render_opts *op
     cairo_destroy(cr);
     cairo_surface_finish(s);
     cairo_status_t st = cairo_surface_status(s);
+    if (st == CAIRO_STATUS_SUCCESS && (fflush(fp) != 0 || ferror(fp)))
+        st = CAIRO_STATUS_WRITE_ERROR;
     cairo_surface_destroy(s);
     if (!rc && st != CAIRO_STATUS_SUCCESS)
         rc = fface_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? FFACE_ENOMEM : FFACE_EIO, NULL, 0, 0,

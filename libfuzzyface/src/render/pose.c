@@ -264,7 +264,9 @@ static void area_fap(const fface_face_pose *pose, int k, bbox box[3])
 static fface_render_circle circle_of(const bbox *b, double margin)
 {
     double w = b->x1 - b->x0, h = b->y1 - b->y0;
-    fface_render_circle c = {0.5 * (b->x0 + b->x1), 0.5 * (b->y0 + b->y1), 0.5 * sqrt(w * w + h * h) + margin};
+    /* half the longer side: the circle spans the area's long axis (a brow's length) without reaching
+     * far past its short one, as the circles of the paper's Figure 5 do */
+    fface_render_circle c = {0.5 * (b->x0 + b->x1), 0.5 * (b->y0 + b->y1), 0.5 * (w > h ? w : h) + margin};
     return c;
 }
 
