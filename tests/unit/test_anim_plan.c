@@ -245,7 +245,7 @@ static void test_switches_and_expressivity(void **state)
     fface_fap_anim_free(small);
     l.items[0].expr.spc = 0;
     l.items[0].expr.tmp = 1;
-    sample(&l, &o, &p);
+    fface_fap_anim_free(sample(&l, &o, &p));
     assert_close(p->head->move[0].end - p->head->move[0].start, 0.5, 1e-12);
     fface_plan_free(p);
     /* Per-model switches. */
