@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# CLI tests of `fuzzyface render` and `fuzzyface stimuli --render`: pictures of the sizes asked for,
+# a 1-second video read back with ffprobe, the Figure 5 case with its areas, clamping warnings,
+# ffmpeg missing or failing, existing folders, usage errors. The examples of docs/render.md are here.
+source "$FFACE_SRC/tests/cli/lib.sh"
+LIB="$SRC/datasets/expressions.xml"
+
+# size WIDTH,HEIGHT of a picture or video as ffprobe reads it
+size_of() { ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 "$1"; }
+
+# ---- docs/render.md examples ----
+expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/joy.png"
+expect_status 0 test "$(size_of "$WORK/joy.png")" = "512,512"
+expect_status 0 "$FF" render expression "$LIB" surprise -o "$WORK/surprise.svg" --size 300x400 --style lines
+expect_status 0 grep -q 'width="300"' "$WORK/surprise.svg"
+expect_status 0 "$FF" render expression "$LIB" anger -o "$WORK/anger.pdf" --background '#dde4ee'
+expect_status 0 test "$(head -c 5 "$WORK/anger.pdf")" = "%PDF-"
+expect_status 0 "$FF" render expression "$LIB" sadness -o "$WORK/sad.png" --background none --line-width 2 \
+  --size 256x256
+expect_status 0 test "$(size_of "$WORK/sad.png")" = "256,256"
+
+# Figure 5: disappointment masked by joy, the areas circled by source
+expect_status 0 "$FF" complex masked --felt disappointment --fake joy --format json -o "$WORK/fig5.json"
+expect_status 0 "$FF" render complex "$WORK/fig5.json" --areas -o "$WORK/fig5.png"
+expect_status 0 test "$(size_of "$WORK/fig5.png")" = "512,512"
+# the overlay adds pixels: the picture with --areas differs from the one without
+expect_status 0 "$FF" render complex "$WORK/fig5.json" -o "$WORK/fig5-plain.png"
+expect_status 1 cmp -s "$WORK/fig5.png" "$WORK/fig5-plain.png"
+
+# a 1-second animation: attack 0.2 + sustain 0.56 + release 0.2 s at 25 fps = 25 frames
+expect_status 0 "$FF" complex fake joy --format fap --attack 0.2 --sustain 0.56 --release 0.2 -o "$WORK/joy.fap"
+expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/joy.mp4" --quiet
+expect_status 0 ffprobe -v error -count_frames -select_streams v:0 \
+  -show_entries stream=nb_read_frames -show_entries format=duration -of default=nw=1 "$WORK/joy.mp4"
+expect_stdout '^nb_read_frames=25$'
+expect_stdout '^duration=1\.0+$'
+# with speech: a 0.7 s tone is padded with silence to the video's second
+expect_status 0 ffmpeg -v error -f lavfi -i "sine=frequency=220:duration=0.7" "$WORK/tone.wav"
+expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/joy-audio.mp4" --wav "$WORK/tone.wav" --quiet
+expect_status 0 ffprobe -v error -show_entries stream=codec_type,duration -of csv=p=0 "$WORK/joy-audio.mp4"
+expect_stdout '^video,1\.0+$'
+expect_stdout '^audio,1\.0+$'
+
+# one PNG per frame, numbered as in the file; an existing folder is refused unless --force
+expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/frames" --quiet
+expect_status 0 test "$(ls "$WORK/frames" | wc -l)" -eq 25
+expect_status 0 test -f "$WORK/frames/frame_00024.png"
+expect_status 1 "$FF" render "$WORK/joy.fap" -o "$WORK/frames/" --quiet
+expect_stderr 'frames exists \(use --force'
+expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/frames" --quiet --force --size 128x128
+expect_status 0 test "$(size_of "$WORK/frames/frame_00000.png")" = "128,128"
+expect_status 0 "$FF" render "$WORK/joy.fap" --frame 12 -o "$WORK/apex.png"
+expect_status 0 test "$(size_of "$WORK/apex.png")" = "512,512"
+expect_status 1 "$FF" render "$WORK/joy.fap" --frame 99 -o "$WORK/f99.png"
+expect_stderr 'no frame numbered 99 \(25 frames, numbered 0\.\.24\)'
+expect_no_file "$WORK/f99.png"
+
+# ---- bad input ----
+# values beyond the model's ranges are clamped with a warning naming the FAP and the frame
+{
+  echo "2.1 wild 25 2"
+  for n in 0 1; do
+    printf '0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1'; for k in $(seq 32 68); do printf ' 0'; done
+    printf '\n%d %d\n' $n $((n == 1 ? 5000 : 50))
+  done
+} > "$WORK/wild.fap"
+expect_status 0 "$FF" render "$WORK/wild.fap" -o "$WORK/wild" --quiet
+expect_stderr 'wild\.fap: frame 1: FAP 31 \(raise_l_i_eyebrow\) value 5000 clamped to \[-600, 600\]'
+expect_status 1 grep -q 'frame 0' "$WORK/err"
+# ffmpeg missing: no video, the frames in OUT.frames/ instead; ffmpeg failing: the same
+expect_status 1 "$FF" render "$WORK/joy.fap" -o "$WORK/nf.mp4" --ffmpeg /nonexistent/ffmpeg --quiet
+expect_stderr "cannot run '/nonexistent/ffmpeg': not found"
+expect_stderr 'the 25 frames are in .*nf\.mp4\.frames/'
+expect_no_file "$WORK/nf.mp4"
+expect_status 0 test "$(ls "$WORK/nf.mp4.frames" | wc -l)" -eq 25
+expect_status 1 "$FF" render "$WORK/joy.fap" -o "$WORK/ff.mp4" --ffmpeg false --quiet
+expect_stderr "'false' failed \(exit status 1\)"
+expect_no_file "$WORK/ff.mp4"
+expect_status 1 "$FF" render "$WORK/joy.fap" -o "$WORK/odd.mp4" --size 101x100 --quiet
+expect_stderr 'even width and height'
+expect_no_file "$WORK/odd.mp4"
+expect_status 1 "$FF" render "$WORK/missing.fap" -o "$WORK/m"
+expect_stderr 'missing\.fap'
+expect_no_file "$WORK/m"
+printf '2.1 bad 25 1\n0 1\n' > "$WORK/bad.fap"
+expect_status 1 "$FF" render "$WORK/bad.fap" -o "$WORK/b"
+expect_stderr 'bad\.fap:2'
+expect_status 1 "$FF" render expression "$LIB" nosuch -o "$WORK/x.png"
+expect_stderr "no expression named 'nosuch'"
+expect_no_file "$WORK/x.png"
+printf '{"faps": [' > "$WORK/broken.json"
+expect_status 1 "$FF" render complex "$WORK/broken.json" -o "$WORK/x.png"
+expect_stderr 'broken\.json:1:'
+printf '{"faps": [{"fap": 99, "value": 1}]}' > "$WORK/fap99.json"
+expect_status 1 "$FF" render complex "$WORK/fap99.json" -o "$WORK/x.png"
+expect_stderr 'faps\[0\]: needs "fap"'
+printf '{"faps": [{"fap": 51, "area": "lower_lip", "value": 10}], "areas": []}' > "$WORK/map.json"
+expect_status 1 "$FF" render complex "$WORK/map.json" --areas --area-map superposition -o "$WORK/x.png"
+expect_stderr "FAP 51 is in area 'lower_lip' there but in 'upper_lip' in map 'superposition'"
+expect_status 0 "$FF" render complex "$WORK/map.json" --areas -o "$WORK/x.png"
+printf '{"faps": [], "areas": [{"area": "brows", "source": "sideways"}]}' > "$WORK/src.json"
+expect_status 1 "$FF" render complex "$WORK/src.json" --areas -o "$WORK/y.png"
+expect_stderr 'areas\[0\]: needs an "area"'
+expect_no_file "$WORK/y.png"
+printf '<face name="x"/>\n' > "$WORK/face.xml"
+expect_status 1 "$FF" render expression "$LIB" joy --face "$WORK/face.xml" -o "$WORK/y.png"
+expect_stderr 'face\.xml'
+expect_no_file "$WORK/y.png"
+
+# ---- usage errors ----
+expect_status 0 "$FF" render --help
+expect_stdout 'Exit status'
+expect_status 2 "$FF" render expression "$LIB" joy
+expect_stderr '-o PATH is required'
+expect_status 2 "$FF" render "$WORK/joy.fap" -o "$WORK/one.png"
+expect_stderr 'give --frame N'
+expect_status 2 "$FF" render "$WORK/joy.fap" --frame 3 -o "$WORK/frames2"
+expect_status 2 "$FF" render "$WORK/joy.fap" --frame 3 -o "$WORK/f.gif"
+expect_status 2 "$FF" render "$WORK/joy.fap" -o "$WORK/d" --wav "$WORK/tone.wav"
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --size 0x10
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --size 100
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --style dotted
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --background purple
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --line-width 0
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --line-color
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/j.png" --areas
+expect_status 2 "$FF" render expression "$LIB" -o "$WORK/j.png"
+expect_status 2 "$FF" render complex "$WORK/fig5.json" --frame 2 -o "$WORK/j.png"
+expect_status 2 "$FF" render "$WORK/joy.fap" -o "$WORK/d" --frame -1
+expect_status 2 "$FF" render "$WORK/joy.fap" -o "$WORK/d" --bogus
+expect_status 2 "$FF" render -o "$WORK/d"
+expect_status 2 "$FF" render a b c d e -o "$WORK/d"
+expect_status 1 "$FF" render expression "$LIB" joy -o "$WORK/j.gif"
+expect_stderr 'unknown picture format'
+
+# ---- stimuli --render ----
+printf '<stimuli><stimulus id="fj" type="fake" expression="joy"/><stimulus id="ms" type="masked" felt="sadness" fake="joy"/></stimuli>\n' \
+  > "$WORK/spec.xml"
+expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st" --render --quiet --size 128x96
+expect_status 0 test "$(size_of "$WORK/st/fj.png")" = "128,96"
+expect_status 0 ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 \
+  "$WORK/st/ms.mp4"
+expect_stdout '^51$'
+expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st2" --render=png --quiet
+expect_status 0 test -f "$WORK/st2/ms.png"
+expect_no_file "$WORK/st2/ms.mp4"
+expect_status 2 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st3" --render=gif
+expect_status 1 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st4" --render=mp4 --ffmpeg /nonexistent --quiet
+expect_stderr 'not found'
+expect_no_file "$WORK/st4"
+
+finish
