@@ -680,6 +680,41 @@ static inline double weighted_constants(const rules_var *out, const rules_activa
     return out->defuzz == DEFUZZ_WEIGHTED_AVERAGE ? sum / weights : sum;
 }
 
+/* rules_weighted's Tsukamoto sum with the class of the terms fixed (a constant where inlined),
+ * for an output whose terms share one class: the same operations in the same order. */
+static inline double weighted_tsukamoto_kind(const rules_var *out, const rules_activated *act, size_t nact,
+                                             const double *inputs, size_t ninputs, term_kind k)
+{
+    double sum = 0.0, weights = 0.0;
+    for (size_t i = 0; i < nact; i++) {
+        const rules_term *t = &out->terms[act[i].term];
+        double w = act[i].degree, z;
+        switch (k) {
+        case TERM_CONSTANT: z = t->p[0]; break;
+        case TERM_RAMP: z = (t->p[1] - t->p[0]) / (1.0 - 0.0) * (w - 0.0) + t->p[0]; break;
+        case TERM_SSHAPE: case TERM_ZSHAPE: z = rules_shape_tsukamoto(t, w); break;
+        case TERM_SIGMOID: z = rules_sigmoid_tsukamoto(t, w, out->min, out->max); break;
+        default: z = rules_tsukamoto_fast(t, w, out->min, out->max, inputs, ninputs); break;
+        }
+        sum += w * z;
+        weights += w;
+    }
+    return out->defuzz == DEFUZZ_WEIGHTED_AVERAGE ? sum / weights : sum;
+}
+
+static double weighted_tsukamoto(const rules_var *out, const rules_activated *act, size_t nact,
+                                 const double *inputs, size_t ninputs)
+{
+    switch (out->one_kind) {
+    case TERM_RAMP: return weighted_tsukamoto_kind(out, act, nact, inputs, ninputs, TERM_RAMP);
+    case TERM_SSHAPE: return weighted_tsukamoto_kind(out, act, nact, inputs, ninputs, TERM_SSHAPE);
+    case TERM_ZSHAPE: return weighted_tsukamoto_kind(out, act, nact, inputs, ninputs, TERM_ZSHAPE);
+    case TERM_SIGMOID: return weighted_tsukamoto_kind(out, act, nact, inputs, ninputs, TERM_SIGMOID);
+    case TERM_CONCAVE: return weighted_tsukamoto_kind(out, act, nact, inputs, ninputs, TERM_CONCAVE);
+    default: return rules_weighted(out, act, nact, inputs, ninputs);
+    }
+}
+
 static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, size_t j)
 {
     const rules_var *v = &e->outputs[j];
@@ -691,6 +726,9 @@ static void defuzzify_output(const fface_engine *e, fface_engine_workspace *ws, 
     double result;
     if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE && v->all_constant)
         result = weighted_constants(v, ws->act[j], ws->nact[j]);
+    else if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE && v->wtype != WEIGHTED_TAKAGI_SUGENO &&
+             v->one_kind >= 0)
+        result = weighted_tsukamoto(v, ws->act[j], ws->nact[j], ws->in, e->ninputs);
     else if (ws->nact[j] > 0 && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE)
         result = rules_weighted(v, ws->act[j], ws->nact[j], ws->in, e->ninputs);
     else if (ws->nact[j] > 0)
@@ -719,6 +757,12 @@ static void memberships(const fface_engine *e, fface_engine_workspace *ws)
         m[s] = rules_rectangle(tp[s], in[var[s]]);
     for (; s < e->slot_end[TERM_RAMP]; s++)
         m[s] = rules_ramp(tp[s], in[var[s]]);
+    for (; s < e->slot_end[TERM_LINEAR]; s++)
+        m[s] = rules_term_membership(tp[s], in[var[s]], in, e->ninputs);
+    for (; s < e->slot_end[TERM_GAUSSIAN]; s++)
+        m[s] = rules_gaussian(tp[s], in[var[s]]);
+    for (; s < e->slot_end[TERM_BELL]; s++)
+        m[s] = rules_bell(tp[s], in[var[s]]);
     for (; s < e->nslots; s++)
         m[s] = rules_term_membership(tp[s], in[var[s]], in, e->ninputs);
 }

@@ -110,6 +110,10 @@ int rules_flat_build(fface_engine *e)
         rules_var *v = &e->outputs[j];
         v->const_weighted = v->enabled && v->defuzz >= DEFUZZ_WEIGHTED_AVERAGE && v->all_constant &&
                             !v->lock_previous && !v->lock_range;
+        v->one_kind = v->nterms ? (int)v->terms[0].kind : -1;
+        for (size_t t = 1; t < v->nterms; t++)
+            if ((int)v->terms[t].kind != v->one_kind)
+                v->one_kind = -1;
     }
     for (size_t bi = 0; bi < e->nblocks; bi++) {
         rules_block *b = &e->blocks[bi];

@@ -112,6 +112,7 @@ typedef struct rules_var {
     /* Enabled, weighted defuzzifier over Constant terms, neither lock-previous nor lock-range:
      * its value is the weighted sum or average and nothing else (rules_flat_build sets it). */
     bool const_weighted;
+    int one_kind;      /* the class of every term when they share one, else -1 (rules_flat_build) */
 } rules_var;
 
 /* A proposition "var is hedges term" of a rule. */
