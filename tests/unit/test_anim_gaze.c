@@ -151,6 +151,22 @@ static void test_model_errors(void **state)
     for (int i = 0; i < 257; i++)
         snprintf(rows + strlen(rows), sizeof rows - strlen(rows), "affect,e%d,up\n", i);
     expect_error(rows, FFACE_ERANGE, 259, "more than 256 rows");
+    /* 289 distinct rows: one more than the reader holds. */
+    static char cpt[32768];
+    snprintf(cpt, sizeof cpt, CPT_HEADER);
+    static const char *const roles[] = {"*", "speaker", "listener"}, *const turns[] = {"*", "take", "give", "none"},
+                             *const prevs[] = {"*", "lookat", "lookaway"};
+    int rows_written = 0;
+    for (int r = 0; r < 3 && rows_written < 289; r++)
+        for (int tu = 0; tu < 4 && rows_written < 289; tu++)
+            for (int in = 0; in < 4 && rows_written < 289; in++)
+                for (int em = 0; em < 3 && rows_written < 289; em++)
+                    for (int pv = 0; pv < 3 && rows_written < 289; pv++, rows_written++) {
+                        static const char *const infos[] = {"*", "theme", "rheme", "none"}, *const emphs[] = {"*", "yes", "no"};
+                        snprintf(cpt + strlen(cpt), sizeof cpt - strlen(cpt), "%s,%s,%s,%s,%s,0.5,0.5\n", roles[r],
+                                 turns[tu], infos[in], emphs[em], prevs[pv]);
+                    }
+    expect_error(cpt, FFACE_ERANGE, 291, "more than 288 rows");
     fface_gaze_model *m;
     fface_error err;
     assert_int_equal(fface_gaze_model_load("/nonexistent/g.csv", &m, &err), FFACE_EIO);

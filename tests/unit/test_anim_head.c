@@ -151,6 +151,17 @@ static void test_lexicon_errors(void **state)
     for (int i = 0; i < 20; i++)
         strcat(many_fields, ",a");
     expect_error(many_fields, FFACE_EPARSE, 2, "more than 16 fields");
+    /* A file past the 4 MiB limit of the readers. */
+    size_t big = (4u << 20) + 1;
+    char *huge = malloc(big);
+    memset(huge, '#', big);
+    char path[512];
+    fface_test_tmpfile(huge, big, path, sizeof path);
+    free(huge);
+    assert_int_equal(fface_head_lexicon_load(path, &lex, &err), FFACE_ERANGE);
+    assert_null(lex);
+    assert_non_null(strstr(err.message, "larger than"));
+    remove(path);
     assert_int_equal(fface_head_lexicon_load("/nonexistent/lex.csv", &lex, &err), FFACE_EIO);
     assert_null(lex);
     assert_string_equal(err.file, "/nonexistent/lex.csv");
