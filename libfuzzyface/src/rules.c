@@ -604,14 +604,15 @@ static void activate_first_one(const fface_engine *e, fface_engine_workspace *ws
     const double *deg = ws->rule_degree + b->first_rule;
     const double lo = b->act_bound;
     const size_t n = b->nrules;
-    size_t k = 0;
+    /* the scan as data flow, not a loop exit (where the first passing rule lies varies from
+     * input to input): scanned the other way round, the last passing rule seen is the first */
+    size_t k = n;
     if (b->activation == ACT_LAST) {
-        for (k = n; k > 0 && !(deg[k - 1] >= lo); k--)
-            ;
-        k = k > 0 ? k - 1 : n;
+        for (size_t i = 0; i < n; i++)
+            k = deg[i] >= lo ? i : k;
     } else {
-        while (k < n && !(deg[k] >= lo))
-            k++;
+        for (size_t i = n; i-- > 0;)
+            k = deg[i] >= lo ? i : k;
     }
     if (k < n)
         trigger(e, ws, b->first_rule + k, b);
