@@ -119,7 +119,8 @@ int fface_csv_slurp(const char *path, char **data, size_t *len, fface_error *err
                    : fface_error_set(err, FFACE_ERANGE, path, 0, 0, "larger than %ld bytes", FFACE_CSV_FILE_MAX);
     }
     buf[n] = '\0';
-    *data = buf;
+    char *fit = realloc(buf, n + 1);   /* give back the rest of the 4 MiB */
+    *data = fit ? fit : buf;
     *len = n;
     return FFACE_OK;
 }
