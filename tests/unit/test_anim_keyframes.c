@@ -134,6 +134,11 @@ static void test_multichannel_cursor(void **state)
 static void test_edit_and_errors(void **state)
 {
     (void)state;
+    assert_string_equal(fface_key_role_name(FFACE_KEY_REST), "rest");
+    assert_string_equal(fface_key_role_name(FFACE_KEY_TARGET), "target");
+    assert_string_equal(fface_key_role_name(FFACE_KEY_SETTLE), "settle");
+    assert_string_equal(fface_key_role_name(3), "?");
+    assert_string_equal(fface_key_role_name(-1), "?");
     assert_null(fface_keytrack_alloc(0));
     assert_null(fface_keytrack_alloc(5000));
     fface_keytrack_free(NULL);

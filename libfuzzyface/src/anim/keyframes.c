@@ -8,6 +8,13 @@
 
 #define MAX_DIM 1024
 
+const char *fface_key_role_name(int role)
+{
+    static const char *const names[] = {[FFACE_KEY_REST] = "rest", [FFACE_KEY_TARGET] = "target",
+                                        [FFACE_KEY_SETTLE] = "settle"};
+    return role >= 0 && role < (int)(sizeof names / sizeof *names) ? names[role] : "?";
+}
+
 fface_keytrack *fface_keytrack_alloc(size_t dim)
 {
     if (dim < 1 || dim > MAX_DIM)

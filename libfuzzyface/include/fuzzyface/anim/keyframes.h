@@ -36,6 +36,9 @@ typedef enum fface_key_role {
     FFACE_KEY_SETTLE = 2    /* the return from an overshoot to its target (PWR > 0) */
 } fface_key_role;
 
+/* "rest", "target", "settle"; "?" for another value (for timelines). */
+const char *fface_key_role_name(int role);
+
 typedef struct fface_key {
     double t;          /* seconds */
     fface_tcb tcb;
