@@ -82,6 +82,9 @@ static void test_regions(void **state)
     for (int r = 0; r < FFACE_GAZE_NREGIONS; r++)
         assert_int_equal(fface_gaze_region_parse(fface_gaze_region_name(r)), r);
     assert_string_equal(fface_gaze_region_name(3), "down-right");
+    assert_string_equal(fface_gaze_state_name(FFACE_GAZE_LOOKAT), "lookat");
+    assert_string_equal(fface_gaze_state_name(FFACE_GAZE_LOOKAWAY), "lookaway");
+    assert_string_equal(fface_gaze_state_name(2), "?");
     assert_null(fface_gaze_region_name(8));
     assert_null(fface_gaze_region_name(-1));
     assert_int_equal(fface_gaze_region_parse("sideways"), -1);

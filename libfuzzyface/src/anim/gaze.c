@@ -57,6 +57,11 @@ const char *fface_gaze_region_name(int region)
     return region >= 0 && region < FFACE_GAZE_NREGIONS ? region_names[region] : NULL;
 }
 
+const char *fface_gaze_state_name(int state)
+{
+    return state == FFACE_GAZE_LOOKAT ? "lookat" : state == FFACE_GAZE_LOOKAWAY ? "lookaway" : "?";
+}
+
 int fface_gaze_region_parse(const char *name)
 {
     for (int r = 0; r < FFACE_GAZE_NREGIONS; r++)

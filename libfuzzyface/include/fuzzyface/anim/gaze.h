@@ -23,6 +23,8 @@ extern "C" {
 #endif
 
 enum { FFACE_GAZE_LOOKAWAY = 0, FFACE_GAZE_LOOKAT = 1 };
+/* "lookat", "lookaway" (as in the network file); "?" for another value. */
+const char *fface_gaze_state_name(int state);
 
 /* The 8 regions around the interlocutor's head, clockwise from up, seen by the agent: 0 up,
  * 1 up-right, 2 right, 3 down-right, 4 down, 5 down-left, 6 left, 7 up-left. */
