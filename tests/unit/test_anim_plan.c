@@ -299,6 +299,20 @@ static void test_mix_lips(void **state)
     lips.value[3] = 40;
     fface_plan_mix_lips(&face, &lips);
     assert_close(face.value[3], 150, 0);
+    /* Whole animations. */
+    fface_fap_anim *a = fface_fap_anim_alloc("a", 25, 3), *b = fface_fap_anim_alloc("b", 25, 3),
+                   *c = fface_fap_anim_alloc("c", 25, 4);
+    a->frames[1].value[59] = 5, a->frames[1].active[59] = 1;
+    b->frames[1] = lips;
+    fface_error err;
+    assert_int_equal(fface_plan_mix_lips_anim(a, b, &err), FFACE_OK);
+    assert_close(a->frames[1].value[59], -5, 0);
+    assert_close(a->frames[1].value[3], 40, 0);
+    assert_int_equal(fface_fap_frame_count_active(&a->frames[0]), 0);
+    assert_int_equal(fface_plan_mix_lips_anim(a, c, &err), FFACE_EINVAL);
+    fface_fap_anim_free(a);
+    fface_fap_anim_free(b);
+    fface_fap_anim_free(c);
 }
 
 static void test_errors(void **state)

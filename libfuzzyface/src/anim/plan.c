@@ -194,3 +194,12 @@ void fface_plan_mix_lips(fface_fap_frame *dst, const fface_fap_frame *lips)
         set(dst, k, v);
     }
 }
+
+int fface_plan_mix_lips_anim(fface_fap_anim *dst, const fface_fap_anim *lips, fface_error *err)
+{
+    if (!dst || !lips || dst->nframes != lips->nframes)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "mix lips: the animations must have as many frames");
+    for (long n = 0; n < dst->nframes; n++)
+        fface_plan_mix_lips(&dst->frames[n], &lips->frames[n]);
+    return FFACE_OK;
+}

@@ -84,6 +84,10 @@ int fface_plan_sample(const fface_plan *plan, fface_fap_anim *anim, fface_error 
  * displacements are added (an expression's mouth shape displaced by speech), except FAP 3
  * (open_jaw), which takes the larger of the two (the jaw is not opened twice). */
 void fface_plan_mix_lips(fface_fap_frame *dst, const fface_fap_frame *lips);
+/* The same for every frame of two animations of the same number of frames (e.g. the lips module's
+ * fface_lips_apply run on a cleared animation of plan->nframes frames). FFACE_EINVAL when the frame
+ * counts differ (dst unchanged). */
+int fface_plan_mix_lips_anim(fface_fap_anim *dst, const fface_fap_anim *lips, fface_error *err);
 
 /* The head-gaze consistency (§4.3.1): for every frame of every LookAt interval of gaze, the head
  * position sampled from head->track must satisfy |FAP 48| <= th[0], |FAP 49| <= th[1],
