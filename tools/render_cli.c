@@ -207,24 +207,72 @@ static int write_png_file(const fface_renderer *r, const char *dir, long number)
     return rc ? CLI_FAIL : CLI_OK;
 }
 
+/* Clamping warnings of every frame, in frame order, before the frames are drawn in parallel. */
+static int warn_frames(const fface_face *face, const fface_fap_anim *anim, rc_warner *w)
+{
+    fface_face_pose *pose = fface_face_pose_alloc(face);
+    if (!pose) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    for (long i = 0; i < anim->nframes; i++)
+        rc_pose_frame(face, pose, &anim->frames[i], anim->frames[i].number, w);
+    fface_face_pose_free(pose);
+    return CLI_OK;
+}
+
+/* Draw every frame of anim and write it into tmp, on every core: PNG encoding is most of a
+ * frame's time and frames are independent. The first failure stops the others. */
 static int render_frames_into(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *tmp,
                               rc_warner *w)
 {
-    fface_renderer *r = NULL;
-    fface_face_pose *pose = fface_face_pose_alloc(face);
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = !pose ? (cli_error("out of memory"), CLI_FAIL)
-                   : fface_renderer_alloc(face, &s->opts, &r, &err) ? cli_report(&err) : CLI_OK;
-    for (long i = 0; rc == CLI_OK && i < anim->nframes; i++) {
-        rc_pose_frame(face, pose, &anim->frames[i], anim->frames[i].number, w);
-        rc = fface_renderer_draw(r, pose, NULL, &err) ? cli_report(&err)
-                                                       : write_png_file(r, tmp, anim->frames[i].number);
-        cli_progress(s->quiet, "render", (size_t)i + 1, (size_t)anim->nframes);
+    if (warn_frames(face, anim, w) != CLI_OK)
+        return CLI_FAIL;
+    int failed = 0;
+    size_t done = 0;
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp parallel
+#endif
+    {
+        fface_renderer *r = NULL;
+        fface_face_pose *pose = fface_face_pose_alloc(face);
+        fface_error err;
+        fface_error_clear(&err);
+        int ok = pose ? fface_renderer_alloc(face, &s->opts, &r, &err) == FFACE_OK
+                      : (fface_error_set(&err, FFACE_ENOMEM, NULL, 0, 0, "out of memory"), 0);
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp for schedule(dynamic, 4)
+#endif
+        for (long i = 0; i < anim->nframes; i++) {
+            int stop;
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp atomic read
+#endif
+            stop = failed;
+            if (stop)
+                continue;
+            int rc = !ok ? CLI_FAIL : CLI_OK;
+            if (rc == CLI_OK) {
+                fface_face_pose_set(pose, &anim->frames[i], NULL);
+                rc = fface_renderer_draw(r, pose, NULL, &err) ? CLI_FAIL
+                                                               : write_png_file(r, tmp, anim->frames[i].number);
+            }
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp critical(render_frames)
+#endif
+            {
+                if (rc != CLI_OK && !failed) {
+                    if (!ok || err.code)
+                        cli_report(&err);
+                    failed = 1;
+                }
+                cli_progress(s->quiet, "render", ++done, (size_t)anim->nframes);
+            }
+        }
+        fface_renderer_free(r);
+        fface_face_pose_free(pose);
     }
-    fface_renderer_free(r);
-    fface_face_pose_free(pose);
-    return rc;
+    return failed ? CLI_FAIL : CLI_OK;
 }
 
 int rc_write_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *dir_arg,
