@@ -251,17 +251,27 @@ static long double pow_int_long(long double u, int n)
     return r;
 }
 
+/* Whether long double arithmetic has its 64-bit significand now: the x87 precision control can
+ * be lowered to 53 bits at run time, and emulators (valgrind) compute x87 operations in double,
+ * while LDBL_MANT_DIG still says 64. 1 + 2^-63 is then 1. */
+static bool long_double_extended(void)
+{
+    volatile long double one = 1.0L;
+    return one + 0x1p-63L != 1.0L;
+}
+
 /* glibc's pow (the ARM optimised routine, glibc 2.28 on) is within 0.54 ULP of the exact value
  * (its worst case, stated in its source). When the exact u^n lies within 0.46 ULP of a double H
  * that is not a power of two, H is then the only double within 0.54 ULP of it (its neighbours
  * are a whole ULP away), so pow returns H. u^n is found in long double (within 2^-60 of it,
  * that is within 2^-7 ULP of a double), rounded to the nearest double H, and H is returned when
  * the long double lies within 7/16 ULP of H (7/16 + 1/128 < 0.46); else, in about one case in
- * eight, pow decides. The range test keeps u^n normal and the products clear of overflow. */
+ * eight, pow decides. The range test keeps u^n normal and the products clear of overflow; and
+ * where long double arithmetic is not extended after all (long_double_extended), pow decides. */
 double rules_pow_int(double u, int n)
 {
 #if LDBL_MANT_DIG >= 64
-    if (u >= 0x1p-14 && u <= 0x1p14) {
+    if (u >= 0x1p-14 && u <= 0x1p14 && long_double_extended()) {
         long double v = pow_int_long(u, n);
         double h = (double)v;
         uint64_t bits;

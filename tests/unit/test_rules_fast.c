@@ -1,5 +1,5 @@
 /* Unit tests of the rule engine's fast paths against the plain code they replace, bit for bit:
- * Bell's integer powers against libm's pow, Triangle and Trapezoid through tolerance bounds
+ * Bell's integer powers against libm's pow (also with the x87 precision lowered), Triangle and Trapezoid through tolerance bounds
  * against fuzzylite's tolerant tests, the inline Tsukamoto inverses against rules_term_tsukamoto,
  * and the compiled (flat) rule blocks against the per-rule evaluation on random inputs (degrees,
  * fired flags, aggregates and outputs), on the shipped rule bases, fuzzylite's examples when
@@ -59,6 +59,36 @@ static void test_pow_int_is_pow(void **state)
     }
     gsl_rng_free(r);
 }
+
+#if defined(__GLIBC__) && (defined(__x86_64__) || defined(__i386__))
+#include <fpu_control.h>
+/* With the x87 precision lowered to 53 bits, long double products round like double ones: the
+ * certificate would be wrong, and rules_pow_int must see it and leave every case to pow. */
+static void test_pow_int_low_precision(void **state)
+{
+    (void)state;
+    fpu_control_t saved, low;
+    _FPU_GETCW(saved);
+    low = (fpu_control_t)((saved & ~_FPU_EXTENDED) | _FPU_DOUBLE);
+    _FPU_SETCW(low);
+    gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(r, 6);
+    size_t bad = 0;
+    for (int i = 0; i < 200000; i++) {
+        double u = exp2(-10.0 + 20.0 * gsl_rng_uniform(r)), a = rules_pow_int(u, 6), b = pow(u, 6.0);
+        bad += memcmp(&a, &b, sizeof a) != 0;
+    }
+    _FPU_SETCW(saved);
+    gsl_rng_free(r);
+    assert_int_equal(bad, 0);
+}
+#else
+static void test_pow_int_low_precision(void **state)
+{
+    (void)state;
+    skip();
+}
+#endif
 
 /* A Bell term whose exponent is an integer takes the certified power, one whose exponent is not
  * keeps pow; both give fuzzylite's formula 1 / (1 + |(x - c) / w|^(2 s)). */
@@ -330,6 +360,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_pow_int_is_pow),
+        cmocka_unit_test(test_pow_int_low_precision),
         cmocka_unit_test(test_bell_uses_integer_power),
         cmocka_unit_test(test_triangle_trapezoid_bounds),
         cmocka_unit_test(test_tsukamoto_inline),
