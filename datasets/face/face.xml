@@ -147,9 +147,9 @@
     <point id="2.3" x="0" y="-44" z="7" label="lower inner lip, middle"/>
     <point id="tooth_u_l1" x="18" y="-42.6" z="2" label="upper teeth, top (left)"/>
     <point id="tooth_u_r1" x="-18" y="-42.6" z="2" label="upper teeth, top (right)"/>
-    <point id="tooth_u_l2" x="16" y="-47.4" z="4" label="upper teeth, edge (left)"/>
-    <point id="tooth_u_r2" x="-16" y="-47.4" z="4" label="upper teeth, edge (right)"/>
-    <point id="tooth_u_c" x="0" y="-48.2" z="6" label="upper teeth, edge middle"/>
+    <point id="tooth_u_l2" x="16" y="-45.6" z="4" label="upper teeth, edge (left)"/>
+    <point id="tooth_u_r2" x="-16" y="-45.6" z="4" label="upper teeth, edge (right)"/>
+    <point id="tooth_u_c" x="0" y="-46.1" z="6" label="upper teeth, edge middle"/>
     <point id="tooth_b_l1" x="15" y="-48.8" z="4" label="lower teeth, edge (left)"/>
     <point id="tooth_b_r1" x="-15" y="-48.8" z="4" label="lower teeth, edge (right)"/>
     <point id="tooth_b_c" x="0" y="-49.4" z="6" label="lower teeth, edge middle"/>
