@@ -185,6 +185,8 @@ static int plan_and_sample(const args *a, run *r, fface_error *err)
     po.face = a->face;
     po.consistency = a->head && a->gaze;
     int rc = fface_plan_compute(&r->cfs, &po, &r->plan, err);
+    if (rc && !err->file[0] && err->line > 0)   /* an affect's error: its APML line, in our file */
+        snprintf(err->file, sizeof err->file, "%s", a->input);
     if (rc) return rc;
     /* The .fap header names the animation: the input's file name, without its folders. */
     const char *slash = strrchr(a->input, '/');
@@ -196,7 +198,7 @@ static int plan_and_sample(const args *a, run *r, fface_error *err)
     if (!rc && !(r->mouth = fface_fap_anim_alloc(NULL, a->fps, r->plan->nframes)))
         rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     if (!rc) rc = fface_lips_apply(r->lips, r->speech->phonemes, r->speech->nphonemes, r->mouth, err);
-    for (long f = 0; !rc && f < r->anim->nframes; f++) fface_plan_mix_lips(&r->anim->frames[f], &r->mouth->frames[f]);
+    if (!rc) rc = fface_plan_mix_lips_anim(r->anim, r->mouth, err);
     return rc;
 }
 

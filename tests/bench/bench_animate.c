@@ -77,10 +77,9 @@ static long animate(const context *c, const fface_cf_list *cfs, const fface_spee
     fface_fap_anim *mouth = fface_fap_anim_alloc("lips", po.fps, plan->nframes);
     long frames = -1;
     if (anim && mouth && !fface_plan_sample(plan, anim, err) &&
-        !fface_lips_apply(c->lips, sp->phonemes, sp->nphonemes, mouth, err)) {
-        for (long f = 0; f < anim->nframes; f++) fface_plan_mix_lips(&anim->frames[f], &mouth->frames[f]);
-        if (!fface_fap_anim_write(anim, sink, err)) frames = anim->nframes;
-    }
+        !fface_lips_apply(c->lips, sp->phonemes, sp->nphonemes, mouth, err) &&
+        !fface_plan_mix_lips_anim(anim, mouth, err) && !fface_fap_anim_write(anim, sink, err))
+        frames = anim->nframes;
     fface_fap_anim_free(mouth);
     fface_fap_anim_free(anim);
     fface_plan_free(plan);
