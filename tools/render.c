@@ -331,5 +331,6 @@ int fface_cmd_render(int argc, char **argv)
         return CLI_FAIL;
     rc = is_expr ? render_expression(&a, face) : is_cx ? render_complex(&a, face) : render_fap(&a, face);
     fface_face_free(face);
+    fface_render_cleanup();   /* the overlay's fonts: leave nothing for leak checkers */
     return rc;
 }

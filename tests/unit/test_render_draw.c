@@ -35,6 +35,7 @@ static int teardown(void **state)
     (void)state;
     fface_face_free(face);
     fface_library_free(lib);
+    fface_render_cleanup();
     return 0;
 }
 

@@ -199,6 +199,11 @@ int fface_render_write(const fface_face_pose *pose, const fface_render_opts *opt
                        const fface_render_overlay *ov, fface_render_format fmt, FILE *fp,
                        fface_error *err);
 
+/* Release the caches cairo keeps for the whole process (fonts of the overlay's text: cairo's font
+ * faces and the fontconfig patterns they hold). Only for programs about to exit that want a clean
+ * leak check (valgrind, LeakSanitizer); no renderer may be in use, and none is needed after. */
+void fface_render_cleanup(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -8,6 +8,7 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <ctype.h>
+#include <dlfcn.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -469,4 +470,19 @@ int fface_render_write(const fface_face_pose *pose, const fface_render_opts *opt
         rc = fface_renderer_write_png(r, fp, err);
     fface_renderer_free(r);
     return rc;
+}
+
+void fface_render_cleanup(void)
+{
+    cairo_debug_reset_static_data();
+    /* cairo leaves fontconfig's own configuration; FcFini frees it. fontconfig is cairo's
+     * dependency, not ours: find it among the loaded libraries instead of linking it. */
+    void *fc = dlopen("libfontconfig.so.1", RTLD_LAZY);
+    if (!fc)
+        return;
+    void (*fini)(void);
+    *(void **)&fini = dlsym(fc, "FcFini");
+    if (fini)
+        fini();
+    dlclose(fc);
 }
