@@ -1,0 +1,591 @@
+/* Speech synthesis of an APML document with espeak-ng (synchronous mode, word and IPA phoneme
+ * events), the word, phoneme and accent times read from those events, and the wav writer.
+ *
+ * The document is spoken as one SSML text: words separated by spaces, <break time="..ms"/> for
+ * pauses and boundaries, <emphasis> around emphasised words. espeak-ng reports the position of each
+ * word as a count of characters (code points) of that text, markup included, so the position at
+ * which every word was written is recorded while the text is built and events are mapped back to
+ * word indices by binary search.
+ * SPDX-License-Identifier: GPL-3.0-or-later */
+#include "fuzzyface/anim/speech.h"
+
+#include <espeak-ng/speak_lib.h>
+#include <math.h>
+#include <sndfile.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+
+void fface_speech_opts_default(fface_speech_opts *opts)
+{
+    *opts = (fface_speech_opts){.voice = NULL, .wpm = 175, .boundary_short = 0.15, .boundary_long = 0.30};
+}
+
+void fface_speech_free(fface_speech *sp)
+{
+    if (!sp) return;
+    free(sp->samples);
+    free(sp->word_start);
+    free(sp->word_end);
+    free(sp->word_accent);
+    free(sp->phonemes);
+    free(sp);
+}
+
+/* ==== The SSML text ==== */
+
+typedef struct text {
+    char *s;
+    size_t len, cap;
+    long chars;         /* code points so far: espeak-ng's unit of text position */
+    int failed;
+} text;
+
+static void put(text *t, const char *s, size_t n)
+{
+    if (t->failed) return;
+    if (t->len + n + 1 > t->cap) {
+        size_t cap = t->cap ? t->cap : 256;
+        while (cap < t->len + n + 1) cap *= 2;
+        char *p = realloc(t->s, cap);
+        if (!p) {
+            t->failed = 1;
+            return;
+        }
+        t->s = p;
+        t->cap = cap;
+    }
+    memcpy(t->s + t->len, s, n);
+    t->len += n;
+    t->s[t->len] = '\0';
+    for (size_t i = 0; i < n; i++) t->chars += ((unsigned char)s[i] & 0xC0) != 0x80;
+}
+
+static void puts_(text *t, const char *s) { put(t, s, strlen(s)); }
+
+static void put_escaped(text *t, const char *s)
+{
+    for (; *s; s++) {
+        const char *e = *s == '&' ? "&amp;" : *s == '<' ? "&lt;" : *s == '>' ? "&gt;" : NULL;
+        if (e) puts_(t, e);
+        else put(t, s, 1);
+    }
+}
+
+static void put_break(text *t, double sec)
+{
+    char b[64];
+    snprintf(b, sizeof b, " <break time=\"%ldms\"/> ", lround(sec * 1000));
+    puts_(t, b);
+}
+
+static double break_of(const fface_apml_tag *tag, const fface_speech_opts *o)
+{
+    if (tag->elem == FFACE_APML_PAUSE) return tag->sec;
+    return strlen(tag->type) == 1 ? o->boundary_short : o->boundary_long;
+}
+
+/* Breaks placed before word i (i == nwords: after the last word), in seconds. */
+static double breaks_at(const fface_apml_doc *doc, size_t i, const fface_speech_opts *o)
+{
+    double sec = 0;
+    for (size_t k = 0; k < doc->ntags; k++) {
+        const fface_apml_tag *g = &doc->tags[k];
+        if ((g->elem == FFACE_APML_PAUSE || g->elem == FFACE_APML_BOUNDARY) && g->first == i) sec += break_of(g, o);
+    }
+    return sec;
+}
+
+/* Everything that happens before word i (i == nwords: at the end): emphasis that ends there,
+ * breaks placed there (not before the first word nor after the last: espeak-ng drops the first
+ * and shortens the second, so those silences are added to the samples instead), emphasis that
+ * starts there. */
+static void put_position(text *t, const fface_apml_doc *doc, size_t i, const fface_speech_opts *o)
+{
+    for (size_t k = 0; k < doc->ntags; k++) {
+        const fface_apml_tag *g = &doc->tags[k];
+        if (g->elem == FFACE_APML_EMPHASIS && g->end == i && g->first < g->end) puts_(t, "</emphasis> ");
+    }
+    if (i > 0 && i < doc->nwords && breaks_at(doc, i, o) > 0) put_break(t, breaks_at(doc, i, o));
+    for (size_t k = 0; k < doc->ntags; k++) {
+        const fface_apml_tag *g = &doc->tags[k];
+        if (g->elem == FFACE_APML_EMPHASIS && g->first == i && g->first < g->end) {
+            puts_(t, g->level == FFACE_CF_LEVEL_STRONG ? "<emphasis level=\"strong\">"
+                     : g->level == FFACE_CF_LEVEL_WEAK ? "<emphasis level=\"reduced\">"
+                                                       : "<emphasis>");
+        }
+    }
+}
+
+/* Build the SSML text; pos[i] = 1-based character position of word i. Tags are visited once per
+ * word position: O(words x tags), a few milliseconds for the ten-minute benchmark document. */
+static int build_text(const fface_apml_doc *doc, const fface_speech_opts *o, text *t, long *pos)
+{
+    puts_(t, "<speak>");
+    for (size_t i = 0; i <= doc->nwords; i++) {
+        put_position(t, doc, i, o);
+        if (i == doc->nwords) break;
+        pos[i] = t->chars + 1;
+        put_escaped(t, doc->words[i].text);
+        puts_(t, " ");
+    }
+    puts_(t, "</speak>");
+    return t->failed ? FFACE_ENOMEM : FFACE_OK;
+}
+
+/* ==== espeak-ng ==== */
+
+/* Whether an IPA phoneme name starts with a vowel letter. */
+static int ipa_vowel(const char *name)
+{
+    static const char *const vowels[] = {"a", "e", "i", "o", "u", "y", "æ", "ɑ", "ɐ", "ɒ", "ɔ", "ə", "ɘ", "ɚ", "ɛ",
+                                         "ɜ", "ɝ", "ɞ", "ɤ", "ɨ", "ɪ", "ʉ", "ʊ", "ʌ", "ʏ", "ø", "œ", "ɶ", "ɯ", "ɵ"};
+    for (size_t i = 0; i < sizeof vowels / sizeof vowels[0]; i++)
+        if (!strncmp(name, vowels[i], strlen(vowels[i]))) return 1;
+    return 0;
+}
+
+/* Bytes of an IPA modifier at s (length marks, combining diacritics), which do not end a vowel. */
+static size_t ipa_modifier(const char *s)
+{
+    const unsigned char *u = (const unsigned char *)s;
+    if (!strncmp(s, "ː", strlen("ː")) || !strncmp(s, "ˑ", strlen("ˑ"))) return 2;
+    if ((u[0] == 0xCC && u[1] >= 0x80) || (u[0] == 0xCD && u[1] >= 0x80 && u[1] <= 0xAF)) return 2;
+    return 0;
+}
+
+/* Which vowel of word carries the primary stress (0-based, counting runs of vowel letters in
+ * espeak-ng's own transcription of the word: "wˈʌndɚfəl" -> 0, "ɐbˈaʊt" -> 1), or -1 when the
+ * transcription marks none. Needs an initialised espeak-ng with its voice set. */
+static int stressed_vowel(const char *word)
+{
+    const void *p = word;
+    const char *ipa = espeak_TextToPhonemes(&p, espeakCHARS_UTF8, espeakPHONEMES_IPA);
+    int runs = 0, in_vowel = 0;
+    for (const char *c = ipa; c && *c;) {
+        size_t m = ipa_modifier(c);
+        if (m && in_vowel) {
+            c += m;
+            continue;
+        }
+        if (!strncmp(c, "ˈ", strlen("ˈ"))) return runs;
+        int v = ipa_vowel(c);
+        if (v && !in_vowel) runs++;
+        in_vowel = v;
+        c++;
+        while ((*c & 0xC0) == 0x80) c++;   /* the rest of this code point */
+    }
+    return -1;
+}
+
+
+typedef struct raw_event {
+    int type;         /* espeakEVENT_WORD or espeakEVENT_PHONEME */
+    long pos;         /* text position (words) */
+    double time;      /* seconds */
+    char name[16];    /* phoneme */
+} raw_event;
+
+typedef struct synth {
+    int16_t *samples;
+    size_t n, cap;
+    raw_event *ev;
+    size_t nev, evcap;
+    int failed;
+} synth;
+
+/* espeak-ng's callback has no context argument of its own and espeak-ng is global anyway. */
+static synth *current;
+
+static int keep_event(synth *s, const espeak_EVENT *e)
+{
+    if (s->nev == s->evcap) {
+        size_t cap = s->evcap ? s->evcap * 2 : 1024;
+        raw_event *p = realloc(s->ev, cap * sizeof *p);
+        if (!p) return -1;
+        s->ev = p;
+        s->evcap = cap;
+    }
+    raw_event *r = &s->ev[s->nev++];
+    *r = (raw_event){.type = e->type, .pos = e->text_position, .time = e->audio_position / 1000.0};
+    if (e->type == espeakEVENT_PHONEME) {
+        memcpy(r->name, e->id.string, 8);
+        r->name[8] = '\0';   /* the name fills all 8 bytes without a terminator when it is that long */
+    }
+    return 0;
+}
+
+static int on_synth(short *wav, int n, espeak_EVENT *events)
+{
+    synth *s = current;
+    if (n > 0 && !s->failed) {
+        if (s->n + (size_t)n > s->cap) {
+            size_t cap = s->cap ? s->cap : 65536;
+            while (cap < s->n + (size_t)n) cap *= 2;
+            int16_t *p = realloc(s->samples, cap * sizeof *p);
+            if (!p) s->failed = 1;
+            else {
+                s->samples = p;
+                s->cap = cap;
+            }
+        }
+        if (!s->failed) {
+            memcpy(s->samples + s->n, wav, (size_t)n * sizeof *wav);
+            s->n += (size_t)n;
+        }
+    }
+    for (espeak_EVENT *e = events; e && e->type != espeakEVENT_LIST_TERMINATED && !s->failed; e++)
+        if ((e->type == espeakEVENT_WORD || e->type == espeakEVENT_PHONEME) && keep_event(s, e)) s->failed = 1;
+    return s->failed;   /* nonzero aborts the synthesis */
+}
+
+/* espeak-ng is initialised once and kept: version 1.51 deadlocks in espeak_Terminate when it is
+ * initialised again after a first espeak_Terminate (its event thread; seen in this project's tests).
+ * 0: not yet; > 0: the sample rate; < 0: shut down or failed. */
+static int espeak_rate;
+
+static int init_espeak(fface_error *err)
+{
+    if (espeak_rate == 0) {
+        int rate = espeak_Initialize(AUDIO_OUTPUT_SYNCHRONOUS, 0, NULL,
+                                     espeakINITIALIZE_PHONEME_EVENTS | espeakINITIALIZE_PHONEME_IPA |
+                                         espeakINITIALIZE_DONT_EXIT);
+        espeak_rate = rate > 0 ? rate : -1;
+        if (rate <= 0) espeak_Terminate();
+    }
+    if (espeak_rate < 0)
+        fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng cannot initialise (is espeak-ng-data installed?) "
+                                                    "or was shut down");
+    return espeak_rate;
+}
+
+void fface_speech_shutdown(void)
+{
+    if (espeak_rate > 0) espeak_Terminate();
+    espeak_rate = -1;
+}
+
+static int cmp_str(const void *a, const void *b) { return strcmp(*(const char *const *)a, *(const char *const *)b); }
+
+/* Sorted unique languages of the installed voices (pointers into espeak-ng's list), mbrola voices
+ * left out (they need mbrola, which may be absent). Caller frees the array. */
+static const char **voice_languages(size_t *count)
+{
+    const espeak_VOICE **v = espeak_ListVoices(NULL);
+    size_t n = 0, cap = 0;
+    const char **langs = NULL;
+    for (; v && *v; v++) {
+        if (!strncmp((*v)->identifier, "mb/", 3)) continue;
+        for (const char *l = (*v)->languages; l && *l; l += strlen(l) + 1) {
+            if (n == cap) {
+                cap = cap ? 2 * cap : 256;
+                const char **p = realloc(langs, cap * sizeof *p);
+                if (!p) {
+                    free(langs);
+                    return NULL;
+                }
+                langs = p;
+            }
+            langs[n++] = l + 1;   /* skip the priority byte */
+        }
+    }
+    if (n) qsort(langs, n, sizeof *langs, cmp_str);
+    size_t u = 0;
+    for (size_t i = 0; i < n; i++)
+        if (!u || strcmp(langs[u - 1], langs[i])) langs[u++] = langs[i];
+    *count = u;
+    return langs;
+}
+
+static void list_languages(char *buf, size_t n, size_t *count)
+{
+    size_t total = 0, len = 0;
+    const char **langs = voice_languages(&total);
+    if (n) buf[0] = '\0';
+    for (size_t i = 0; langs && i < total && n; i++) {
+        size_t need = strlen(langs[i]) + (i ? 2 : 0);
+        if (len + need + 4 >= n) {
+            snprintf(buf + len, n - len, "%s...", i ? ", " : "");
+            break;
+        }
+        len += (size_t)snprintf(buf + len, n - len, "%s%s", i ? ", " : "", langs[i]);
+    }
+    free(langs);
+    if (count) *count = total;
+}
+
+int fface_speech_voices(char *buf, size_t n, size_t *count, fface_error *err)
+{
+    if (init_espeak(err) <= 0) return FFACE_EIO;
+    list_languages(buf, n, count);
+    return FFACE_OK;
+}
+
+static int voice_matches(const espeak_VOICE *v, const char *want)
+{
+    const char *base = strrchr(v->identifier, '/');
+    if (!strcasecmp(v->name, want) || !strcasecmp(v->identifier, want) || (base && !strcasecmp(base + 1, want)))
+        return 1;
+    for (const char *l = v->languages; l && *l; l += strlen(l) + 1)
+        if (!strcasecmp(l + 1, want)) return 1;
+    return 0;
+}
+
+static const espeak_VOICE *find_voice(const char *want)
+{
+    for (const espeak_VOICE **v = espeak_ListVoices(NULL); v && *v; v++)
+        if (strncmp((*v)->identifier, "mb/", 3) && voice_matches(*v, want)) return *v;
+    return NULL;
+}
+
+/* The voice for want, else for its primary language subtag ("fr" for "fr-CA"). */
+static int select_voice(const char *want, char *chosen, size_t n, fface_error *err)
+{
+    const espeak_VOICE *v = find_voice(want);
+    char primary[32];
+    size_t dash = strcspn(want, "-_");
+    if (!v && want[dash] && dash < sizeof primary) {
+        memcpy(primary, want, dash);
+        primary[dash] = '\0';
+        v = find_voice(primary);
+    }
+    if (!v) {
+        char list[360];
+        size_t count;
+        list_languages(list, sizeof list, &count);
+        return fface_error_set(err, FFACE_ENOTFOUND, NULL, 0, 0, "no espeak-ng voice for '%s'; the %zu languages are: %s",
+                               want, count, list);
+    }
+    snprintf(chosen, n, "%s", v->name);
+    if (espeak_SetVoiceByName(v->name) != EE_OK)
+        return fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng cannot load the voice '%s'", v->name);
+    return FFACE_OK;
+}
+
+static int run_espeak(const char *ssml, const fface_apml_doc *doc, const char *want, int wpm, synth *s, int *rate,
+                      char *voice, size_t vn, int *stress, fface_error *err)
+{
+    if ((*rate = init_espeak(err)) <= 0) return FFACE_EIO;
+    int rc = select_voice(want, voice, vn, err);
+    if (!rc && espeak_SetParameter(espeakRATE, wpm, 0) != EE_OK)
+        rc = fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng refuses the rate %d wpm", wpm);
+    if (!rc) {
+        current = s;
+        espeak_SetSynthCallback(on_synth);
+        espeak_ERROR e = espeak_Synth(ssml, strlen(ssml) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, NULL, NULL);
+        current = NULL;
+        if (s->failed) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory during synthesis");
+        else if (e != EE_OK) rc = fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng synthesis failed (%d)", (int)e);
+    }
+    for (size_t i = 0; !rc && i < doc->nwords; i++) stress[i] = stressed_vowel(doc->words[i].text);
+    return rc;
+}
+
+/* ==== From events to times ==== */
+
+static int is_silence(const char *name) { return !name[0] || !strcmp(name, "_"); }
+
+/* Append phoneme name of word (-1: silence) over [from, to) unless empty; consecutive silences
+ * merge. */
+static void emit(fface_speech *sp, const char *name, long word, double from, double to)
+{
+    if (to <= from) return;
+    fface_phoneme *last = sp->nphonemes ? &sp->phonemes[sp->nphonemes - 1] : NULL;
+    if (last && is_silence(name) && is_silence(last->name)) {
+        last->end = to;
+        return;
+    }
+    fface_phoneme *p = &sp->phonemes[sp->nphonemes++];
+    snprintf(p->name, sizeof p->name, "%s", is_silence(name) ? "_" : name);
+    p->word = is_silence(name) ? -1 : word;
+    p->start = from;
+    p->end = to;
+}
+
+static size_t word_at(const long *pos, size_t n, long p)
+{
+    size_t lo = 0, hi = n;   /* the last word written at or before p */
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (pos[mid] <= p) lo = mid;
+        else hi = mid;
+    }
+    return lo;
+}
+
+/* Phonemes tiling [0, duration]: the leading silence, then each event's phoneme until the next
+ * phoneme event (empty names are silence, zero-length phonemes dropped, neighbouring silences
+ * merged) up to the end of espeak-ng's samples at spoken_end, then the trailing silence. Event times
+ * are already shifted by the leading silence. Each phoneme event carries the text position of its
+ * word, mapped back to the document's word index through pos (nwords entries). */
+static int make_phonemes(const synth *s, const long *pos, size_t nwords, double lead, double spoken_end,
+                         fface_speech *sp)
+{
+    sp->phonemes = malloc((s->nev + 3) * sizeof *sp->phonemes);
+    if (!sp->phonemes) return FFACE_ENOMEM;
+    sp->nphonemes = 0;
+    double prev = lead;
+    const char *prev_name = "_";
+    long prev_word = -1;
+    emit(sp, "_", -1, 0, lead);
+    for (size_t i = 0; i < s->nev; i++) {
+        if (s->ev[i].type != espeakEVENT_PHONEME) continue;
+        double t = fmin(s->ev[i].time, spoken_end);
+        if (t > prev) {
+            emit(sp, prev_name, prev_word, prev, t);
+            prev = t;
+        }
+        prev_name = s->ev[i].name;
+        prev_word = nwords ? (long)word_at(pos, nwords, s->ev[i].pos) : -1;
+    }
+    emit(sp, prev_name, prev_word, prev, spoken_end);
+    emit(sp, "_", -1, fmax(prev, spoken_end), sp->duration);
+    return FFACE_OK;
+}
+
+static double rms(const fface_speech *sp, const fface_phoneme *p)
+{
+    size_t a = (size_t)(p->start * sp->rate), b = (size_t)(p->end * sp->rate);
+    if (b > sp->nsamples) b = sp->nsamples;
+    double sum = 0;
+    for (size_t i = a; i < b; i++) sum += (double)sp->samples[i] * sp->samples[i];
+    return b > a ? sqrt(sum / (double)(b - a)) : 0;
+}
+
+/* The accent of a word spoken in [start, end): the centre of its vowel number `stressed` (from
+ * the transcription), else of its first vowel when the transcription marks no stress (function
+ * words), else of its loudest vowel when the spoken vowels do not match the transcription (the
+ * sentence may be pronounced otherwise), else start. */
+static double accent_of(const fface_speech *sp, double start, double end, int stressed)
+{
+    double best = -1, loudest = start;
+    int k = 0, want = stressed < 0 ? 0 : stressed;
+    for (size_t i = 0; i < sp->nphonemes; i++) {
+        const fface_phoneme *p = &sp->phonemes[i];
+        if (p->start < start || p->start >= end || !ipa_vowel(p->name)) continue;
+        if (k++ == want) return (p->start + p->end) / 2;
+        double r = rms(sp, p);
+        if (r > best) {
+            best = r;
+            loudest = (p->start + p->end) / 2;
+        }
+    }
+    return loudest;
+}
+
+/* A word spans its phonemes (those espeak-ng reports at the word's text position; its word events
+ * come up to ~40 ms before the first phoneme, so they are not used for times). A word without
+ * phonemes (punctuation, or a word espeak-ng joins to the one before, as "on the") gets the
+ * zero-length span at the end of the word before. */
+static void time_words(const int *stress, fface_speech *sp)
+{
+    size_t n = sp->nwords;
+    for (size_t i = 0; i < n; i++) sp->word_start[i] = sp->word_end[i] = -1;
+    for (size_t i = 0; i < sp->nphonemes; i++) {
+        const fface_phoneme *p = &sp->phonemes[i];
+        if (p->word < 0) continue;
+        if (sp->word_start[p->word] < 0) sp->word_start[p->word] = p->start;
+        sp->word_end[p->word] = p->end;
+    }
+    double prev_end = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (sp->word_start[i] < 0) {
+            sp->word_start[i] = sp->word_end[i] = sp->word_accent[i] = prev_end;
+            continue;
+        }
+        sp->word_start[i] = fmax(sp->word_start[i], prev_end);
+        sp->word_end[i] = fmax(sp->word_end[i], sp->word_start[i]);
+        sp->word_accent[i] = accent_of(sp, sp->word_start[i], sp->word_end[i], stress[i]);
+        prev_end = sp->word_end[i];
+    }
+}
+
+/* ==== Public entry points ==== */
+
+/* The samples: lead seconds of silence, espeak-ng's samples, trail seconds of silence; event times
+ * shifted by lead; the phonemes. (A document without words has only its leading silence.) */
+static int assemble(synth *s, const long *pos, size_t nwords, double lead, double trail, fface_speech *sp,
+                    fface_error *err)
+{
+    size_t nlead = (size_t)lround(lead * sp->rate), ntrail = (size_t)lround(trail * sp->rate);
+    sp->nsamples = nlead + s->n + ntrail;
+    sp->samples = calloc(sp->nsamples ? sp->nsamples : 1, sizeof *sp->samples);
+    if (!sp->samples) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    if (s->n) memcpy(sp->samples + nlead, s->samples, s->n * sizeof *s->samples);
+    double shift = (double)nlead / sp->rate;
+    for (size_t i = 0; i < s->nev; i++) s->ev[i].time += shift;
+    sp->duration = (double)sp->nsamples / sp->rate;
+    if (make_phonemes(s, pos, nwords, shift, (double)(nlead + s->n) / sp->rate, sp))
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    return FFACE_OK;
+}
+
+static int check_opts(const fface_speech_opts *o, fface_error *err)
+{
+    if (o->wpm < 80 || o->wpm > 450)
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "speaking rate %d wpm is outside [80, 450]", o->wpm);
+    if (!(o->boundary_short >= 0 && o->boundary_short <= FFACE_APML_MAX_PAUSE && o->boundary_long >= 0 &&
+          o->boundary_long <= FFACE_APML_MAX_PAUSE))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "boundary silences must be within [0, %g] s",
+                               FFACE_APML_MAX_PAUSE);
+    return FFACE_OK;
+}
+
+static fface_speech *speech_alloc(size_t nwords)
+{
+    fface_speech *sp = calloc(1, sizeof *sp);
+    size_t n = nwords ? nwords : 1;
+    if (sp && (!(sp->word_start = calloc(n, sizeof(double))) || !(sp->word_end = calloc(n, sizeof(double))) ||
+               !(sp->word_accent = calloc(n, sizeof(double))))) {
+        fface_speech_free(sp);
+        return NULL;
+    }
+    if (sp) sp->nwords = nwords;
+    return sp;
+}
+
+int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *opts, fface_speech **out,
+                            fface_error *err)
+{
+    *out = NULL;
+    fface_speech_opts o;
+    if (opts) o = *opts;
+    else fface_speech_opts_default(&o);
+    int rc = check_opts(&o, err);
+    if (rc) return rc;
+    const char *want = o.voice && o.voice[0] ? o.voice : doc->lang[0] ? doc->lang : "en";
+    text t = {0};
+    synth s = {0};
+    long *pos = malloc((doc->nwords ? doc->nwords : 1) * sizeof *pos);
+    int *stress = malloc((doc->nwords ? doc->nwords : 1) * sizeof *stress);
+    fface_speech *sp = speech_alloc(doc->nwords);
+    if (!pos || !stress || !sp) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    if (!rc && (rc = build_text(doc, &o, &t, pos))) fface_error_set(err, rc, NULL, 0, 0, "out of memory");
+    if (!rc) rc = run_espeak(t.s, doc, want, o.wpm, &s, &sp->rate, sp->voice, sizeof sp->voice, stress, err);
+    if (!rc)
+        rc = assemble(&s, pos, doc->nwords, breaks_at(doc, 0, &o), doc->nwords ? breaks_at(doc, doc->nwords, &o) : 0,
+                      sp, err);
+    if (!rc) time_words(stress, sp);
+    free(s.samples);
+    free(s.ev);
+    free(t.s);
+    free(pos);
+    free(stress);
+    if (rc) fface_speech_free(sp);
+    else *out = sp;
+    return rc;
+}
+
+int fface_speech_save_wav(const fface_speech *sp, const char *path, fface_error *err)
+{
+    SF_INFO info = {.samplerate = sp->rate, .channels = 1, .format = SF_FORMAT_WAV | SF_FORMAT_PCM_16};
+    SNDFILE *f = sf_open(path, SFM_WRITE, &info);
+    if (!f) return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write the wav: %s", sf_strerror(NULL));
+    sf_count_t n = (sf_count_t)sp->nsamples;
+    int rc = FFACE_OK;
+    if (sf_write_short(f, sp->samples, n) != n)
+        rc = fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write the wav: %s", sf_strerror(f));
+    if (sf_close(f) && !rc) rc = fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot close the wav");
+    return rc;
+}
