@@ -10,7 +10,8 @@
  *   png-only    PNG encoding alone (the raster of the last frame drawn, encoded again)
  *   video-only  50 frames rendered beforehand, piped to the same ffmpeg in a loop (the encoder
  *               alone, on the same kind of pictures)
- * Prints frames per second and the ratios to real time (25 fps) and to the baselines.
+ * Prints frames per second (the best of 3 runs of each stage: on a shared machine other load can only
+ * slow a run down) and the ratios to real time (25 fps) and to the baselines.
  * Usage: bench_render [FRAMES] (default 250). Needs ffmpeg on PATH for the video stages.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <math.h>
@@ -49,6 +50,7 @@ static fface_fap_frame *make_frames(const fface_library *lib, long n)
 
 typedef enum { STAGE_POSE, STAGE_DRAW, STAGE_PNG, STAGE_PNG_ONLY, STAGE_VIDEO, STAGE_VIDEO_ONLY } stage;
 
+#define REPEATS 3  /* each stage is run 3 times and its best rate printed */
 #define NPRE 50   /* frames rendered before the encoder-only baseline: 39 MB of RGB */
 
 /* The ffmpeg the command runs (tools/render_cli.c), reading raw RGB on its standard input. */
@@ -179,14 +181,22 @@ int main(int argc, char **argv)
     double fps[6];
     printf("bench_render: %ld frames of %dx%d (joy, head and eyes turning)\n", n, SIDE, SIDE);
     for (int s = 0; s < 6; s++) {
-        fps[s] = run((stage)s, r, pose, frames, n, pre, rgb);
+        fps[s] = -1;
+        for (int rep = 0; rep < REPEATS; rep++) {   /* the best of REPEATS: other load only slows */
+            double f = run((stage)s, r, pose, frames, n, pre, rgb);
+            fps[s] = f > fps[s] ? f : fps[s];
+        }
         if (fps[s] < 0)
             printf("%-12s could not run (ffmpeg missing?)\n", names[s]);
         else
             printf("%-12s %10.1f frames/s  %8.2f x real time\n", names[s], fps[s], fps[s] / FPS);
     }
     int threads;
-    double par = run_png_parallel(face, frames, n, &threads);
+    double par = 0;
+    for (int rep = 0; rep < REPEATS; rep++) {
+        double f = run_png_parallel(face, frames, n, &threads);
+        par = f > par ? f : par;
+    }
     printf("%-12s %10.1f frames/s  %8.2f x real time  (%d threads; %.2f x png on one)\n", "png-parallel", par,
            par / FPS, threads, par / fps[STAGE_PNG]);
     if (fps[STAGE_PNG] > 0 && fps[STAGE_PNG_ONLY] > 0)
