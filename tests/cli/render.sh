@@ -8,7 +8,25 @@ LIB="$SRC/datasets/expressions.xml"
 # size WIDTH,HEIGHT of a picture or video as ffprobe reads it
 size_of() { ffprobe -v error -select_streams v:0 -show_entries stream=width,height -of csv=p=0 "$1"; }
 
-# ---- docs/render.md examples ----
+# ---- docs/render.md: every line of the ```sh block of "## Examples" runs, from a folder that holds
+# the datasets, and exits 0 ----
+mkdir -p "$WORK/docs" && ln -s "$SRC/datasets" "$WORK/docs/datasets"
+mapfile -t lines < <(awk '/^## Examples/{ex=1; next} /^## /{ex=0} ex && /^```sh/{code=1; next}
+                          ex && /^```/{code=0} ex && code' "$SRC/docs/render.md")
+[ "${#lines[@]}" -ge 8 ] || fail "found only ${#lines[@]} example lines in docs/render.md"
+cd "$WORK/docs"
+for line in "${lines[@]}"; do
+  eval "set -- $line"
+  prog=$1; shift
+  [ "$prog" = fuzzyface ] && prog=$FF
+  expect_status 0 "$prog" "$@"
+done
+cd "$WORK"
+expect_status 0 test -f "$WORK/docs/batch/figure5.mp4"
+expect_status 0 test "$(size_of "$WORK/docs/batch/figure5.png")" = "256,256"
+expect_status 0 test "$(ls "$WORK/docs/frames" | wc -l)" -eq 25
+
+# ---- pictures ----
 expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/joy.png"
 expect_status 0 test "$(size_of "$WORK/joy.png")" = "512,512"
 expect_status 0 "$FF" render expression "$LIB" surprise -o "$WORK/surprise.svg" --size 300x400 --style lines

@@ -167,7 +167,7 @@ static void test_clamp(void **state)
     fface_fap_frame_clear(&fr);
     set(&fr, 31, 5000);
     set(&fr, 32, NAN);
-    set(&fr, 3, -20);         /* open_jaw is unidirectional: range [0, 1100] */
+    set(&fr, 3, -500);        /* open_jaw: range [-300, 1100] */
     set(&fr, 33, 599);        /* inside */
     unsigned char clamped[FFACE_NFAPS + 1];
     assert_int_equal(fface_face_pose_set(p, &fr, clamped), 3);
@@ -181,7 +181,7 @@ static void test_clamp(void **state)
     where(p, f, "4.2", xyz, xy);
     assert_close(xyz[1], 40, 0);
     where(p, f, "2.1", xyz, xy);
-    assert_close(xyz[1], -92, 0);
+    assert_close(xyz[1], -92 + 300 * 22.0 / 1024, 1e-12);   /* raised by the clamped -300 */
     fface_face_pose_free(p);
     fface_face_free(f);
 }

@@ -215,7 +215,7 @@
     <eye side="right" pupil="3.6" depth="12" iris="6.3" pupil-radius="2.7" yaw="24" pitch="26" dilate="30"/>
   </eyes>
   <faps>
-    <fap num="3" point="2.1" min="0" max="1100">
+    <fap num="3" point="2.1" min="-300" max="1100">
       <follow point="jaw_l3" weight="0.75"/>
       <follow point="jaw_r3" weight="0.75"/>
       <follow point="jaw_l2" weight="0.42"/>
