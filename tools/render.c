@@ -25,7 +25,7 @@ static const char usage_text[] =
     "missing or fails, nothing is written at OUT and the frames go to OUT.frames/ instead (exit 1).\n"
     "Every output is written under a temporary name and renamed when complete.\n\n"
     "Options:\n"
-    "  -o, --output PATH     the picture, video or folder to write (required)\n"
+    "  -o, --output PATH     the picture, video or folder to write (required; - : a PNG on stdout)\n"
     "  --force               replace an existing folder of frames\n"
     "  --frame N             render the frame numbered N (as written in FILE.fap)\n"
     "  --wav FILE            audio to mux into the video\n"
@@ -120,7 +120,7 @@ static int render_fap(const args *a, const fface_face *face)
         return cli_usage_error("render", "unexpected argument '%s'", a->pos[1]);
     bool video = rc_is_video(a->output);
     fface_render_format fmt;
-    bool picture = fface_render_format_from_path(a->output, &fmt) == FFACE_OK;
+    bool picture = fface_render_format_from_path(a->output, &fmt) == FFACE_OK || strcmp(a->output, "-") == 0;
     if (a->has_frame && !picture)
         return cli_usage_error("render", "--frame needs a picture (-o FACE.png, .svg or .pdf)");
     if (!a->has_frame && picture)

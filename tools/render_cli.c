@@ -129,8 +129,8 @@ void rc_warner_finish(const rc_warner *w)
 
 int rc_write_picture(const rc_setup *s, const fface_face_pose *pose, const fface_render_overlay *ov, const char *path)
 {
-    fface_render_format fmt;
-    if (fface_render_format_from_path(path, &fmt)) {
+    fface_render_format fmt = FFACE_RENDER_PNG;   /* "-": a PNG on standard output */
+    if (strcmp(path, "-") != 0 && fface_render_format_from_path(path, &fmt)) {
         cli_error("%s: unknown picture format (use .png, .svg or .pdf)", path);
         return CLI_FAIL;
     }

@@ -60,8 +60,8 @@ void rc_pose_frame(const fface_face *face, fface_face_pose *pose, const fface_fa
 /* Print the count of warnings left out, if any. */
 void rc_warner_finish(const rc_warner *w);
 
-/* One picture of pose in the format of path's extension, through a temporary file renamed into
- * place; CLI_OK or CLI_FAIL (error printed). */
+/* One picture of pose in the format of path's extension ("-": PNG on standard output), through a
+ * temporary file renamed into place; CLI_OK or CLI_FAIL (error printed). */
 int rc_write_picture(const rc_setup *s, const fface_face_pose *pose, const fface_render_overlay *ov,
                      const char *path);
 

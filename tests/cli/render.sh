@@ -69,6 +69,10 @@ expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/frames" --quiet --force -
 expect_status 0 test "$(size_of "$WORK/frames/frame_00000.png")" = "128,128"
 expect_status 0 "$FF" render "$WORK/joy.fap" --frame 12 -o "$WORK/apex.png"
 expect_status 0 test "$(size_of "$WORK/apex.png")" = "512,512"
+# -o - : the same PNG on standard output
+expect_status 0 "$FF" render "$WORK/joy.fap" --frame 12 -o -
+cp "$WORK/out" "$WORK/stdout.png"
+expect_status 0 cmp "$WORK/stdout.png" "$WORK/apex.png"
 expect_status 1 "$FF" render "$WORK/joy.fap" --frame 99 -o "$WORK/f99.png"
 expect_stderr 'no frame numbered 99 \(25 frames, numbered 0\.\.24\)'
 expect_no_file "$WORK/f99.png"

@@ -271,7 +271,7 @@ static void draw_iris(cairo_t *cr, const fface_face_pose *pose, const rf_shape *
 
 /* ---- overlay ---- */
 
-static void draw_overlay(cairo_t *cr, const fface_render_overlay *ov, double scale, const fface_render_opts *o)
+static void draw_overlay(cairo_t *cr, const fface_render_overlay *ov, const fface_render_opts *o)
 {
     double font = o->height / 32.0 > 9.0 ? o->height / 32.0 : 9.0, lw = font / 6.0;
     for (size_t i = 0; i < ov->n; i++) {
@@ -296,7 +296,6 @@ static void draw_overlay(cairo_t *cr, const fface_render_overlay *ov, double sca
         cairo_show_text(cr, m->label);
         cairo_restore(cr);
     }
-    (void)scale;
     cairo_save(cr);
     cairo_identity_matrix(cr);
     cairo_set_font_size(cr, font);
@@ -316,7 +315,7 @@ static void draw_overlay(cairo_t *cr, const fface_render_overlay *ov, double sca
 /* ---- the picture ---- */
 
 /* Background, then the model's view box fitted in the picture (aspect kept, centred, y up). */
-static double set_view(cairo_t *cr, const fface_face *f, const fface_render_opts *o)
+static void set_view(cairo_t *cr, const fface_face *f, const fface_render_opts *o)
 {
     cairo_identity_matrix(cr);
     cairo_reset_clip(cr);
@@ -332,14 +331,13 @@ static double set_view(cairo_t *cr, const fface_face *f, const fface_render_opts
     cairo_translate(cr, -0.5 * (v[0] + v[2]), -0.5 * (v[1] + v[3]));
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    return s;
 }
 
 static int draw_all(cairo_t *cr, const fface_face_pose *pose, const fface_render_opts *o,
                     const fface_render_overlay *ov, fface_error *err)
 {
     const fface_face *f = pose->face;
-    double s = set_view(cr, f, o);
+    set_view(cr, f, o);
     for (size_t i = 0; i < f->nshapes; i++) {
         if (f->shapes[i].kind == RF_IRIS)
             draw_iris(cr, pose, &f->shapes[i], o);
@@ -347,7 +345,7 @@ static int draw_all(cairo_t *cr, const fface_face_pose *pose, const fface_render
             draw_outline(cr, pose, &f->shapes[i], o);
     }
     if (ov)
-        draw_overlay(cr, ov, s, o);
+        draw_overlay(cr, ov, o);
     cairo_status_t st = cairo_status(cr);
     if (st != CAIRO_STATUS_SUCCESS)
         return fface_error_set(err, st == CAIRO_STATUS_NO_MEMORY ? FFACE_ENOMEM : FFACE_EIO, NULL, 0, 0, "cairo: %s",
