@@ -30,7 +30,8 @@ expect_status 0 test "$(ls "$WORK/docs/frames" | wc -l)" -eq 25
 expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/joy.png"
 expect_status 0 test "$(size_of "$WORK/joy.png")" = "512,512"
 expect_status 0 "$FF" render expression "$LIB" surprise -o "$WORK/surprise.svg" --size 300x400 --style lines
-expect_status 0 grep -q 'width="300"' "$WORK/surprise.svg"
+expect_status 0 grep -q 'viewBox="0 0 300 400"' "$WORK/surprise.svg"
+expect_status 1 grep -q '<image' "$WORK/surprise.svg"     # a vector drawing, no embedded raster
 expect_status 0 "$FF" render expression "$LIB" anger -o "$WORK/anger.pdf" --background '#dde4ee'
 expect_status 0 test "$(head -c 5 "$WORK/anger.pdf")" = "%PDF-"
 expect_status 0 "$FF" render expression "$LIB" sadness -o "$WORK/sad.png" --background none --line-width 2 \

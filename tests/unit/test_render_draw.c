@@ -305,8 +305,10 @@ static void test_vector(void **state)
         fclose(fp);
         assert_true(len > 1000);
         assert_memory_equal(buf, cases[i].start, strlen(cases[i].start));
-        if (cases[i].f == FFACE_RENDER_SVG)
-            assert_non_null(strstr(buf, "width=\"512\""));
+        if (cases[i].f == FFACE_RENDER_SVG) {
+            assert_non_null(strstr(buf, "viewBox=\"0 0 512 512\""));
+            assert_null(strstr(buf, "<image"));   /* vector paths, no embedded raster */
+        }
         free(buf);
     }
     fface_error err;

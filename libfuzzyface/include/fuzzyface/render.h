@@ -128,7 +128,8 @@ int fface_render_format_from_path(const char *path, fface_render_format *fmt);
 typedef enum {
     FFACE_RENDER_FILLED,   /* filled regions with their outlines (the model's colours) */
     FFACE_RENDER_LINES     /* line drawing: contours stroked in the line colour; opaque regions
-                              filled with the background, so they hide what they cover */
+                              filled with the background (white when it is not opaque), so
+                              they hide what they cover */
 } fface_render_style;
 
 #define FFACE_RENDER_MAX_SIDE 8192   /* largest width or height, pixels */

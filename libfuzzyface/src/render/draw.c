@@ -218,16 +218,15 @@ static void draw_outline(cairo_t *cr, const fface_face_pose *pose, const rf_shap
     fill[3] *= alpha;
     stroke[3] *= alpha;
     if (o->style == FFACE_RENDER_LINES) {
-        /* an opaque region hides what lies under it, as in a drawing: filled with the background
-         * (SOURCE, so that a transparent background stays transparent); a translucent tint
-         * without an outline (the cheeks) is no line at all */
+        /* an opaque region hides what lies under it, as in a drawing: filled with the background,
+         * or white when the background is not opaque (painting with OVER keeps SVG and PDF vector
+         * drawings; SOURCE or CLEAR would make cairo fall back to an embedded image); a
+         * translucent tint without an outline (the cheeks) is no line at all */
         int opaque = closed && sh->has_fill && sh->fill[3] >= 1.0;
         if (opaque) {
-            cairo_save(cr);
-            cairo_set_operator(cr, CAIRO_OPERATOR_SOURCE);
-            set_rgba(cr, o->background);
+            const double white[4] = {1, 1, 1, 1};
+            set_rgba(cr, o->background[3] >= 1.0 ? o->background : white);
             cairo_fill_preserve(cr);
-            cairo_restore(cr);
         }
         if (opaque || sh->has_stroke)
             stroke_with(cr, line, (sh->width > 0.5 ? sh->width : 0.5) * o->line_width);
