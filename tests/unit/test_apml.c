@@ -349,6 +349,54 @@ static void test_bundled_examples(void **state)
     fface_library_free(lib);
 }
 
+/* The messages docs/animate-input.md shows, word for word. */
+static void test_doc_messages(void **state)
+{
+    (void)state;
+    static const struct { const char *xml, *message; } cases[] = {
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme>a</rheme>\n</performative></apml>",
+         "t.apml:4:17: Opening and ending tag mismatch: theme line 4 and rheme"},
+        {HEAD "<!DOCTYPE apml [\n<!ENTITY lol \"lol\">\n]>\n<apml/>", "t.apml:3: entity declarations are not allowed"},
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme>a</theme></performative>\n<performative type=\"yell\">"
+              "<theme>a</theme></performative></apml>",
+         "t.apml:5: not valid APML (datasets/apml/apml.dtd): Value \"yell\" for attribute type of performative is "
+         "not among the enumerated set"},
+        {HEAD "\n\n<speech>hello</speech>", "t.apml:4: the root element is <speech>, not <apml>"},
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme affect=\"complex:masked(joy)\">a</theme></performative>"
+              "</apml>",
+         "t.apml:4: <theme> malformed affect 'complex:masked(joy)': masked takes 2 expressions"},
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme affect=\"complex:hidden(joy)\">a</theme></performative>"
+              "</apml>",
+         "t.apml:4: <theme> unknown complex affect 'hidden' in 'complex:hidden(joy)' (expected masked, fake or "
+         "inhibited)"},
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme expressivity=\"SPC=2\">a</theme></performative></apml>",
+         "t.apml:4: <theme> expressivity: SPC = 2 is outside [-1, 1]"},
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme>a<pause sec=\"61\"/></theme></performative></apml>",
+         "t.apml:4: <pause> sec = 61 is outside [0, 60]"},
+        {HEAD "<apml>\n<bogus/></apml>",
+         "t.apml:2: not valid APML (datasets/apml/apml.dtd): Element apml content does not follow the DTD, "
+         "expecting (turnallocation | performative | pause)*, got (bogus)"},
+        {HEAD "<apml>\n<performative type=\"inform\">\n<theme>fine</theme>\n<rheme affect=\"complex:masked(joy,"
+              "smugness)\">w</rheme></performative></apml>",
+         "t.apml:5: affect 'complex:masked(joy,smugness)': no expression 'smugness' in the library fuzzyface-default"},
+    };
+    fface_library *lib;
+    fface_error err;
+    assert_int_equal(fface_library_load_default(&lib, &err), FFACE_OK);
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        fface_apml_doc *d;
+        int rc = fface_apml_read_memory(cases[i].xml, strlen(cases[i].xml), "t.apml", &d, &err);
+        if (!rc) {
+            rc = fface_apml_check_library(d, lib, &err);
+            fface_apml_free(d);
+        }
+        assert_int_not_equal(rc, FFACE_OK);
+        char buf[1200];
+        assert_string_equal(fface_error_format(&err, buf, sizeof buf), cases[i].message);
+    }
+    fface_library_free(lib);
+}
+
 static void test_elem_names(void **state)
 {
     (void)state;
@@ -365,7 +413,8 @@ int main(void)
         cmocka_unit_test(test_affect_parse),    cmocka_unit_test(test_library_check),
         cmocka_unit_test(test_not_well_formed), cmocka_unit_test(test_dtd_failures),
         cmocka_unit_test(test_attribute_errors), cmocka_unit_test(test_load_errors),
-        cmocka_unit_test(test_bundled_examples), cmocka_unit_test(test_elem_names),
+        cmocka_unit_test(test_bundled_examples), cmocka_unit_test(test_doc_messages),
+        cmocka_unit_test(test_elem_names),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
