@@ -282,6 +282,8 @@ int rc_write_frames(const rc_setup *s, const fface_face *face, const fface_fap_a
     char *tmp = dir ? malloc(strlen(dir) + 16) : NULL;
     struct stat st;
     int rc = CLI_OK;
+    if (tmp)
+        tmp[0] = '\0';   /* no temporary folder yet: nothing to remove on failure */
     if (!tmp) {
         cli_error("out of memory");
         rc = CLI_FAIL;
