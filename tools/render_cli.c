@@ -275,39 +275,50 @@ static int render_frames_into(const rc_setup *s, const fface_face *face, const f
     return failed ? CLI_FAIL : CLI_OK;
 }
 
+/* The temporary folder tmp (size n) beside dir, after checking that dir may be written. */
+static int make_temp_dir(const char *dir, bool force, char *tmp, size_t n)
+{
+    struct stat st;
+    tmp[0] = '\0';   /* no temporary folder yet: nothing to remove on failure */
+    if (stat(dir, &st) == 0 && !force) {
+        cli_error("%s exists (use --force to replace it)", dir);
+        return CLI_FAIL;
+    }
+    snprintf(tmp, n, "%s.tmpXXXXXX", dir);
+    if (!mkdtemp(tmp)) {
+        cli_error("%s: cannot create a temporary folder beside it: %s", dir, strerror(errno));
+        tmp[0] = '\0';
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+/* Put the finished folder tmp in dir's place (replacing a folder of files with force). */
+static int replace_dir(const char *dir, const char *tmp, bool force)
+{
+    struct stat st;
+    if (force && stat(dir, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(dir) != 0)) {
+        cli_error("%s: cannot replace it (not a folder of files only?)", dir);
+        return CLI_FAIL;
+    }
+    if (rename(tmp, dir) != 0) {
+        cli_error("%s: cannot rename the finished frames into place: %s", dir, strerror(errno));
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
 int rc_write_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *dir_arg,
                     bool force, rc_warner *w)
 {
     char *dir = strip_slashes(dir_arg);
-    char *tmp = dir ? malloc(strlen(dir) + 16) : NULL;
-    struct stat st;
-    int rc = CLI_OK;
-    if (tmp)
-        tmp[0] = '\0';   /* no temporary folder yet: nothing to remove on failure */
-    if (!tmp) {
-        cli_error("out of memory");
-        rc = CLI_FAIL;
-    } else if (stat(dir, &st) == 0 && !force) {
-        cli_error("%s exists (use --force to replace it)", dir);
-        rc = CLI_FAIL;
-    } else {
-        snprintf(tmp, strlen(dir) + 16, "%s.tmpXXXXXX", dir);
-        if (!mkdtemp(tmp)) {
-            cli_error("%s: cannot create a temporary folder beside it: %s", dir, strerror(errno));
-            rc = CLI_FAIL;
-            tmp[0] = '\0';
-        }
-    }
+    size_t n = dir ? strlen(dir) + 16 : 0;
+    char *tmp = dir ? malloc(n) : NULL;
+    int rc = tmp ? make_temp_dir(dir, force, tmp, n) : (cli_error("out of memory"), CLI_FAIL);
     if (rc == CLI_OK)
         rc = render_frames_into(s, face, anim, tmp, w);
-    if (rc == CLI_OK && force && stat(dir, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(dir) != 0)) {
-        cli_error("%s: cannot replace it (not a folder of files only?)", dir);
-        rc = CLI_FAIL;
-    }
-    if (rc == CLI_OK && rename(tmp, dir) != 0) {
-        cli_error("%s: cannot rename the finished frames into place: %s", dir, strerror(errno));
-        rc = CLI_FAIL;
-    }
+    if (rc == CLI_OK)
+        rc = replace_dir(dir, tmp, force);
     if (rc != CLI_OK && tmp && tmp[0])
         remove_flat_dir(tmp);
     free(tmp);
