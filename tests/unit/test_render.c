@@ -421,24 +421,50 @@ static void test_reader_errors(void **state)
     assert_int_equal(fface_face_load("/nonexistent/face.xml", &f, &err), FFACE_EIO);
 }
 
-/* The size limits: more points than RF_MAX_POINTS (2048) are refused. */
-static void test_too_many_points(void **state)
+/* model with `count` copies of `item` inserted before `before`; a "%d" in item becomes the copy's
+ * number. The caller frees. */
+static char *with_copies(const char *before, const char *item, int count)
 {
-    (void)state;
-    size_t cap = strlen(model) + 2100 * 64;
+    size_t cap = strlen(model) + (size_t)count * (strlen(item) + 16);
     char *doc = malloc(cap);
-    const char *at = strstr(model, "</points>");
+    const char *at = strstr(model, before);
     size_t used = (size_t)snprintf(doc, cap, "%.*s", (int)(at - model), model);
-    for (int i = 0; i < 2100; i++)
-        used += (size_t)snprintf(doc + used, cap - used, "<point id=\"p%d\" x=\"0\" y=\"0\" z=\"0\"/>", i);
+    for (int i = 0; i < count; i++) {
+        const char *d = strstr(item, "%d");
+        used += (size_t)snprintf(doc + used, cap - used, "%.*s", (int)(d ? d - item : (long)strlen(item)), item);
+        if (d)
+            used += (size_t)snprintf(doc + used, cap - used, "%d%s", i, d + 2);
+    }
     snprintf(doc + used, cap - used, "%s", at);
+    return doc;
+}
+
+static void expect_limit(const char *before, const char *item, int count, const char *words)
+{
+    char *doc = with_copies(before, item, count);
     fface_face *f;
     fface_error err;
-    assert_int_equal(fface_face_load_memory(doc, strlen(doc), "big.xml", &f, &err), FFACE_ERANGE);
-    assert_non_null(strstr(err.message, "more than 2048 points"));
+    fface_error_clear(&err);
+    int rc = fface_face_load_memory(doc, strlen(doc), "big.xml", &f, &err);
+    if (rc != FFACE_ERANGE || !strstr(err.message, words))
+        fprintf(stderr, "%d copies of '%s': %d '%s'\n", count, item, rc, err.message);
+    assert_int_equal(rc, FFACE_ERANGE);
+    assert_non_null(strstr(err.message, words));
     free(doc);
 }
 
+/* The size limits of render_internal.h: points, follow entries, shapes, points per shape and
+ * constraints beyond them are refused before anything is allocated for them. */
+static void test_limits(void **state)
+{
+    (void)state;
+    expect_limit("</points>", "<point id=\"p%d\" x=\"0\" y=\"0\" z=\"0\"/>", 2100, "more than 2048 points");
+    expect_limit("</fap>", "<follow point=\"3.3\" weight=\"0.%d\"/>", 16400, "more than 16384 follow points");
+    expect_limit("</drawing>", "<line name=\"x%d\" points=\"8.3 8.4\" stroke=\"#000000\"/>", 520,
+                 "more than 512 shapes");
+    expect_limit("2.2\" corners", "3.6 ", 520, "more than 512 points in a shape");
+    expect_limit("</constraints>", "<above upper=\"3.1\" lower=\"3.3\"/>", 520, "more than 512 constraints");
+}
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -447,7 +473,7 @@ int main(void)
         cmocka_unit_test(test_clamp),         cmocka_unit_test(test_constraint),
         cmocka_unit_test(test_head_and_eyes), cmocka_unit_test(test_area_circles),
         cmocka_unit_test(test_frame_from_expr), cmocka_unit_test(test_minimal_model),
-        cmocka_unit_test(test_reader_errors), cmocka_unit_test(test_too_many_points),
+        cmocka_unit_test(test_reader_errors), cmocka_unit_test(test_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
