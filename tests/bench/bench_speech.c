@@ -2,7 +2,7 @@
  * minutes of speech): reading it, espeak-ng synthesis through fface_speech_synthesize as a
  * real-time factor, against a baseline measured in the same run (espeak-ng alone on the same words
  * as plain text, without SSML or the word/phoneme bookkeeping), then the timing of the functions and
- * the lips at 25 fps.
+ * the lips at 25 fps. Each stage: the best of 3 runs (the machine is shared).
  * Usage: bench_speech [SENTENCES]   (default 160: ~10 min at 175 wpm)
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <espeak-ng/speak_lib.h>
@@ -90,19 +90,26 @@ int main(int argc, char **argv)
         return 1;
     }
     double t_read = bench_wall_seconds() - t0;
-    fface_speech *sp;
-    t0 = bench_wall_seconds();
-    double c0 = bench_cpu_seconds();
-    if (fface_speech_synthesize(doc, NULL, &sp, &err)) {
-        fprintf(stderr, "%s\n", err.message);
-        return 1;
+    fface_speech *sp = NULL;
+    double t_synth = INFINITY, c_synth = INFINITY, t_base = INFINITY, base_dur = 0;
+    for (int run = 0; run < 3; run++) {
+        fface_speech_free(sp);
+        t0 = bench_wall_seconds();
+        double c0 = bench_cpu_seconds();
+        if (fface_speech_synthesize(doc, NULL, &sp, &err)) {
+            fprintf(stderr, "%s\n", err.message);
+            return 1;
+        }
+        t_synth = fmin(t_synth, bench_wall_seconds() - t0);
+        c_synth = fmin(c_synth, bench_cpu_seconds() - c0);
+        /* baseline: espeak-ng alone (initialised by the call above) on the same words */
+        espeak_SetSynthCallback(count_samples);
+        baseline_samples = 0;
+        t0 = bench_wall_seconds();
+        espeak_Synth(plain, strlen(plain) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, NULL, NULL);
+        t_base = fmin(t_base, bench_wall_seconds() - t0);
+        base_dur = (double)baseline_samples / sp->rate;
     }
-    double t_synth = bench_wall_seconds() - t0, c_synth = bench_cpu_seconds() - c0;
-    /* baseline: espeak-ng alone (already initialised by the call above) on the same words */
-    espeak_SetSynthCallback(count_samples);
-    t0 = bench_wall_seconds();
-    espeak_Synth(plain, strlen(plain) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8, NULL, NULL);
-    double t_base = bench_wall_seconds() - t0, base_dur = (double)baseline_samples / sp->rate;
     fface_cf_list cf;
     t0 = bench_wall_seconds();
     if (fface_speech_time(doc, sp, NULL, &cf, &err)) return 1;
@@ -110,10 +117,15 @@ int main(int argc, char **argv)
     fface_lips *lips;
     if (fface_lips_load(NULL, &lips, &err)) return 1;
     long nframes = (long)ceil(sp->duration * 25);
-    fface_fap_anim *anim = fface_fap_anim_alloc("bench", 25, nframes);
-    t0 = bench_wall_seconds();
-    if (!anim || fface_lips_apply(lips, sp->phonemes, sp->nphonemes, anim, &err)) return 1;
-    double t_lips = bench_wall_seconds() - t0;
+    fface_fap_anim *anim = NULL;
+    double t_lips = INFINITY;
+    for (int run = 0; run < 3; run++) {
+        fface_fap_anim_free(anim);
+        anim = fface_fap_anim_alloc("bench", 25, nframes);
+        t0 = bench_wall_seconds();
+        if (!anim || fface_lips_apply(lips, sp->phonemes, sp->nphonemes, anim, &err)) return 1;
+        t_lips = fmin(t_lips, bench_wall_seconds() - t0);
+    }
 
     printf("document: %d sentences, %zu words, %zu tags, %zu bytes\n", count, doc->nwords, doc->ntags, strlen(xml));
     printf("speech: %.1f s (%.1f min), %zu phonemes, voice %s\n", sp->duration, sp->duration / 60, sp->nphonemes,

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "fuzzyface/anim/apml.h"
 #include "fuzzyface/face.h"
@@ -326,6 +327,21 @@ static void test_load_errors(void **state)
     assert_int_equal(d->ntags, 0);
     fface_apml_free(d);
     fface_apml_free(NULL);
+    /* the DTD cannot be found: a data directory without datasets/apml */
+    char dir[] = "/tmp/fface-nodtd-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    const char *saved = getenv("FUZZYFACE_DATADIR");
+    char *keep = saved ? strdup(saved) : NULL;
+    setenv("FUZZYFACE_DATADIR", dir, 1);
+    const char *xml = HEAD "<apml/>";
+    int rc = fface_apml_read_memory(xml, strlen(xml), "t.apml", &d, &err);
+    if (keep) setenv("FUZZYFACE_DATADIR", keep, 1);
+    else unsetenv("FUZZYFACE_DATADIR");
+    free(keep);
+    rmdir(dir);
+    assert_int_equal(rc, FFACE_EIO);
+    assert_null(d);
+    assert_non_null(strstr(err.message, "cannot read the APML DTD"));
 }
 
 static void test_bundled_examples(void **state)

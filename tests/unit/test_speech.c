@@ -408,6 +408,23 @@ static void test_marytts_example(void **state)
     fface_apml_free(doc);
 }
 
+/* Last: after fface_speech_shutdown espeak-ng is gone for good (it cannot be initialised again). */
+static void test_shutdown(void **state)
+{
+    (void)state;
+    fface_apml_doc *doc = theme("goodbye");
+    fface_speech_shutdown();
+    fface_speech *sp = (fface_speech *)1;
+    fface_error err;
+    assert_int_equal(fface_speech_synthesize(doc, NULL, &sp, &err), FFACE_EIO);
+    assert_null(sp);
+    assert_non_null(strstr(err.message, "shut down"));
+    char buf[64];
+    assert_int_equal(fface_speech_voices(buf, sizeof buf, NULL, &err), FFACE_EIO);
+    fface_speech_shutdown();   /* twice: a no-op */
+    fface_apml_free(doc);
+}
+
 static int teardown(void **state)
 {
     (void)state;
@@ -422,7 +439,7 @@ int main(void)
         cmocka_unit_test(test_boundaries),     cmocka_unit_test(test_voices),
         cmocka_unit_test(test_bad_options),    cmocka_unit_test(test_wav),
         cmocka_unit_test(test_no_words),       cmocka_unit_test(test_time_functions),
-        cmocka_unit_test(test_marytts_example),
+        cmocka_unit_test(test_marytts_example), cmocka_unit_test(test_shutdown),
     };
     return cmocka_run_group_tests(tests, NULL, teardown);
 }

@@ -363,7 +363,7 @@ static int validate(xmlDocPtr xml, const char *name, fface_error *err)
     xmlValidCtxtPtr vctx = dtd ? xmlNewValidCtxt() : NULL;
     int valid = vctx ? xmlValidateDtd(vctx, xml, dtd) : 0;
     xmlSetStructuredErrorFunc(saved_ctx, saved);
-    xmlFreeValidCtxt(vctx);
+    if (vctx) xmlFreeValidCtxt(vctx);   /* not NULL-safe in libxml2 2.9 */
     xmlFreeDtd(dtd);
     if (!dtd) return fface_error_set(err, FFACE_EIO, path, report.malformed.line, 0, "cannot read the APML DTD");
     if (!vctx) return fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");

@@ -86,45 +86,65 @@ static double break_of(const fface_apml_tag *tag, const fface_speech_opts *o)
     return strlen(tag->type) == 1 ? o->boundary_short : o->boundary_long;
 }
 
-/* Breaks placed before word i (i == nwords: after the last word), in seconds. */
-static double breaks_at(const fface_apml_doc *doc, size_t i, const fface_speech_opts *o)
+static int is_break(const fface_apml_tag *g) { return g->elem == FFACE_APML_PAUSE || g->elem == FFACE_APML_BOUNDARY; }
+static int is_emphasis(const fface_apml_tag *g) { return g->elem == FFACE_APML_EMPHASIS && g->first < g->end; }
+
+/* The first tag from k on that pred accepts (doc->ntags when none). */
+static size_t next_tag(const fface_apml_doc *doc, size_t k, int (*pred)(const fface_apml_tag *))
+{
+    while (k < doc->ntags && !pred(&doc->tags[k])) k++;
+    return k;
+}
+
+/* Where the text builder is in the tags of each kind. Tags are in document order, so the breaks'
+ * and the emphases' first words and the emphases' ends never decrease (emphases hold text only,
+ * so they do not nest): one pass with three cursors visits every tag once. */
+typedef struct cursors {
+    size_t brk, open, close;
+} cursors;
+
+/* Seconds of the breaks placed before word i (i == nwords: after the last word). */
+static double take_breaks(const fface_apml_doc *doc, cursors *c, size_t i, const fface_speech_opts *o)
 {
     double sec = 0;
-    for (size_t k = 0; k < doc->ntags; k++) {
-        const fface_apml_tag *g = &doc->tags[k];
-        if ((g->elem == FFACE_APML_PAUSE || g->elem == FFACE_APML_BOUNDARY) && g->first == i) sec += break_of(g, o);
-    }
+    for (c->brk = next_tag(doc, c->brk, is_break); c->brk < doc->ntags && doc->tags[c->brk].first == i;
+         c->brk = next_tag(doc, c->brk + 1, is_break))
+        sec += break_of(&doc->tags[c->brk], o);
     return sec;
 }
 
 /* Everything that happens before word i (i == nwords: at the end): emphasis that ends there,
- * breaks placed there (not before the first word nor after the last: espeak-ng drops the first
- * and shortens the second, so those silences are added to the samples instead), emphasis that
- * starts there. */
-static void put_position(text *t, const fface_apml_doc *doc, size_t i, const fface_speech_opts *o)
+ * breaks placed there, emphasis that starts there. Breaks before the first word and after the
+ * last are not written (espeak-ng drops the first and shortens the second): their seconds go to
+ * *edge, to be added to the samples as silence. */
+static void put_position(text *t, const fface_apml_doc *doc, cursors *c, size_t i, const fface_speech_opts *o,
+                         double *edge)
 {
-    for (size_t k = 0; k < doc->ntags; k++) {
-        const fface_apml_tag *g = &doc->tags[k];
-        if (g->elem == FFACE_APML_EMPHASIS && g->end == i && g->first < g->end) puts_(t, "</emphasis> ");
-    }
-    if (i > 0 && i < doc->nwords && breaks_at(doc, i, o) > 0) put_break(t, breaks_at(doc, i, o));
-    for (size_t k = 0; k < doc->ntags; k++) {
-        const fface_apml_tag *g = &doc->tags[k];
-        if (g->elem == FFACE_APML_EMPHASIS && g->first == i && g->first < g->end) {
-            puts_(t, g->level == FFACE_CF_LEVEL_STRONG ? "<emphasis level=\"strong\">"
-                     : g->level == FFACE_CF_LEVEL_WEAK ? "<emphasis level=\"reduced\">"
-                                                       : "<emphasis>");
-        }
+    for (c->close = next_tag(doc, c->close, is_emphasis); c->close < doc->ntags && doc->tags[c->close].end == i;
+         c->close = next_tag(doc, c->close + 1, is_emphasis))
+        puts_(t, "</emphasis> ");
+    double sec = take_breaks(doc, c, i, o);
+    if (i == 0 || i == doc->nwords) *edge = sec;
+    else if (sec > 0) put_break(t, sec);
+    for (c->open = next_tag(doc, c->open, is_emphasis); c->open < doc->ntags && doc->tags[c->open].first == i;
+         c->open = next_tag(doc, c->open + 1, is_emphasis)) {
+        fface_cf_level level = doc->tags[c->open].level;
+        puts_(t, level == FFACE_CF_LEVEL_STRONG ? "<emphasis level=\"strong\">"
+                 : level == FFACE_CF_LEVEL_WEAK ? "<emphasis level=\"reduced\">"
+                                                : "<emphasis>");
     }
 }
 
-/* Build the SSML text; pos[i] = 1-based character position of word i. Tags are visited once per
- * word position: O(words x tags), a few milliseconds for the ten-minute benchmark document. */
-static int build_text(const fface_apml_doc *doc, const fface_speech_opts *o, text *t, long *pos)
+/* Build the SSML text; pos[i] = 1-based character position of word i; *lead and *trail the
+ * silences before the first word and after the last (a document without words: all in *lead). */
+static int build_text(const fface_apml_doc *doc, const fface_speech_opts *o, text *t, long *pos, double *lead,
+                      double *trail)
 {
+    cursors c = {0};
+    *lead = *trail = 0;
     puts_(t, "<speak>");
     for (size_t i = 0; i <= doc->nwords; i++) {
-        put_position(t, doc, i, o);
+        put_position(t, doc, &c, i, o, i == 0 ? lead : trail);
         if (i == doc->nwords) break;
         pos[i] = t->chars + 1;
         put_escaped(t, doc->words[i].text);
@@ -457,13 +477,25 @@ static double rms(const fface_speech *sp, const fface_phoneme *p)
  * the transcription), else of its first vowel when the transcription marks no stress (function
  * words), else of its loudest vowel when the spoken vowels do not match the transcription (the
  * sentence may be pronounced otherwise), else start. */
+/* Index of the first phoneme starting at or after t (phonemes are in time order). */
+static size_t first_phoneme_at(const fface_speech *sp, double t)
+{
+    size_t lo = 0, hi = sp->nphonemes;
+    while (lo < hi) {
+        size_t mid = (lo + hi) / 2;
+        if (sp->phonemes[mid].start < t) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo;
+}
+
 static double accent_of(const fface_speech *sp, double start, double end, int stressed)
 {
     double best = -1, loudest = start;
     int k = 0, want = stressed < 0 ? 0 : stressed;
-    for (size_t i = 0; i < sp->nphonemes; i++) {
+    for (size_t i = first_phoneme_at(sp, start); i < sp->nphonemes && sp->phonemes[i].start < end; i++) {
         const fface_phoneme *p = &sp->phonemes[i];
-        if (p->start < start || p->start >= end || !ipa_vowel(p->name)) continue;
+        if (!ipa_vowel(p->name)) continue;
         if (k++ == want) return (p->start + p->end) / 2;
         double r = rms(sp, p);
         if (r > best) {
@@ -561,11 +593,10 @@ int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *
     int *stress = malloc((doc->nwords ? doc->nwords : 1) * sizeof *stress);
     fface_speech *sp = speech_alloc(doc->nwords);
     if (!pos || !stress || !sp) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    if (!rc && (rc = build_text(doc, &o, &t, pos))) fface_error_set(err, rc, NULL, 0, 0, "out of memory");
+    double lead = 0, trail = 0;
+    if (!rc && (rc = build_text(doc, &o, &t, pos, &lead, &trail))) fface_error_set(err, rc, NULL, 0, 0, "out of memory");
     if (!rc) rc = run_espeak(t.s, doc, want, o.wpm, &s, &sp->rate, sp->voice, sizeof sp->voice, stress, err);
-    if (!rc)
-        rc = assemble(&s, pos, doc->nwords, breaks_at(doc, 0, &o), doc->nwords ? breaks_at(doc, doc->nwords, &o) : 0,
-                      sp, err);
+    if (!rc) rc = assemble(&s, pos, doc->nwords, lead, trail, sp, err);
     if (!rc) time_words(stress, sp);
     free(s.samples);
     free(s.ev);
