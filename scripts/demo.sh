@@ -2,7 +2,8 @@
 # Set everything up and run the main job on the bundled inputs: the complex expressions of the paper's
 # Figures 5 and 6 from the bundled library and rule bases, the similarity table they rest on, and the
 # stimuli files a perception study would use, and a spoken APML example animated with the masked
-# expression (.fap + wav). Outputs go to demo-output/ (or $1).
+# expression (.fap + wav), drawn as pictures and a video with its speech. Outputs go to demo-output/
+# (or $1).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-"$here/demo-output"}
@@ -33,6 +34,11 @@ step "the ECA says it: APML with disappointment masked by joy, animated with spe
 "$ff" animate "$here/datasets/examples/masked.apml" -o "$out/masked-speech.fap" --wav "$out/masked-speech.wav" \
   --timeline "$out/masked-speech.json"
 "$ff" fap info "$out/masked-speech.fap" | head -6
+
+step "the faces a perception study shows: Figure 5 with its areas, and the spoken animation as a video"
+"$ff" render complex "$out/disappointment-masked-by-joy.json" --areas -o "$out/figure5-face.png"
+"$ff" render "$out/masked-speech.fap" --wav "$out/masked-speech.wav" -o "$out/masked-speech.mp4" --quiet
+echo "wrote $out/figure5-face.png and $out/masked-speech.mp4"
 
 if command -v gnuplot >/dev/null; then
   step "area diagram of Figure 5 (gnuplot)"
