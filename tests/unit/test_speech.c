@@ -208,6 +208,15 @@ static void test_bad_options(void **state)
     fface_speech_opts_default(&o);
     o.boundary_short = NAN;
     assert_int_equal(fface_speech_synthesize(doc, &o, &sp, &err), FFACE_EINVAL);
+    /* 61 pauses of 60 s: more silence than FFACE_SPEECH_MAX_SILENCE allows */
+    char xml[8192];
+    int n = snprintf(xml, sizeof xml, "<apml><performative type=\"inform\"><theme>a");
+    for (int i = 0; i < 61; i++) n += snprintf(xml + n, sizeof xml - (size_t)n, "<pause sec=\"60\"/>");
+    snprintf(xml + n, sizeof xml - (size_t)n, "b</theme></performative></apml>");
+    fface_apml_doc *silent = parse(xml);
+    assert_int_equal(fface_speech_synthesize(silent, NULL, &sp, &err), FFACE_ERANGE);
+    assert_non_null(strstr(err.message, "more than 3600 s"));
+    fface_apml_free(silent);
     /* a faster rate gives shorter speech */
     fface_speech_opts_default(&o);
     o.wpm = 350;

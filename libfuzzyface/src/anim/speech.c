@@ -101,6 +101,7 @@ static size_t next_tag(const fface_apml_doc *doc, size_t k, int (*pred)(const ff
  * so they do not nest): one pass with three cursors visits every tag once. */
 typedef struct cursors {
     size_t brk, open, close;
+    double silence;   /* seconds of all the breaks so far */
 } cursors;
 
 /* Seconds of the breaks placed before word i (i == nwords: after the last word). */
@@ -110,6 +111,7 @@ static double take_breaks(const fface_apml_doc *doc, cursors *c, size_t i, const
     for (c->brk = next_tag(doc, c->brk, is_break); c->brk < doc->ntags && doc->tags[c->brk].first == i;
          c->brk = next_tag(doc, c->brk + 1, is_break))
         sec += break_of(&doc->tags[c->brk], o);
+    c->silence += sec;
     return sec;
 }
 
@@ -151,6 +153,7 @@ static int build_text(const fface_apml_doc *doc, const fface_speech_opts *o, tex
         puts_(t, " ");
     }
     puts_(t, "</speak>");
+    if (c.silence > FFACE_SPEECH_MAX_SILENCE) return FFACE_ERANGE;
     return t->failed ? FFACE_ENOMEM : FFACE_OK;
 }
 
@@ -594,7 +597,12 @@ int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *
     fface_speech *sp = speech_alloc(doc->nwords);
     if (!pos || !stress || !sp) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     double lead = 0, trail = 0;
-    if (!rc && (rc = build_text(doc, &o, &t, pos, &lead, &trail))) fface_error_set(err, rc, NULL, 0, 0, "out of memory");
+    if (!rc && (rc = build_text(doc, &o, &t, pos, &lead, &trail))) {
+        if (rc == FFACE_ERANGE)
+            fface_error_set(err, rc, doc->name, 0, 0, "the pauses and boundaries add up to more than %g s",
+                            FFACE_SPEECH_MAX_SILENCE);
+        else fface_error_set(err, rc, NULL, 0, 0, "out of memory");
+    }
     if (!rc) rc = run_espeak(t.s, doc, want, o.wpm, &s, &sp->rate, sp->voice, sizeof sp->voice, stress, err);
     if (!rc) rc = assemble(&s, pos, doc->nwords, lead, trail, sp, err);
     if (!rc) time_words(stress, sp);

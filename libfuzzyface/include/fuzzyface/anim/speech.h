@@ -28,6 +28,10 @@ typedef struct fface_phoneme {
     long word;             /* index of the document word it belongs to; -1 for silence */
 } fface_phoneme;
 
+/* Most silence a document may ask for, pauses and boundaries together (seconds): a guard against
+ * documents of thousands of 60 s pauses, whose samples would not fit in memory. */
+#define FFACE_SPEECH_MAX_SILENCE 3600.0
+
 /* Options of the synthesis. Start from fface_speech_opts_default. */
 typedef struct fface_speech_opts {
     const char *voice;       /* an espeak-ng voice name ("English_(America)"), identifier ("gmw/en-US")
@@ -65,7 +69,8 @@ typedef struct fface_speech {
  * emphasis words are wrapped in SSML <emphasis>. A word spans its phonemes (espeak-ng tells the
  * word of every phoneme; its word events come up to ~40 ms early, so they give no times). On success *out is new (caller fface_speech_free). Errors: FFACE_ENOTFOUND no voice
  * for the requested voice or language (the message lists the languages available, as many as fit;
- * fface_speech_voices gives them all); FFACE_EINVAL bad options; FFACE_EIO espeak-ng cannot
+ * fface_speech_voices gives them all); FFACE_EINVAL bad options; FFACE_ERANGE pauses and
+ * boundaries adding up to more than FFACE_SPEECH_MAX_SILENCE; FFACE_EIO espeak-ng cannot
  * initialise or fails; FFACE_ENOMEM. A document without words gives speech of its pauses only. */
 int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *opts, fface_speech **out,
                             fface_error *err);
