@@ -93,7 +93,9 @@ static int parse_complex(const char *p, const char *text, fface_apml_affect_kind
                                types[t].args, types[t].args > 1 ? "s" : "");
     p++;
     skip_blanks(&p);
-    if (*p) return fface_error_set(err, FFACE_EPARSE, NULL, 0, (long)(p - text) + 1, "malformed affect '%s': text after ')'", text);
+    if (*p)
+        return fface_error_set(err, FFACE_EPARSE, NULL, 0, (long)(p - text) + 1,
+                               "malformed affect '%s': text after ')'", text);
     *kind = types[t].kind;
     return FFACE_OK;
 }
@@ -258,47 +260,64 @@ static int level_attr(reader *r, xmlNodePtr node, fface_apml_tag *t)
     return rc;
 }
 
-/* The attributes each element may carry (the DTD has checked names and enumerations). */
+/* The attributes of each element (the DTD has checked their names and enumerated values). */
+static int expressivity_of(reader *r, xmlNodePtr node, fface_apml_tag *t)
+{
+    return expressivity_attr(r, node, t->expressivity, sizeof t->expressivity);
+}
+
+static int type_of(reader *r, xmlNodePtr node, fface_apml_tag *t, const char *dflt)
+{
+    return copy_attr(r, node, "type", t->type, sizeof t->type, dflt);
+}
+
+static int read_theme(reader *r, xmlNodePtr node, fface_apml_tag *t)
+{
+    int rc = affect_attr(r, node, t);
+    if (!rc) rc = copy_attr(r, node, "belief-relation", t->belief_relation, sizeof t->belief_relation, "");
+    if (!rc) rc = copy_attr(r, node, "certainty", t->certainty, sizeof t->certainty, "");
+    if (!rc) rc = copy_attr(r, node, "meta-cognitive", t->metacognitive, sizeof t->metacognitive, "");
+    if (!rc) rc = timing_attrs(r, node, t);
+    return rc ? rc : expressivity_of(r, node, t);
+}
+
+static int read_emphasis(reader *r, xmlNodePtr node, fface_apml_tag *t)
+{
+    int rc = type_of(r, node, t, "");
+    if (!rc) rc = level_attr(r, node, t);
+    if (!rc) rc = copy_attr(r, node, "x-pitchaccent", t->pitchaccent, sizeof t->pitchaccent, "Hstar");
+    if (!rc) rc = copy_attr(r, node, "deictic", t->deictic, sizeof t->deictic, "");
+    if (!rc) rc = copy_attr(r, node, "adjectival", t->adjectival, sizeof t->adjectival, "");
+    if (!rc) rc = timing_attrs(r, node, t);
+    return rc ? rc : expressivity_of(r, node, t);
+}
+
+static int read_pause(reader *r, xmlNodePtr node, fface_apml_tag *t)
+{
+    t->sec = -1;
+    int rc = number_attr(r, node, "sec", 0, FFACE_APML_MAX_PAUSE, &t->sec);
+    if (!rc && t->sec < 0) /* the DTD requires it; kept for documents read without one */
+        rc = fface_error_set(r->err, FFACE_ESCHEMA, r->doc->name, fface_xml_line(node), 0,
+                             "<pause> lacks the required attribute 'sec'");
+    return rc;
+}
+
 static int read_attrs(reader *r, xmlNodePtr node, fface_apml_tag *t)
 {
-    int rc = FFACE_OK;
-    char *types = t->type;
+    int rc;
     switch (t->elem) {
     case FFACE_APML_TURNALLOCATION:
-        if (!(rc = copy_attr(r, node, "type", types, sizeof t->type, ""))) rc = expressivity_attr(r, node, t->expressivity, sizeof t->expressivity);
-        break;
+        return (rc = type_of(r, node, t, "")) ? rc : expressivity_of(r, node, t);
     case FFACE_APML_PERFORMATIVE:
-        if (!(rc = copy_attr(r, node, "type", types, sizeof t->type, "")) && !(rc = timing_attrs(r, node, t)))
-            rc = expressivity_attr(r, node, t->expressivity, sizeof t->expressivity);
-        break;
+        if ((rc = type_of(r, node, t, "")) || (rc = timing_attrs(r, node, t))) return rc;
+        return expressivity_of(r, node, t);
     case FFACE_APML_THEME:
-    case FFACE_APML_RHEME:
-        if (!(rc = affect_attr(r, node, t)) &&
-            !(rc = copy_attr(r, node, "belief-relation", t->belief_relation, sizeof t->belief_relation, "")) &&
-            !(rc = copy_attr(r, node, "certainty", t->certainty, sizeof t->certainty, "")) &&
-            !(rc = copy_attr(r, node, "meta-cognitive", t->metacognitive, sizeof t->metacognitive, "")) &&
-            !(rc = timing_attrs(r, node, t)))
-            rc = expressivity_attr(r, node, t->expressivity, sizeof t->expressivity);
-        break;
-    case FFACE_APML_EMPHASIS:
-        if (!(rc = copy_attr(r, node, "type", types, sizeof t->type, "")) && !(rc = level_attr(r, node, t)) &&
-            !(rc = copy_attr(r, node, "x-pitchaccent", t->pitchaccent, sizeof t->pitchaccent, "Hstar")) &&
-            !(rc = copy_attr(r, node, "deictic", t->deictic, sizeof t->deictic, "")) &&
-            !(rc = copy_attr(r, node, "adjectival", t->adjectival, sizeof t->adjectival, "")) &&
-            !(rc = timing_attrs(r, node, t)))
-            rc = expressivity_attr(r, node, t->expressivity, sizeof t->expressivity);
-        break;
-    case FFACE_APML_BOUNDARY:
-        rc = copy_attr(r, node, "type", types, sizeof t->type, "LL");
-        break;
-    case FFACE_APML_PAUSE:
-        t->sec = -1;
-        if (!(rc = number_attr(r, node, "sec", 0, FFACE_APML_MAX_PAUSE, &t->sec)) && t->sec < 0)
-            rc = fface_error_set(r->err, FFACE_ESCHEMA, r->doc->name, fface_xml_line(node), 0,
-                                 "<pause> lacks the required attribute 'sec'");
-        break;
+    case FFACE_APML_RHEME: return read_theme(r, node, t);
+    case FFACE_APML_EMPHASIS: return read_emphasis(r, node, t);
+    case FFACE_APML_BOUNDARY: return type_of(r, node, t, "LL");
+    case FFACE_APML_PAUSE: return read_pause(r, node, t);
     }
-    return rc;
+    return FFACE_OK;
 }
 
 /* ==== The tree ==== */

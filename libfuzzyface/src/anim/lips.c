@@ -292,7 +292,8 @@ static int check_phonemes(const fface_phoneme *ph, size_t n, fface_error *err)
 {
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(ph[i].start) || !isfinite(ph[i].end) || ph[i].start > ph[i].end)
-            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "phoneme %zu: bad times [%g, %g]", i, ph[i].start, ph[i].end);
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "phoneme %zu: bad times [%g, %g]", i, ph[i].start,
+                                   ph[i].end);
         if (i && ph[i].start < ph[i - 1].start)
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "phoneme %zu starts before phoneme %zu", i, i - 1);
     }

@@ -396,7 +396,8 @@ static int run_espeak(const char *ssml, const fface_apml_doc *doc, const char *w
     if (!rc) {
         current = s;
         espeak_SetSynthCallback(on_synth);
-        espeak_ERROR e = espeak_Synth(ssml, strlen(ssml) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, NULL, NULL);
+        espeak_ERROR e =
+            espeak_Synth(ssml, strlen(ssml) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, NULL, NULL);
         current = NULL;
         if (s->failed) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory during synthesis");
         else if (e != EE_OK) rc = fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng synthesis failed (%d)", (int)e);

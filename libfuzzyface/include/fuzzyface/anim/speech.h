@@ -67,8 +67,9 @@ typedef struct fface_speech {
  * 0.01 .. 0.11 s of clause-final lengthening to each, measured); those before the first word and
  * after the last are silence added to the samples (espeak-ng drops or shortens breaks there);
  * emphasis words are wrapped in SSML <emphasis>. A word spans its phonemes (espeak-ng tells the
- * word of every phoneme; its word events come up to ~40 ms early, so they give no times). On success *out is new (caller fface_speech_free). Errors: FFACE_ENOTFOUND no voice
- * for the requested voice or language (the message lists the languages available, as many as fit;
+ * word of every phoneme; its word events come up to ~40 ms early, so they give no times).
+ * On success *out is new (caller fface_speech_free). Errors: FFACE_ENOTFOUND no voice for the
+ * requested voice or language (the message lists the languages available, as many as fit;
  * fface_speech_voices gives them all); FFACE_EINVAL bad options; FFACE_ERANGE pauses and
  * boundaries adding up to more than FFACE_SPEECH_MAX_SILENCE; FFACE_EIO espeak-ng cannot
  * initialise or fails; FFACE_ENOMEM. A document without words gives speech of its pauses only. */
