@@ -321,6 +321,9 @@ static void test_load_errors(void **state)
     fface_error err;
     assert_int_equal(fface_apml_load("/nonexistent/x.apml", &d, &err), FFACE_EIO);
     assert_null(d);
+    /* a document from memory without a name is "<memory>" in messages */
+    assert_int_equal(fface_apml_read_memory("<apml>", 6, NULL, &d, &err), FFACE_EPARSE);
+    assert_string_equal(err.file, "<memory>");
     /* an empty <apml/> is valid: nothing to say */
     d = read_ok(HEAD "<apml/>");
     assert_int_equal(d->nwords, 0);
