@@ -132,6 +132,20 @@ static void test_table_errors(void **state)
     fface_lips *l = (fface_lips *)1;
     assert_int_equal(fface_lips_load("/nonexistent/visemes.csv", &l, &err), FFACE_EIO);
     assert_null(l);
+    /* from a stream: a nameless one is "<stream>" in messages; a good one reads as from a file */
+    char bad[] = "viseme,name\n";
+    FILE *fp = fmemopen(bad, strlen(bad), "r");
+    assert_int_equal(fface_lips_read(fp, NULL, &l, &err), FFACE_EPARSE);
+    fclose(fp);
+    assert_string_equal(err.file, "<stream>");
+    assert_int_equal(err.line, 1);
+    snprintf(text, sizeof text, "viseme,name,dominance,tau,phonemes,open_jaw\n0,none,1,0.1,_,7\n%s", visemes);
+    fp = fmemopen(text, strlen(text), "r");
+    assert_int_equal(fface_lips_read(fp, "mem.csv", &l, &err), FFACE_OK);
+    fclose(fp);
+    assert_close(fface_lips_value(l, 0, 3), 7, 0);
+    assert_int_equal(fface_lips_viseme(l, "A"), 10);
+    fface_lips_free(l);
 }
 
 static fface_phoneme ph(const char *name, double start, double end)

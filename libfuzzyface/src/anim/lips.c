@@ -183,6 +183,17 @@ static int read_table(table_reader *r, FILE *fp)
     return FFACE_OK;
 }
 
+int fface_lips_read(FILE *fp, const char *name, fface_lips **out, fface_error *err)
+{
+    *out = NULL;
+    if (!name) name = "<stream>";
+    table_reader r = {.lips = calloc(1, sizeof(fface_lips)), .path = name, .err = err};
+    int rc = r.lips ? read_table(&r, fp) : fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+    if (rc) fface_lips_free(r.lips);
+    else *out = r.lips;
+    return rc;
+}
+
 int fface_lips_load(const char *path, fface_lips **out, fface_error *err)
 {
     char bundled[4096];
@@ -194,11 +205,8 @@ int fface_lips_load(const char *path, fface_lips **out, fface_error *err)
     }
     FILE *fp = fopen(path, "r");
     if (!fp) return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot open the viseme table");
-    table_reader r = {.lips = calloc(1, sizeof(fface_lips)), .path = path, .err = err};
-    int rc = r.lips ? read_table(&r, fp) : fface_error_set(err, FFACE_ENOMEM, path, 0, 0, "out of memory");
+    int rc = fface_lips_read(fp, path, out, err);
     fclose(fp);
-    if (rc) fface_lips_free(r.lips);
-    else *out = r.lips;
     return rc;
 }
 

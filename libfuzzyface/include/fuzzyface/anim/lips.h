@@ -18,6 +18,7 @@
 #define FFACE_ANIM_LIPS_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "fuzzyface/anim/speech.h"
 #include "fuzzyface/error.h"
@@ -43,6 +44,9 @@ typedef struct fface_lips fface_lips;
  * range, a line over 4096 bytes, a phoneme over 15 bytes), FFACE_EDUP (a viseme, FAP or phoneme
  * twice), FFACE_ESCHEMA (a viseme missing), FFACE_ENOMEM. */
 int fface_lips_load(const char *path, fface_lips **out, fface_error *err);
+
+/* The same from an open stream (not closed); name labels the messages (NULL: "<stream>"). */
+int fface_lips_read(FILE *fp, const char *name, fface_lips **out, fface_error *err);
 
 /* Free a table; NULL is a no-op. */
 void fface_lips_free(fface_lips *lips);
