@@ -238,9 +238,10 @@ static int list_voices(void)
     size_t count = 0;
     fface_error err;
     fface_error_clear(&err);
-    if (fface_speech_voices(buf, sizeof buf, &count, &err)) return cli_report(&err);
-    printf("%zu languages: %s\n", count, buf);
-    return CLI_OK;
+    int rc = fface_speech_voices(buf, sizeof buf, &count, &err) ? cli_report(&err) : CLI_OK;
+    if (!rc) printf("%zu languages: %s\n", count, buf);
+    fface_speech_shutdown();
+    return rc;
 }
 
 int fface_cmd_animate(int argc, char **argv)
@@ -266,5 +267,6 @@ int fface_cmd_animate(int argc, char **argv)
     if (!rc) rc = plan_and_sample(&a, &r, &err);
     rc = rc ? cli_report(&err) : write_outputs(&a, &r);
     run_free(&r);
+    fface_speech_shutdown();   /* espeak-ng's buffers and voices, so leak checkers see only ours */
     return rc;
 }

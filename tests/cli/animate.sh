@@ -131,8 +131,7 @@ expect_status 0 grep -q '"voice": "French' "$WORK/fr.json"
 # ---- valgrind: no leak or memory error on success and on a failure ----
 cache="${FFACE_BUILD:-}/CMakeCache.txt"
 if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
-  # (tests/valgrind-espeak.supp: a thread espeak-ng starts and never joins, see the file)
-  VG=(valgrind --leak-check=full --error-exitcode=99 -q --suppressions="$SRC/tests/valgrind-espeak.supp")
+  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
   expect_status 0 "${VG[@]}" "$FF" animate "$EX/masked.apml" -o "$WORK/vg.fap" --wav "$WORK/vg.wav" --timeline "$WORK/vg.json"
   expect_status 1 "${VG[@]}" "$FF" animate "$DATA/unknown-complex.apml" -o "$WORK/vg2.fap"
 else

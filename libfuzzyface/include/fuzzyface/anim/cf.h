@@ -43,9 +43,9 @@ typedef enum fface_cf_kind {
     FFACE_CF_THEME,          /* theme / rheme span; type "" */
     FFACE_CF_RHEME,
     FFACE_CF_AFFECT,         /* type: an expression name, or "complex:masked(A,B)" / fake(E) / inhibited(E) */
-    FFACE_CF_CERTAINTY,      /* type: certain, uncertain, certainly-not, doubt */
+    FFACE_CF_CERTAINTY,      /* type: certain, uncertain, certainly_not, doubt */
     FFACE_CF_METACOGNITIVE,  /* type: planning, thinking, remembering */
-    FFACE_CF_BELIEF_RELATION,/* type: gen-spec, cause-effect, solutionhood, suggestion, modifier, justification */
+    FFACE_CF_BELIEF_RELATION,/* type: gen-spec, cause-effect, solutionhood, suggestion, modifier, justification, contrast */
     FFACE_CF_EMPHASIS,       /* type: x-pitchaccent ("Hstar", "LplusHstar"...) or ""; see level, deictic, adjectival */
     FFACE_CF_BOUNDARY,       /* type: "L", "H", "LL", "HH", "LH", "HL"; start == end */
     FFACE_CF_PAUSE           /* an explicit pause; start..end is its silence */
