@@ -99,7 +99,7 @@ static int one_frame(const args *a, const fface_face *face, const fface_fap_anim
 {
     for (long i = 0; i < anim->nframes; i++)
         if (anim->frames[i].number == a->frame) {
-            fface_face_pose *pose = fface_face_pose_alloc(face);
+            fface_face_pose *pose = rc_pose_alloc(&a->setup, face);
             if (!pose) {
                 cli_error("out of memory");
                 return CLI_FAIL;
@@ -165,7 +165,7 @@ static int render_expression(const args *a, const fface_face *face)
         return cli_report(&err);
     const fface_expr *e = fface_library_find(lib, a->pos[2]);
     int rc = CLI_FAIL;
-    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_face_pose *pose = rc_pose_alloc(&a->setup, face);
     if (!e) {
         cli_error("%s: no expression named '%s'", a->pos[1], a->pos[2]);
     } else if (!pose) {
@@ -294,7 +294,7 @@ static int render_complex(const args *a, const fface_face *face)
         return CLI_FAIL;
     }
     fface_fap_frame frame;
-    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_face_pose *pose = rc_pose_alloc(&a->setup, face);
     fface_render_overlay *ov = calloc(1, sizeof *ov);
     int rc = !pose || !ov ? (cli_error("out of memory"), CLI_FAIL) : json_faps(a->pos[1], root, &frame);
     if (rc == CLI_OK) {

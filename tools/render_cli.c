@@ -20,6 +20,7 @@ void rc_setup_init(rc_setup *s)
     memset(s, 0, sizeof *s);
     fface_render_opts_init(&s->opts);
     s->ffmpeg = "ffmpeg";
+    s->gain = 1.0;
 }
 
 static int parse_size(const char *cmd, const char *arg, fface_render_opts *o)
@@ -65,6 +66,10 @@ int rc_parse_common(const char *cmd, int code, const char *arg, rc_setup *s)
         return CLI_OK;
     case RC_OPT_FACE: s->face_path = arg; return CLI_OK;
     case RC_OPT_FFMPEG: s->ffmpeg = arg; return CLI_OK;
+    case RC_OPT_GAIN:
+        if (!cli_parse_double(arg, &s->gain) || !(s->gain > 0) || s->gain > FFACE_RENDER_MAX_GAIN)
+            return cli_usage_error(cmd, "--gain: '%s' is not a number in (0, %g]", arg, FFACE_RENDER_MAX_GAIN);
+        return CLI_OK;
     default: return cli_usage_error(cmd, "unknown option");
     }
 }
@@ -75,6 +80,16 @@ int rc_load_face(const rc_setup *s, fface_face **face)
     fface_error_clear(&err);
     int rc = s->face_path ? fface_face_load(s->face_path, face, &err) : fface_face_load_default(face, &err);
     return rc ? cli_report(&err) : CLI_OK;
+}
+
+fface_face_pose *rc_pose_alloc(const rc_setup *s, const fface_face *face)
+{
+    fface_face_pose *pose = fface_face_pose_alloc(face);
+    if (pose && fface_face_pose_set_gain(pose, s->gain) != FFACE_OK) {   /* rc_parse_common checked it */
+        fface_face_pose_free(pose);
+        return NULL;
+    }
+    return pose;
 }
 
 static const char *video_format(const char *path)
@@ -111,10 +126,13 @@ void rc_pose_frame(const fface_face *face, fface_face_pose *pose, const fface_fa
             w->more++;
             continue;
         }
-        double lo = 0, hi = 0;
+        double lo = 0, hi = 0, g = fface_render_fap_has_gain(k) ? fface_face_pose_gain(pose) : 1.0;
         fface_face_fap_range(face, k, &lo, &hi);
-        cli_warn("%s: frame %ld: FAP %d (%s) value %.17g clamped to [%g, %g]", w->input, frame_number, k,
-                 fface_fap_by_number(k)->name, frame->value[k], lo, hi);
+        char given[80] = "";   /* the value clamped is the one after the gain: say both */
+        if (g != 1.0)
+            snprintf(given, sizeof given, " (%.17g x gain %g)", frame->value[k], g);
+        cli_warn("%s: frame %ld: FAP %d (%s) value %.17g%s clamped to [%g, %g]", w->input, frame_number, k,
+                 fface_fap_by_number(k)->name, frame->value[k] * g, given, lo, hi);
         w->printed++;
     }
 }
@@ -208,9 +226,9 @@ static int write_png_file(const fface_renderer *r, const char *dir, long number)
 }
 
 /* Clamping warnings of every frame, in frame order, before the frames are drawn in parallel. */
-static int warn_frames(const fface_face *face, const fface_fap_anim *anim, rc_warner *w)
+static int warn_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, rc_warner *w)
 {
-    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_face_pose *pose = rc_pose_alloc(s, face);
     if (!pose) {
         cli_error("out of memory");
         return CLI_FAIL;
@@ -226,7 +244,7 @@ static int warn_frames(const fface_face *face, const fface_fap_anim *anim, rc_wa
 static int render_frames_into(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *tmp,
                               rc_warner *w)
 {
-    if (warn_frames(face, anim, w) != CLI_OK)
+    if (warn_frames(s, face, anim, w) != CLI_OK)
         return CLI_FAIL;
     int failed = 0;
     size_t done = 0;
@@ -235,7 +253,7 @@ static int render_frames_into(const rc_setup *s, const fface_face *face, const f
 #endif
     {
         fface_renderer *r = NULL;
-        fface_face_pose *pose = fface_face_pose_alloc(face);
+        fface_face_pose *pose = rc_pose_alloc(s, face);
         fface_error err;
         fface_error_clear(&err);
         int ok = pose ? fface_renderer_alloc(face, &s->opts, &r, &err) == FFACE_OK
@@ -439,7 +457,7 @@ static int pipe_frames(const rc_setup *s, const fface_face *face, const fface_fa
     size_t bytes = (size_t)s->opts.width * (size_t)s->opts.height * 3;
     unsigned char *rgb = malloc(bytes);
     fface_renderer *r = NULL;
-    fface_face_pose *pose = fface_face_pose_alloc(face);
+    fface_face_pose *pose = rc_pose_alloc(s, face);
     fface_error err;
     fface_error_clear(&err);
     int rc = !rgb || !pose ? (cli_error("out of memory"), CLI_FAIL)

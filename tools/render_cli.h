@@ -13,13 +13,13 @@
 
 /* getopt_long codes of the picture options; RC_LONGOPTS lists their entries. */
 enum { RC_OPT_SIZE = 400, RC_OPT_BACKGROUND, RC_OPT_STYLE, RC_OPT_LINE_WIDTH, RC_OPT_LINE_COLOR, RC_OPT_FACE,
-       RC_OPT_FFMPEG, RC_OPT_LAST };
+       RC_OPT_FFMPEG, RC_OPT_GAIN, RC_OPT_LAST };
 
 #define RC_LONGOPTS                                                                                   \
     {"size", required_argument, NULL, RC_OPT_SIZE}, {"background", required_argument, NULL, RC_OPT_BACKGROUND}, \
     {"style", required_argument, NULL, RC_OPT_STYLE}, {"line-width", required_argument, NULL, RC_OPT_LINE_WIDTH}, \
     {"line-color", required_argument, NULL, RC_OPT_LINE_COLOR}, {"face", required_argument, NULL, RC_OPT_FACE}, \
-    {"ffmpeg", required_argument, NULL, RC_OPT_FFMPEG}
+    {"ffmpeg", required_argument, NULL, RC_OPT_FFMPEG}, {"gain", required_argument, NULL, RC_OPT_GAIN}
 
 #define RC_HELP                                                                                       \
     "  --size WxH            picture size in pixels (default 512x512; even sizes for video)\n"      \
@@ -28,12 +28,15 @@ enum { RC_OPT_SIZE = 400, RC_OPT_BACKGROUND, RC_OPT_STYLE, RC_OPT_LINE_WIDTH, RC
     "  --line-width X        multiply the model's line widths by X (default 1)\n"                   \
     "  --line-color COLOR    the line colour of --style lines (default black)\n"                     \
     "  --face MODEL.xml      the face model (default datasets/face/face.xml)\n"                       \
-    "  --ffmpeg PROGRAM      the ffmpeg to run for video (default: ffmpeg on PATH)\n"
+    "  --ffmpeg PROGRAM      the ffmpeg to run for video (default: ffmpeg on PATH)\n"                \
+    "  --gain G              exaggerate: multiply the FAP values by G, 0 < G <= 10 (default 1),\n"   \
+    "                        except eyeball and head rotations (FAP 23-26, 48-50); then clamped\n"
 
 typedef struct rc_setup {
     fface_render_opts opts;
     const char *face_path;      /* NULL = bundled */
     const char *ffmpeg;         /* program name or path */
+    double gain;                /* --gain: fface_face_pose_set_gain of every pose (1 by default) */
     bool quiet;
 } rc_setup;
 
@@ -42,6 +45,9 @@ void rc_setup_init(rc_setup *s);
 int rc_parse_common(const char *cmd, int code, const char *arg, rc_setup *s);
 /* Load the face model of the setup; CLI_OK or CLI_FAIL (error printed). */
 int rc_load_face(const rc_setup *s, fface_face **face);
+
+/* A pose of face with the setup's gain; NULL when out of memory (the caller says so). */
+fface_face_pose *rc_pose_alloc(const rc_setup *s, const fface_face *face);
 
 /* 1 when path names a video file (.mp4, .mkv, .mov). */
 bool rc_is_video(const char *path);
@@ -54,7 +60,8 @@ typedef struct rc_warner {
     long printed, more;
 } rc_warner;
 /* Set pose from frame, printing a warning per clamped FAP ("INPUT: frame N: FAP k (name) value v
- * clamped to [lo, hi]"); frame_number is the one reported; pose is of face. */
+ * clamped to [lo, hi]", with the gain "value 254 (127 x gain 2) clamped": the value clamped is the
+ * one after the gain); frame_number is the one reported; pose is of face. */
 void rc_pose_frame(const fface_face *face, fface_face_pose *pose, const fface_fap_frame *frame, long frame_number,
                    rc_warner *w);
 /* Print the count of warnings left out, if any. */

@@ -192,7 +192,7 @@ static int draw_png(const drawing *d, const char *dir, const char *id, const ffa
     char name[FFACE_STIMULUS_NAME_MAX + 8];
     snprintf(name, sizeof name, "%s.png", id);
     char *path = join(dir, name);
-    fface_face_pose *pose = fface_face_pose_alloc(d->face);
+    fface_face_pose *pose = rc_pose_alloc(&d->a->render, d->face);
     FILE *fp = path && pose ? fopen(path, "wb") : NULL;
     int rc = fp ? FFACE_OK : fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot create: %s", strerror(errno));
     if (!rc) {

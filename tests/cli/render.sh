@@ -156,6 +156,51 @@ expect_status 2 "$FF" render a b c d e -o "$WORK/d"
 expect_status 1 "$FF" render expression "$LIB" joy -o "$WORK/j.gif"
 expect_stderr 'unknown picture format'
 
+# ---- --gain: exaggerated expressions ----
+# every form takes it; gain 2 changes the picture, gain 1 is the default
+expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/joy-g1.png" --gain 1
+expect_status 0 cmp "$WORK/joy-g1.png" "$WORK/joy.png"
+expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/joy-g2.png" --gain 2
+expect_status 1 cmp -s "$WORK/joy-g2.png" "$WORK/joy.png"
+expect_status 0 "$FF" render "$WORK/joy.fap" --frame 12 -o "$WORK/apex-g2.png" --gain 2
+expect_status 1 cmp -s "$WORK/apex-g2.png" "$WORK/apex.png"
+expect_status 0 "$FF" render complex "$WORK/fig5.json" --areas -o "$WORK/fig5-g2.png" --gain 2.5
+expect_status 1 cmp -s "$WORK/fig5-g2.png" "$WORK/fig5.png"
+expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/frames-g2" --quiet --gain 2 --size 128x128
+expect_status 0 test "$(ls "$WORK/frames-g2" | wc -l)" -eq 25
+expect_status 1 cmp -s "$WORK/frames-g2/frame_00012.png" "$WORK/frames/frame_00012.png"
+expect_status 0 "$FF" render "$WORK/joy.fap" -o "$WORK/joy-g2.mp4" --quiet --gain 2 --size 128x128
+expect_status 0 ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 \
+  "$WORK/joy-g2.mp4"
+expect_stdout '^25$'
+# gaze and head pose are not scaled: a frame of eyeball (FAP 23) and head (FAP 48) rotations only
+# draws the same picture at gain 3 as at gain 1
+{
+  echo "2.1 gaze 25 1"
+  for k in $(seq 1 68); do printf "%s " $((k == 23 || k == 48 ? 1 : 0)); done; printf '\n'
+  printf '0 20000 30000\n'
+} > "$WORK/gaze.fap"
+expect_status 0 "$FF" render "$WORK/gaze.fap" --frame 0 -o "$WORK/gaze-g1.png"
+expect_status 0 "$FF" render "$WORK/gaze.fap" --frame 0 -o "$WORK/gaze-g3.png" --gain 3
+expect_status 0 cmp "$WORK/gaze-g1.png" "$WORK/gaze-g3.png"
+expect_status 1 cmp -s "$WORK/gaze-g1.png" "$WORK/frames/frame_00000.png"   # and the frame does turn the head
+# clamping applies after the gain, and the warning says so: frame 0's 50 x 10 = 500 is inside
+# [-600, 600], frame 1's 5000 x 10 is not
+expect_status 0 "$FF" render "$WORK/wild.fap" -o "$WORK/wild-g10" --quiet --gain 10
+expect_stderr 'wild\.fap: frame 1: FAP 31 \(raise_l_i_eyebrow\) value 50000 \(5000 x gain 10\) clamped to \[-600, 600\]'
+expect_status 1 grep -q 'frame 0' "$WORK/err"
+# usage errors: not a number in (0, 10]
+for g in 0 -1 -0 10.5 1e3 abc 2x nan inf ''; do
+  expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/g.png" --gain "$g"
+  expect_stderr "--gain: '$g' is not a number in \(0, 10\]"
+done
+expect_no_file "$WORK/g.png"
+expect_status 2 "$FF" render expression "$LIB" joy -o "$WORK/g.png" --gain
+expect_stderr "option '--gain' needs a value"
+expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/g10.png" --gain 10
+expect_status 0 "$FF" render --help
+expect_stdout '--gain G'
+
 # ---- stimuli --render ----
 printf '<stimuli><stimulus id="fj" type="fake" expression="joy"/><stimulus id="ms" type="masked" felt="sadness" fake="joy"/></stimuli>\n' \
   > "$WORK/spec.xml"
@@ -171,5 +216,14 @@ expect_status 2 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st3" --render=gif
 expect_status 1 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st4" --render=mp4 --ffmpeg /nonexistent --quiet
 expect_stderr 'not found'
 expect_no_file "$WORK/st4"
+# --gain with --render: the pictures are exaggerated; a bad gain is a usage error
+expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st5" --render=png --quiet --gain 2
+expect_status 1 cmp -s "$WORK/st5/fj.png" "$WORK/st2/fj.png"
+expect_status 1 cmp -s "$WORK/st5/ms.png" "$WORK/st2/ms.png"
+expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st7" --render=png --quiet --gain 1
+expect_status 0 cmp "$WORK/st7/fj.png" "$WORK/st2/fj.png"
+expect_status 2 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st6" --render --gain 0
+expect_stderr "stimuli: --gain: '0' is not a number in \(0, 10\]"
+expect_no_file "$WORK/st6"
 
 finish

@@ -77,12 +77,29 @@ fface_face_pose *fface_face_pose_alloc(const fface_face *face);
 void fface_face_pose_free(fface_face_pose *pose);
 
 /* Deform the neutral face by the active FAPs of frame (inactive FAPs count as 0, the neutral
- * value; FAP 1 and 2 and the FAPs the model does not render are ignored). A value outside the
- * model's range, or not finite, is clamped to the range (NaN to 0); clamped, when not NULL, has
+ * value; FAP 1 and 2 and the FAPs the model does not render are ignored), each multiplied by the
+ * pose's gain first when the gain applies to it (fface_face_pose_set_gain). A value (after the
+ * gain) outside the model's range, or not finite, is clamped to the range (NaN to 0); clamped, when not NULL, has
  * FFACE_NFAPS + 1 slots and gets 1 for each FAP clamped, 0 for the others. Returns the number of
  * FAPs clamped. Then the order constraints are applied (a lower point never above its upper
  * point: both go to their mean height) and the head rotation. Never allocates. */
 int fface_face_pose_set(fface_face_pose *pose, const fface_fap_frame *frame, unsigned char *clamped);
+
+/* Exaggeration of expressions: the gain multiplies every FAP value of the frames given to
+ * fface_face_pose_set before they are clamped to the model's ranges, except the eyeball rotations
+ * (FAP 23-26) and the head rotation (FAP 48-50): those are where the eyes look and how the head is
+ * turned, not how intense the expression is, so a gain would change the gaze and pose of a stimulus
+ * instead of its expression. Perception studies use it because the bundled library's values are
+ * mild on this model (joy's lip corners at 127 MNS move 2.7 mm); 1, the default, renders the values
+ * as given. */
+#define FFACE_RENDER_MAX_GAIN 10.0
+/* Set the gain of pose for the next fface_face_pose_set calls (the current points are not
+ * changed). FFACE_EINVAL, gain untouched, unless 0 < gain <= FFACE_RENDER_MAX_GAIN. */
+int fface_face_pose_set_gain(fface_face_pose *pose, double gain);
+/* The gain of pose (1 for a new pose). */
+double fface_face_pose_gain(const fface_face_pose *pose);
+/* 1 when the gain applies to FAP fap (3..68 but not 23-26 and 48-50), 0 otherwise. */
+int fface_render_fap_has_gain(int fap);
 
 /* A frame holding the crisp apex values of expression e (each FAP of e active, the others not). */
 void fface_render_frame_from_expr(const fface_expr *e, fface_fap_frame *frame);

@@ -17,6 +17,7 @@ fface_face_pose *fface_face_pose_alloc(const fface_face *face)
     if (!p)
         return NULL;
     p->face = face;
+    p->gain = 1.0;
     p->xyz = malloc((face->npts ? face->npts : 1) * 3 * sizeof *p->xyz);
     p->xy = malloc((face->npts ? face->npts : 1) * 2 * sizeof *p->xy);
     if (!p->xyz || !p->xy) {
@@ -50,13 +51,36 @@ void fface_render_frame_from_expr(const fface_expr *e, fface_fap_frame *frame)
     }
 }
 
-/* The value of FAP k in the frame, clamped to the model's range; *clamped set when it had to be. */
-static double fap_value(const fface_face *f, const fface_fap_frame *frame, int k, int *clamped)
+int fface_face_pose_set_gain(fface_face_pose *pose, double gain)
 {
+    /* written so that NaN fails too */
+    if (!(gain > 0.0 && gain <= FFACE_RENDER_MAX_GAIN))
+        return FFACE_EINVAL;
+    pose->gain = gain;
+    return FFACE_OK;
+}
+
+double fface_face_pose_gain(const fface_face_pose *pose)
+{
+    return pose->gain;
+}
+
+int fface_render_fap_has_gain(int fap)
+{
+    return fap >= FFACE_FAP_FIRST && fap <= FFACE_NFAPS && !(fap >= 23 && fap <= 26) && !(fap >= 48 && fap <= 50);
+}
+
+/* The value of FAP k in the frame, times the gain when it applies to k, clamped to the model's
+ * range; *clamped set when it had to be. */
+static double fap_value(const fface_face_pose *p, const fface_fap_frame *frame, int k, int *clamped)
+{
+    const fface_face *f = p->face;
     *clamped = 0;
     if (!frame->active[k] || !f->fap[k].present)
         return 0.0;
     double v = frame->value[k];
+    if (fface_render_fap_has_gain(k))
+        v *= p->gain;
     if (isnan(v)) {
         *clamped = 1;
         return 0.0;
@@ -99,7 +123,7 @@ static int displace(fface_face_pose *p, const fface_fap_frame *frame, unsigned c
     int nclamped = 0;
     for (int k = FFACE_FAP_FIRST; k <= FFACE_NFAPS; k++) {
         int c;
-        double v = fap_value(f, frame, k, &c);
+        double v = fap_value(p, frame, k, &c);
         nclamped += c;
         p->value[k] = v;
         if (clamped)
@@ -137,10 +161,10 @@ static void set_eyes(fface_face_pose *p, const fface_fap_frame *frame)
         if (!e->present)
             continue;
         int c;
-        p->eye_yaw[s] = fap_value(f, frame, e->yaw, &c) * f->fapu.au;
-        p->eye_pitch[s] = fap_value(f, frame, e->pitch, &c) * f->fapu.au;
+        p->eye_yaw[s] = fap_value(p, frame, e->yaw, &c) * f->fapu.au;
+        p->eye_pitch[s] = fap_value(p, frame, e->pitch, &c) * f->fapu.au;
         /* dilate counts pupil diameter in IRISD: the radius grows by half of it */
-        double r = e->pupil_r + 0.5 * fap_value(f, frame, e->dilate, &c) * f->fapu.irisd;
+        double r = e->pupil_r + 0.5 * fap_value(p, frame, e->dilate, &c) * f->fapu.irisd;
         double lo = 0.2 * e->pupil_r, hi = 0.95 * e->iris;
         p->pupil_r[s] = r < lo ? lo : r > hi ? hi : r;
     }
@@ -157,9 +181,9 @@ int fface_face_pose_set(fface_face_pose *pose, const fface_fap_frame *frame, uns
     constrain(pose);
     set_eyes(pose, frame);
     int c;
-    pose->head_pitch = fap_value(f, frame, 48, &c) * f->fapu.au;
-    pose->head_yaw = fap_value(f, frame, 49, &c) * f->fapu.au;
-    pose->head_roll = fap_value(f, frame, 50, &c) * f->fapu.au;
+    pose->head_pitch = fap_value(pose, frame, 48, &c) * f->fapu.au;
+    pose->head_yaw = fap_value(pose, frame, 49, &c) * f->fapu.au;
+    pose->head_roll = fap_value(pose, frame, 50, &c) * f->fapu.au;
     head_matrix(pose->head_pitch, pose->head_yaw, pose->head_roll, pose->rot);
     for (size_t i = 0; i < f->npts; i++) {
         double v[3];

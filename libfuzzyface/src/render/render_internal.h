@@ -89,7 +89,8 @@ struct fface_face_pose {
     double *xyz;                  /* deformed, before the head rotation: 3 per point */
     double *xy;                   /* on the picture plane: 2 per point */
     double rot[3][3];             /* head rotation */
-    double value[FFACE_NFAPS + 1];  /* the frame's values as rendered (clamped; 0 when inactive) */
+    double value[FFACE_NFAPS + 1];  /* the frame's values as rendered (gain, clamped; 0 when inactive) */
+    double gain;                  /* fface_face_pose_set_gain: 1 unless set */
     double eye_yaw[2], eye_pitch[2], pupil_r[2];
     double head_yaw, head_pitch, head_roll;
 };
