@@ -25,6 +25,10 @@ cd "$WORK"
 expect_status 0 test -f "$WORK/docs/batch/figure5.mp4"
 expect_status 0 test "$(size_of "$WORK/docs/batch/figure5.png")" = "256,256"
 expect_status 0 test "$(ls "$WORK/docs/frames" | wc -l)" -eq 25
+expect_status 0 test "$(ls "$WORK/docs/frames-gain2" | wc -l)" -eq 25
+expect_status 1 cmp -s "$WORK/docs/joy-gain2.png" "$WORK/docs/joy.png"
+expect_status 0 test -f "$WORK/docs/batch-gain2/figure5.png"
+expect_no_file "$WORK/docs/batch-gain2/figure5.mp4"
 
 # ---- pictures ----
 expect_status 0 "$FF" render expression "$LIB" joy -o "$WORK/joy.png"
@@ -220,6 +224,7 @@ expect_no_file "$WORK/st4"
 expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st5" --render=png --quiet --gain 2
 expect_status 1 cmp -s "$WORK/st5/fj.png" "$WORK/st2/fj.png"
 expect_status 1 cmp -s "$WORK/st5/ms.png" "$WORK/st2/ms.png"
+expect_status 0 cmp "$WORK/st5/ms.fap" "$WORK/st2/ms.fap"     # the animation keeps the library's values
 expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st7" --render=png --quiet --gain 1
 expect_status 0 cmp "$WORK/st7/fj.png" "$WORK/st2/fj.png"
 expect_status 2 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st6" --render --gain 0
