@@ -2,7 +2,8 @@
 # Regenerate notebooks-output/: the similarity table of the bundled library (CSV + heatmap), the
 # membership plots of disappointment vs sadness and vs joy, the paper's Figure 5 and 6 cases
 # (masked, inhibited, fake) with their area diagrams and explanations, the paper's Figure 3 (head
-# movements before and after coarticulation), and the index README.md.
+# movements before and after coarticulation), faces of the basic expressions and of Figure 5 drawn
+# by the renderer, and the index README.md.
 # Nothing in notebooks-output/ is edited by hand: this script writes all of it.
 #
 # Usage: scripts/notebooks.sh [--check] [--bin FUZZYFACE]
@@ -88,6 +89,15 @@ figure figure3-coarticulation fap figure3-before.fap figure3-after.fap --faps 48
   --title "Figure 3: two nods before and after coarticulation (FAP 48-50)"
 rm -f figure3-before.fap figure3-after.fap
 
+# 5. Faces (`fuzzyface render`, images only): the basic expressions of the library side by side at
+#    gain 2 (the library's amplitudes doubled, docs/render.md), and Figure 5 with its areas circled.
+if [ "$check" = 0 ]; then
+  for e in neutral joy sadness anger fear disgust surprise; do
+    "$ff" render expression "$lib" "$e" --gain 2 --size 256x256 -o "face-$e.png"
+  done
+  "$ff" render complex figure5-masked-disappointment-joy.json --areas -o figure5-face-areas.png
+fi
+
 # ---- the index ----
 sim() {   # sim ROW COL: the value of similarity.csv
   awk -F, -v r="$1" -v c="$2" 'NR == 1 { for (i = 2; i <= NF; i++) col[$i] = i; next }
@@ -166,6 +176,20 @@ words, each a nod. Without coarticulation (first curves) the head returns to res
 it (second curves) the $(grep -m1 '"deleted_by_coarticulation"' figure3-after.json | tr -dc 0-9)
 rest keyframes between the nods, closer than 0.2 s, are deleted and the head moves on from one nod
 to the next. Timelines: [before](figure3-before.json), [after](figure3-after.json).
+
+## Faces
+
+The bundled expressions drawn by \`fuzzyface render expression --gain 2\` (the library's FAP values
+doubled so that a viewer sees them at this size; docs/render.md): neutral, joy, sadness, anger,
+fear, disgust, surprise.
+
+![neutral](face-neutral.png) ![joy](face-joy.png) ![sadness](face-sadness.png) ![anger](face-anger.png)
+![fear](face-fear.png) ![disgust](face-disgust.png) ![surprise](face-surprise.png)
+
+Figure 5 on the face (\`fuzzyface render complex ... --areas\`): blue circles the areas from the felt
+disappointment, red those from the fake joy, grey dashed the neutral ones.
+
+![Figure 5 face](figure5-face-areas.png)
 EOF
 } >README.md
 
