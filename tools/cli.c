@@ -1,6 +1,7 @@
 /* Shared CLI helpers. SPDX-License-Identifier: GPL-3.0-or-later */
 #include "cli.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -151,6 +152,95 @@ void cli_out_abort(cli_out *out)
     free(out->tmp);
     free(out->path);
     memset(out, 0, sizeof *out);
+}
+
+/* ---- output folders ---- */
+
+char *cli_path_join(const char *dir, const char *name)
+{
+    size_t n = strlen(dir) + strlen(name) + 2;
+    char *p = malloc(n);
+    if (p)
+        snprintf(p, n, "%s/%s", dir, name);
+    return p;
+}
+
+/* Remove the regular files directly in dir, then dir; a subfolder makes it fail (never recurse). */
+static int remove_flat_dir(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return -1;
+    int bad = 0;
+    for (struct dirent *e; (e = readdir(d));) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
+            continue;
+        char *p = cli_path_join(dir, e->d_name);
+        bad |= !p || unlink(p) != 0;
+        free(p);
+    }
+    closedir(d);
+    return bad || rmdir(dir) != 0 ? -1 : 0;
+}
+
+int cli_dir_open(cli_dir *dir, const char *path, bool force)
+{
+    memset(dir, 0, sizeof *dir);
+    dir->force = force;
+    size_t n = strlen(path);
+    while (n > 1 && path[n - 1] == '/')
+        n--;
+    dir->path = malloc(n + 1);
+    dir->tmp = malloc(n + 16);
+    if (!dir->path || !dir->tmp) {
+        cli_error("out of memory");
+        cli_dir_abort(dir);
+        return CLI_FAIL;
+    }
+    memcpy(dir->path, path, n);
+    dir->path[n] = '\0';
+    struct stat st;
+    if (stat(dir->path, &st) == 0 && !force) {
+        cli_error("%s exists (use --force to replace it)", dir->path);
+        cli_dir_abort(dir);
+        return CLI_FAIL;
+    }
+    snprintf(dir->tmp, n + 16, "%s.tmpXXXXXX", dir->path);
+    if (!mkdtemp(dir->tmp)) {
+        cli_error("%s: cannot create a temporary folder beside it: %s", dir->path, strerror(errno));
+        free(dir->tmp);
+        dir->tmp = NULL;   /* nothing to remove */
+        cli_dir_abort(dir);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
+int cli_dir_commit(cli_dir *dir)
+{
+    struct stat st;
+    int rc = CLI_OK;
+    if (dir->force && stat(dir->path, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(dir->path) != 0)) {
+        cli_error("%s: cannot replace it (not a folder of files only?)", dir->path);
+        rc = CLI_FAIL;
+    } else if (rename(dir->tmp, dir->path) != 0) {
+        cli_error("%s: cannot rename the finished folder into place: %s", dir->path, strerror(errno));
+        rc = CLI_FAIL;
+    } else {
+        free(dir->tmp);
+        dir->tmp = NULL;
+    }
+    cli_dir_abort(dir);
+    return rc;
+}
+
+void cli_dir_abort(cli_dir *dir)
+{
+    if (dir->tmp)
+        remove_flat_dir(dir->tmp);
+    free(dir->tmp);
+    free(dir->path);
+    memset(dir, 0, sizeof *dir);
 }
 
 bool cli_parse_double(const char *s, double *value)

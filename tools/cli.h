@@ -49,6 +49,24 @@ int cli_out_reserve(cli_out *out, const char *path);
 int cli_out_commit(cli_out *out);                     /* flush, close, rename; CLI_OK or CLI_FAIL */
 void cli_out_abort(cli_out *out);                     /* close and remove the temporary file */
 
+/* An output folder that appears only when complete: built under a temporary name beside path
+ * (path.tmpXXXXXX) and renamed into place by cli_dir_commit. An existing path is refused unless
+ * force, which replaces a folder holding files only (never a tree). Trailing slashes of path are
+ * ignored. Each returns CLI_OK or CLI_FAIL (message printed); cli_dir_abort removes the temporary
+ * folder and its files. */
+typedef struct cli_dir {
+    char *path;   /* final path, without trailing slashes */
+    char *tmp;    /* the temporary folder being filled */
+    bool force;
+} cli_dir;
+
+int cli_dir_open(cli_dir *dir, const char *path, bool force);
+int cli_dir_commit(cli_dir *dir);
+void cli_dir_abort(cli_dir *dir);
+
+/* "dir/name", newly allocated (caller frees); NULL when out of memory. */
+char *cli_path_join(const char *dir, const char *name);
+
 /* Strict number parsing: the whole string must be a finite number. */
 bool cli_parse_double(const char *s, double *value);
 bool cli_parse_long(const char *s, long *value);

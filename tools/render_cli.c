@@ -3,13 +3,11 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "render_cli.h"
 
-#include <dirent.h>
 #include <errno.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -167,52 +165,11 @@ int rc_write_picture(const rc_setup *s, const fface_face_pose *pose, const fface
 
 /* ---- folders of frames ---- */
 
-static char *join(const char *dir, const char *name)
-{
-    size_t n = strlen(dir) + strlen(name) + 2;
-    char *p = malloc(n);
-    if (p)
-        snprintf(p, n, "%s/%s", dir, name);
-    return p;
-}
-
-/* Remove the regular files directly in dir, then dir; a subfolder makes it fail (never recurse). */
-static int remove_flat_dir(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return -1;
-    int bad = 0;
-    for (struct dirent *e; (e = readdir(d));) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-            continue;
-        char *p = join(dir, e->d_name);
-        bad |= !p || unlink(p) != 0;
-        free(p);
-    }
-    closedir(d);
-    return bad || rmdir(dir) != 0 ? -1 : 0;
-}
-
-/* dir without its trailing slashes (caller frees); NULL when out of memory. */
-static char *strip_slashes(const char *dir)
-{
-    size_t n = strlen(dir);
-    while (n > 1 && dir[n - 1] == '/')
-        n--;
-    char *p = malloc(n + 1);
-    if (p) {
-        memcpy(p, dir, n);
-        p[n] = '\0';
-    }
-    return p;
-}
-
 static int write_png_file(const fface_renderer *r, const char *dir, long number)
 {
     char name[64];
     snprintf(name, sizeof name, "frame_%05ld.png", number);
-    char *path = join(dir, name);
+    char *path = cli_path_join(dir, name);
     FILE *fp = path ? fopen(path, "wb") : NULL;
     fface_error err;
     fface_error_clear(&err);
@@ -293,54 +250,16 @@ static int render_frames_into(const rc_setup *s, const fface_face *face, const f
     return failed ? CLI_FAIL : CLI_OK;
 }
 
-/* The temporary folder tmp (size n) beside dir, after checking that dir may be written. */
-static int make_temp_dir(const char *dir, bool force, char *tmp, size_t n)
-{
-    struct stat st;
-    tmp[0] = '\0';   /* no temporary folder yet: nothing to remove on failure */
-    if (stat(dir, &st) == 0 && !force) {
-        cli_error("%s exists (use --force to replace it)", dir);
-        return CLI_FAIL;
-    }
-    snprintf(tmp, n, "%s.tmpXXXXXX", dir);
-    if (!mkdtemp(tmp)) {
-        cli_error("%s: cannot create a temporary folder beside it: %s", dir, strerror(errno));
-        tmp[0] = '\0';
-        return CLI_FAIL;
-    }
-    return CLI_OK;
-}
-
-/* Put the finished folder tmp in dir's place (replacing a folder of files with force). */
-static int replace_dir(const char *dir, const char *tmp, bool force)
-{
-    struct stat st;
-    if (force && stat(dir, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(dir) != 0)) {
-        cli_error("%s: cannot replace it (not a folder of files only?)", dir);
-        return CLI_FAIL;
-    }
-    if (rename(tmp, dir) != 0) {
-        cli_error("%s: cannot rename the finished frames into place: %s", dir, strerror(errno));
-        return CLI_FAIL;
-    }
-    return CLI_OK;
-}
-
 int rc_write_frames(const rc_setup *s, const fface_face *face, const fface_fap_anim *anim, const char *dir_arg,
                     bool force, rc_warner *w)
 {
-    char *dir = strip_slashes(dir_arg);
-    size_t n = dir ? strlen(dir) + 16 : 0;
-    char *tmp = dir ? malloc(n) : NULL;
-    int rc = tmp ? make_temp_dir(dir, force, tmp, n) : (cli_error("out of memory"), CLI_FAIL);
+    cli_dir dir;
+    int rc = cli_dir_open(&dir, dir_arg, force);
     if (rc == CLI_OK)
-        rc = render_frames_into(s, face, anim, tmp, w);
+        rc = render_frames_into(s, face, anim, dir.tmp, w);
     if (rc == CLI_OK)
-        rc = replace_dir(dir, tmp, force);
-    if (rc != CLI_OK && tmp && tmp[0])
-        remove_flat_dir(tmp);
-    free(tmp);
-    free(dir);
+        return cli_dir_commit(&dir);
+    cli_dir_abort(&dir);
     return rc;
 }
 

@@ -2,13 +2,11 @@
  * library entry per stimulus, and manifest.csv), in parallel, into a folder that appears only when
  * the whole batch succeeded.
  * SPDX-License-Identifier: GPL-3.0-or-later */
-#include <dirent.h>
 #include <errno.h>
 #include <getopt.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 #ifdef FFACE_HAVE_OPENMP
 #include <omp.h>
@@ -130,35 +128,6 @@ static int check_names(const fface_stimuli_spec *spec, const cx_session *s)
     return CLI_OK;
 }
 
-/* ---- the output folder ---- */
-
-static char *join(const char *dir, const char *name)
-{
-    size_t n = strlen(dir) + strlen(name) + 2;
-    char *p = malloc(n);
-    if (p)
-        snprintf(p, n, "%s/%s", dir, name);
-    return p;
-}
-
-/* Remove the regular files directly in dir, then dir; a subfolder makes it fail (never recurse). */
-static int remove_flat_dir(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return -1;
-    int bad = 0;
-    for (struct dirent *e; (e = readdir(d));) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-            continue;
-        char *p = join(dir, e->d_name);
-        bad |= !p || unlink(p) != 0;
-        free(p);
-    }
-    closedir(d);
-    return bad || rmdir(dir) != 0 ? -1 : 0;
-}
-
 /* ---- writing ---- */
 
 static int write_file(const char *dir, const char *id, const char *ext, const cx_session *s,
@@ -166,7 +135,7 @@ static int write_file(const char *dir, const char *id, const char *ext, const cx
 {
     char name[FFACE_STIMULUS_NAME_MAX + 8];
     snprintf(name, sizeof name, "%s.%s", id, ext);
-    char *path = join(dir, name);
+    char *path = cli_path_join(dir, name);
     FILE *fp = path ? fopen(path, "w") : NULL;
     int rc = fp ? FFACE_OK : fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot create: %s", strerror(errno));
     if (!rc)
@@ -191,7 +160,7 @@ static int draw_png(const drawing *d, const char *dir, const char *id, const ffa
 {
     char name[FFACE_STIMULUS_NAME_MAX + 8];
     snprintf(name, sizeof name, "%s.png", id);
-    char *path = join(dir, name);
+    char *path = cli_path_join(dir, name);
     fface_face_pose *pose = rc_pose_alloc(&d->a->render, d->face);
     FILE *fp = path && pose ? fopen(path, "wb") : NULL;
     int rc = fp ? FFACE_OK : fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot create: %s", strerror(errno));
@@ -214,9 +183,9 @@ static int draw_mp4(const drawing *d, const char *dir, const char *id, fface_err
 {
     char name[FFACE_STIMULUS_NAME_MAX + 8];
     snprintf(name, sizeof name, "%s.fap", id);
-    char *fap = join(dir, name);
+    char *fap = cli_path_join(dir, name);
     snprintf(name, sizeof name, "%s.mp4", id);
-    char *mp4 = join(dir, name);
+    char *mp4 = cli_path_join(dir, name);
     fface_fap_anim *anim = NULL;
     int rc = !fap || !mp4 ? fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory")
                           : fface_fap_anim_load(fap, &anim, err);
@@ -285,7 +254,7 @@ static void csv_field(FILE *fp, const char *s, int last)
 
 static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const cx_session *s, const row *rows)
 {
-    char *path = join(dir, "manifest.csv");
+    char *path = cli_path_join(dir, "manifest.csv");
     FILE *fp = path ? fopen(path, "w") : NULL;
     if (!fp) {
         cli_error("%s: cannot create: %s", path ? path : dir, strerror(errno));
@@ -380,41 +349,6 @@ static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *d
     return write_manifest(dir, spec, s, rows);
 }
 
-static int prepare_output(const args *a, char **tmp)
-{
-    struct stat st;
-    if (stat(a->output, &st) == 0 && !a->force) {
-        cli_error("%s exists (use --force to replace it)", a->output);
-        return CLI_FAIL;
-    }
-    size_t n = strlen(a->output) + 16;
-    *tmp = malloc(n);
-    if (!*tmp)
-        return CLI_FAIL;
-    snprintf(*tmp, n, "%s.tmpXXXXXX", a->output);
-    if (!mkdtemp(*tmp)) {
-        cli_error("%s: cannot create a temporary folder beside it: %s", a->output, strerror(errno));
-        free(*tmp);
-        *tmp = NULL;
-        return CLI_FAIL;
-    }
-    return CLI_OK;
-}
-
-static int finish_output(const args *a, const char *tmp)
-{
-    struct stat st;
-    if (a->force && stat(a->output, &st) == 0 && (!S_ISDIR(st.st_mode) || remove_flat_dir(a->output) != 0)) {
-        cli_error("%s: cannot replace it (not a folder of files only?)", a->output);
-        return CLI_FAIL;
-    }
-    if (rename(tmp, a->output) != 0) {
-        cli_error("%s: cannot rename the finished batch into place: %s", a->output, strerror(errno));
-        return CLI_FAIL;
-    }
-    return CLI_OK;
-}
-
 static void apply_spec(const fface_stimuli_spec *spec, const args *a, cx_setup *setup)
 {
     cx_setup_init(setup);
@@ -445,11 +379,11 @@ int fface_cmd_stimuli(int argc, char **argv)
     cx_session s;
     rc = cx_session_open(&s, &setup);
     if (rc == CLI_OK) {
-        char *tmp = NULL;
+        cli_dir out = {0};
         row *rows = calloc(spec->n ? spec->n : 1, sizeof *rows);
         rc = !rows ? CLI_FAIL : check_names(spec, &s);
         if (rc == CLI_OK)
-            rc = prepare_output(&a, &tmp);
+            rc = cli_dir_open(&out, a.output, a.force);
         fface_face *face = NULL;
         if (rc == CLI_OK && (a.png || a.mp4))
             rc = rc_load_face(&a.render, &face);
@@ -459,15 +393,14 @@ int fface_cmd_stimuli(int argc, char **argv)
             signal(SIGPIPE, SIG_IGN);
         drawing draw = {&a, face};
         if (rc == CLI_OK)
-            rc = generate(spec, &s, tmp, &a, face ? &draw : NULL, rows);
+            rc = generate(spec, &s, out.tmp, &a, face ? &draw : NULL, rows);
         fface_face_free(face);
         if (rc == CLI_OK)
-            rc = finish_output(&a, tmp);
-        if (rc != CLI_OK && tmp)
-            remove_flat_dir(tmp);
+            rc = cli_dir_commit(&out);
+        else
+            cli_dir_abort(&out);
         if (rc == CLI_OK && !a.quiet)
             fprintf(stderr, "%zu stimuli written to %s\n", spec->n, a.output);
-        free(tmp);
         free(rows);
         cx_session_close(&s);
     }
