@@ -12,33 +12,7 @@
 #include <unistd.h>
 
 #include "fuzzyface/render.h"
-
-static fface_face *bundled(void)
-{
-    fface_face *f = NULL;
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = fface_face_load_default(&f, &err);
-    if (rc)
-        fprintf(stderr, "%s\n", err.message);
-    assert_int_equal(rc, FFACE_OK);
-    return f;
-}
-
-/* Point id of the bundled model after frame, before (xyz) or after (xy) the head rotation. */
-static void where(const fface_face_pose *p, const fface_face *f, const char *id, double xyz[3], double xy[2])
-{
-    long i = fface_face_point_find(f, id);
-    assert_true(i >= 0);
-    assert_int_equal(fface_face_pose_point(p, (size_t)i, xyz), FFACE_OK);
-    assert_int_equal(fface_face_pose_view(p, (size_t)i, xy), FFACE_OK);
-}
-
-static void set(fface_fap_frame *fr, int fap, double v)
-{
-    fr->active[fap] = 1;
-    fr->value[fap] = v;
-}
+#include "render_test_helpers.h"
 
 /* ---- the bundled model ---- */
 

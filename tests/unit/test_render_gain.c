@@ -12,33 +12,7 @@
 #include <string.h>
 
 #include "fuzzyface/render.h"
-
-static fface_face *bundled(void)
-{
-    fface_face *f = NULL;
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = fface_face_load_default(&f, &err);
-    if (rc)
-        fprintf(stderr, "%s\n", err.message);
-    assert_int_equal(rc, FFACE_OK);
-    return f;
-}
-
-/* Point id after the last pose_set: before (xyz) and after (xy) the head rotation. */
-static void where(const fface_face_pose *p, const fface_face *f, const char *id, double xyz[3], double xy[2])
-{
-    long i = fface_face_point_find(f, id);
-    assert_true(i >= 0);
-    assert_int_equal(fface_face_pose_point(p, (size_t)i, xyz), FFACE_OK);
-    assert_int_equal(fface_face_pose_view(p, (size_t)i, xy), FFACE_OK);
-}
-
-static void set(fface_fap_frame *fr, int fap, double v)
-{
-    fr->active[fap] = 1;
-    fr->value[fap] = v;
-}
+#include "render_test_helpers.h"
 
 /* FAP 31 = 100 at gain 2 puts 4.1 (13, 40) where FAP 31 = 200 puts it at gain 1: 40 + 200 x 42/1024
  * (ENS0 = 42) = 48.203125; its follower brow_l_mt (48.3, weight 0.35) by 0.35 of the 8.203125. */
