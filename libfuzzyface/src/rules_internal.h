@@ -333,14 +333,11 @@ static inline bool rules_x_eq_finite(double x, double v) { return fabs(x - v) < 
 
 /* The piecewise-linear membership functions (inline: rule bases evaluate them most), with
  * fuzzylite's tests (comparisons within macheps) and expressions. */
-static inline double rules_triangle(const rules_term *t, double x)
+
+/* A triangle's sides once x is known to be inside (a, c) and not at b: fuzzylite's expressions. */
+static inline double rules_triangle_side(double a, double b, double c, double h, double x)
 {
-    double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
-    if ((!rules_x_eq(x, a) && x < a) || (!rules_x_eq(x, c) && x > c))
-        return h * 0.0;
-    if (rules_x_eq(x, b))
-        return h * 1.0;
-    if (x < b) { /* not equal within macheps: tested above */
+    if (x < b) {
         if (a == -INFINITY)
             return h * 1.0;
         return h * (x - a) / (b - a);
@@ -348,6 +345,16 @@ static inline double rules_triangle(const rules_term *t, double x)
     if (c == INFINITY)
         return h * 1.0;
     return h * (c - x) / (c - b);
+}
+
+static inline double rules_triangle(const rules_term *t, double x)
+{
+    double a = t->p[0], b = t->p[1], c = t->p[2], h = t->height;
+    if ((!rules_x_eq(x, a) && x < a) || (!rules_x_eq(x, c) && x > c))
+        return h * 0.0;
+    if (rules_x_eq(x, b))
+        return h * 1.0;
+    return rules_triangle_side(a, b, c, h, x); /* not within macheps of b: tested above */
 }
 
 static inline double rules_trapezoid(const rules_term *t, double x)
@@ -418,14 +425,7 @@ static inline double rules_triangle_finite(const rules_term *t, double x)
         return h * 0.0;
     if (x >= t->tol_ge[1] && x <= t->tol_le[1]) /* within macheps of b */
         return h * 1.0;
-    if (x < b) {
-        if (a == -INFINITY)
-            return h * 1.0;
-        return h * (x - a) / (b - a);
-    }
-    if (c == INFINITY)
-        return h * 1.0;
-    return h * (c - x) / (c - b);
+    return rules_triangle_side(a, b, c, h, x);
 }
 
 static inline double rules_trapezoid_finite(const rules_term *t, double x)
