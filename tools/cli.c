@@ -185,14 +185,13 @@ static int remove_flat_dir(const char *dir)
 
 int cli_dir_open(cli_dir *dir, const char *path, bool force)
 {
-    memset(dir, 0, sizeof *dir);
+    memset(dir, 0, sizeof *dir);   /* tmp stays NULL until the temporary folder exists */
     dir->force = force;
     size_t n = strlen(path);
     while (n > 1 && path[n - 1] == '/')
         n--;
-    dir->path = malloc(n + 1);
-    dir->tmp = malloc(n + 16);
-    if (!dir->path || !dir->tmp) {
+    char *tmp = NULL;
+    if (!(dir->path = malloc(n + 1)) || !(tmp = malloc(n + 16))) {
         cli_error("out of memory");
         cli_dir_abort(dir);
         return CLI_FAIL;
@@ -202,18 +201,17 @@ int cli_dir_open(cli_dir *dir, const char *path, bool force)
     struct stat st;
     if (stat(dir->path, &st) == 0 && !force) {
         cli_error("%s exists (use --force to replace it)", dir->path);
-        cli_dir_abort(dir);
-        return CLI_FAIL;
-    }
-    snprintf(dir->tmp, n + 16, "%s.tmpXXXXXX", dir->path);
-    if (!mkdtemp(dir->tmp)) {
+    } else {
+        snprintf(tmp, n + 16, "%s.tmpXXXXXX", dir->path);
+        if (mkdtemp(tmp)) {
+            dir->tmp = tmp;
+            return CLI_OK;
+        }
         cli_error("%s: cannot create a temporary folder beside it: %s", dir->path, strerror(errno));
-        free(dir->tmp);
-        dir->tmp = NULL;   /* nothing to remove */
-        cli_dir_abort(dir);
-        return CLI_FAIL;
     }
-    return CLI_OK;
+    free(tmp);
+    cli_dir_abort(dir);
+    return CLI_FAIL;
 }
 
 int cli_dir_commit(cli_dir *dir)
