@@ -39,6 +39,7 @@ static fface_cf *add(fface_cf_list *l, fface_cf_kind kind, const char *type, dou
     c->end = e;
     c->level = FFACE_CF_LEVEL_MEDIUM;
     c->expr = fface_expressivity_neutral();
+    c->intensity = 1;
     c->depth = depth;
     c->line = (long)l->n;
     return c;

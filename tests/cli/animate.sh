@@ -83,6 +83,16 @@ nod_len() { awk '/"moves"/ { m = 1 } m && /"start"/ { s = $2 } m && /"end"/ { pr
 short=$(nod_len "$WORK/tmp-hi.json"); long=$(nod_len "$WORK/tmp-lo.json")
 awk -v a="$short" -v b="$long" 'BEGIN { exit !(a > 0 && a < b) }' || fail "TMP: nod of $short s at TMP=1, $long s at TMP=-1"
 
+# ---- APML's intensity attribute: the greeting's nod at intensity 2 is twice as large ----
+sed 's/<performative type="greet"/<performative type="greet" intensity="2"/' "$EX/greeting.apml" > "$WORK/intense.apml"
+expect_status 0 grep -q 'intensity="2"' "$WORK/intense.apml"
+expect_status 0 "$FF" animate "$EX/greeting.apml" -o "$WORK/int1.fap" --no-gaze --timeline "$WORK/int1.json"
+expect_status 0 "$FF" animate "$WORK/intense.apml" -o "$WORK/int2.fap" --no-gaze --timeline "$WORK/int2.json"
+checks=$((checks + 1))
+p1=$(fap_peak "$WORK/int1.fap" 48); p2=$(fap_peak "$WORK/int2.fap" 48)
+[ "$p2" -gt "$((p1 * 3 / 2))" ] || fail "intensity 2: peak FAP 48 $p2 is not well above $p1"
+expect_status 0 grep -q '"amplitude": 2.0' "$WORK/int2.json"
+
 # ---- coarticulation (§4.2): two nods closer than 0.2 s are joined, the two rest keys between deleted ----
 expect_status 0 "$FF" animate "$EX/figure3-nods.apml" -o "$WORK/co.fap" --timeline "$WORK/co.json"
 expect_status 0 "$FF" animate "$EX/figure3-nods.apml" -o "$WORK/noco.fap" --timeline "$WORK/noco.json" --no-coarticulation

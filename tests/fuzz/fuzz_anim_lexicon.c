@@ -26,6 +26,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         items[i].end = 0.3 * i + 1;
         items[i].level = FFACE_CF_LEVEL_STRONG;
         items[i].expr = fface_expressivity_neutral();
+        items[i].intensity = 1;
         items[i].expr.rep = 1;
         items[i].expr.pwr = 1;
         items[i].expr.oac = 1;

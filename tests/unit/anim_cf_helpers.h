@@ -32,6 +32,7 @@ static inline fface_cf *cf_add(fface_cf_list *l, fface_cf_kind kind, const char 
     c->accent = start;
     c->level = FFACE_CF_LEVEL_MEDIUM;
     c->expr = fface_expressivity_neutral();
+    c->intensity = 1;
     c->depth = 1;
     c->line = (long)++l->n;
     return c;

@@ -1,7 +1,7 @@
 /* Unit tests of the face model (facemodel.c): the timing table and its errors, the attack / decay /
  * sustain / release keys of an expression computed by hand, the representative value of a fuzzy
  * FAP, coarticulation of close expressions (no return to neutral) and not of distant ones,
- * overlaps, SPC / TMP / OAC, complex affects through the complex module, and the errors.
+ * overlaps, SPC / TMP / OAC and APML intensity, complex affects through the complex module, and the errors.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "testutil.h"
 
@@ -244,6 +244,13 @@ static void test_overlap_and_expressivity(void **state)
     assert_close(p->show[0].attack - 1, 0.15, 1e-12);
     assert_close(p->show[0].release - 3, 0.2, 1e-12);
     fface_face_plan_free(p);
+    /* APML's intensity multiplies the apex with SPC's factor: 100 x 1.5 x 0.5 */
+    c->intensity = 0.5;
+    p = face(&l, lib, t, NULL);
+    assert_close(fap_at(p, 31, p->show[0].attack), 75, 1e-9);
+    assert_close(p->show[0].amplitude, 0.75, 1e-12);
+    fface_face_plan_free(p);
+    c->intensity = 1;
     c->expr.tmp = -1;
     p = face(&l, lib, t, NULL);
     assert_close(p->show[0].attack - 1, 0.45, 1e-12);

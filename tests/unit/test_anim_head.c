@@ -312,6 +312,30 @@ static void test_expressivity_spc_tmp_rep(void **state)
     fface_head_lexicon_free(lex);
 }
 
+/* APML's intensity multiplies the rotations as SPC's factor does, and the two compose: the agree
+ * nod's 7000 becomes 17500 at intensity 2.5, 26250 with SPC = 1 as well, 0 at intensity 0. */
+static void test_intensity(void **state)
+{
+    (void)state;
+    fface_head_lexicon *lex = lexicon();
+    const double intensities[4] = {2.5, 2.5, 0, 1};
+    const char *spc[4] = {"", "SPC=1", "", ""};
+    const double want[4] = {17500, 26250, 0, 7000};
+    for (int k = 0; k < 4; k++) {
+        fface_cf_list l = cf_list_new(1, 10);
+        fface_cf *c = cf_add(&l, FFACE_CF_PERFORMATIVE, "agree", 1, 2);
+        c->intensity = intensities[k];
+        fface_error err;
+        assert_int_equal(fface_expressivity_parse(spc[k], &c->expr, &err), FFACE_OK);
+        fface_head_plan *p = plan(&l, lex, NULL);
+        assert_close(p->track->v[3], want[k], 1e-9);
+        assert_close(p->move[0].amplitude, want[k] / 7000, 1e-12);
+        fface_head_plan_free(p);
+        fface_cf_list_clear(&l);
+    }
+    fface_head_lexicon_free(lex);
+}
+
 static void test_expressivity_pwr_fld_oac(void **state)
 {
     (void)state;
@@ -405,6 +429,7 @@ int main(void)
         cmocka_unit_test(test_load_file),
         cmocka_unit_test(test_coarticulation_deletes_exactly),
         cmocka_unit_test(test_expressivity_spc_tmp_rep),
+        cmocka_unit_test(test_intensity),
         cmocka_unit_test(test_expressivity_pwr_fld_oac),
         cmocka_unit_test(test_overlap_and_emphasis),
     };

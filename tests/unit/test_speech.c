@@ -308,7 +308,7 @@ static void test_time_functions(void **state)
         "<turnallocation type=\"take\" expressivity=\"TMP=-0.25\">\n"
         "<performative type=\"greet\" expressivity=\"SPC=0.125\">\n"
         "<theme affect=\"complex:masked(disappointment,joy)\" certainty=\"doubt\" belief-relation=\"modifier\" "
-        "meta-cognitive=\"planning\">w0 <emphasis level=\"strong\" x-pitchaccent=\"HplusLstar\" deictic=\"you\" "
+        "meta-cognitive=\"planning\" intensity=\"1.75\">w0 <emphasis level=\"strong\" x-pitchaccent=\"HplusLstar\" deictic=\"you\" "
         "adjectival=\"great\" expressivity=\"PWR=1\">w1 w2</emphasis><boundary type=\"HL\"/></theme>\n"
         "<pause sec=\"0.5\"/>\n"
         "<rheme>w3</rheme>\n"
@@ -345,6 +345,9 @@ static void test_time_functions(void **state)
     assert_close(affect->start, 0.25, 0);
     assert_close(affect->end, 1.5, 0);
     assert_int_equal(affect->depth, 3);
+    assert_close(affect->intensity, 1.75, 0);    /* the theme's, on each function it carries */
+    assert_close(find(&cf, FFACE_CF_THEME, 0)->intensity, 1.75, 0);
+    assert_close(perf->intensity, 1, 0);         /* the default */
     assert_string_equal(find(&cf, FFACE_CF_CERTAINTY, 0)->type, "doubt");
     assert_string_equal(find(&cf, FFACE_CF_BELIEF_RELATION, 0)->type, "modifier");
     assert_string_equal(find(&cf, FFACE_CF_METACOGNITIVE, 0)->type, "planning");
@@ -359,6 +362,7 @@ static void test_time_functions(void **state)
     assert_close(em->expr.pwr, 1, 0);
     assert_close(em->expr.spc, 0.125, 0);
     assert_int_equal(em->depth, 4);
+    assert_close(em->intensity, 1, 0);           /* not inherited from the theme */
     const fface_cf *bd = find(&cf, FFACE_CF_BOUNDARY, 0);
     assert_string_equal(bd->type, "HL");
     assert_close(bd->start, 1.5, 0);

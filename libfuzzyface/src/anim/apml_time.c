@@ -45,7 +45,7 @@ static fface_cf make_cf(fface_cf_kind kind, const char *type, const fface_apml_t
                         fface_expressivity e)
 {
     fface_cf cf = {.kind = kind, .start = start, .end = end, .accent = start, .expr = e, .depth = t->depth,
-                   .line = t->line};
+                   .line = t->line, .intensity = t->intensity};
     snprintf(cf.type, sizeof cf.type, "%s", type);
     return cf;
 }

@@ -383,7 +383,7 @@ static int collect(const fface_cf_list *list, resolver *rs, const fface_face_tim
         s->show.cf = i;
         s->show.line = cf->line;
         s->show.activation = row->activation;
-        s->show.amplitude = fface_expressivity_amplitude(&cf->expr);
+        s->show.amplitude = fface_expressivity_amplitude(&cf->expr) * cf->intensity;
         s->row = row;
         n++;
     }

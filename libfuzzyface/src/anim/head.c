@@ -278,7 +278,7 @@ static void candidate_init(candidate *c, const fface_cf *cf, size_t index, const
     m->cycles = fface_expressivity_repetitions(&cf->expr, e->cycles);
     if (m->cycles > FFACE_HEAD_MAX_CYCLES)
         m->cycles = FFACE_HEAD_MAX_CYCLES;
-    m->amplitude = fface_expressivity_amplitude(&cf->expr);
+    m->amplitude = fface_expressivity_amplitude(&cf->expr) * cf->intensity;
     m->speed = fface_expressivity_duration(&cf->expr);
     double lead = cf->kind == FFACE_CF_EMPHASIS ? e->pos[0].t * m->speed : 0;
     double anchor = cf->kind == FFACE_CF_EMPHASIS ? cf->accent : cf->start;

@@ -64,6 +64,9 @@ typedef struct fface_cf {
     char deictic[32];            /* emphasis deictic attribute ("" if none) */
     char adjectival[32];         /* emphasis adjectival attribute ("" if none) */
     fface_expressivity expr;     /* the document's expressivity, overridden by the tag's own */
+    double intensity;            /* the tag's APML intensity attribute (>= 0, default 1): multiplies
+                                    the amplitude of the head movement and of the expression the
+                                    function makes (a hand-built function must set it: 0 is still) */
     int depth;                   /* nesting depth in the document (apml's children are 1) */
     long line;                   /* APML source line, for messages */
 } fface_cf;

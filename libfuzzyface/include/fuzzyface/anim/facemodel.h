@@ -68,7 +68,7 @@ typedef struct fface_face_show {
     long line;                   /* its APML line */
     double start;                /* T0 (neutral, unless joined to the previous) */
     double attack, decay, sustain, release; /* Tattack, Tdecay, Tsustain, Trelease (key times) */
-    double activation, amplitude;
+    double activation, amplitude; /* amplitude: the factor on the apex values, SPC's x intensity */
     int joined_prev, joined_next;
 } fface_face_show;
 

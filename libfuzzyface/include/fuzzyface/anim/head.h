@@ -99,7 +99,7 @@ typedef struct fface_head_move {
     double first, last;       /* its first and last position keyframe (T_1 and T_{n-1}) */
     double activation;
     int cycles;               /* after REP */
-    double amplitude;         /* SPC factor applied */
+    double amplitude;         /* factor applied to the lexicon's rotations: SPC's x intensity */
     double speed;             /* TMP duration factor applied */
     int joined_prev, joined_next; /* coarticulated with the previous / next movement */
 } fface_head_move;
