@@ -252,8 +252,20 @@ static void csv_field(FILE *fp, const char *s, int last)
     fputc(last ? '\n' : ',', fp);
 }
 
-static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const cx_session *s, const row *rows)
+/* The file of stimulus id with extension ext as a CSV field. */
+static void file_field(FILE *fp, const char *id, const char *ext, int last)
 {
+    char buf[FFACE_STIMULUS_NAME_MAX + 8];
+    snprintf(buf, sizeof buf, "%s.%s", id, ext);
+    csv_field(fp, buf, last);
+}
+
+/* manifest.csv; with --render it also names the pictures and videos and gives the gain they were
+ * drawn with, so that a study's material says how it was made. */
+static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const cx_session *s, const args *opt,
+                          const row *rows)
+{
+    int drawn = opt->png || opt->mp4;
     char *path = cli_path_join(dir, "manifest.csv");
     FILE *fp = path ? fopen(path, "w") : NULL;
     if (!fp) {
@@ -265,10 +277,9 @@ static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const
     fputs("id,type,felt,fake,factor", fp);
     for (int a = 0; a < m->n_areas; a++)
         fprintf(fp, ",%s", m->area_name[a]);
-    fputs(",fap,xml\n", fp);
+    fprintf(fp, ",fap,xml%s%s%s\n", opt->png ? ",png" : "", opt->mp4 ? ",mp4" : "", drawn ? ",gain" : "");
     for (size_t i = 0; i < spec->n; i++) {
         const fface_stimulus *st = &spec->items[i];
-        char buf[FFACE_STIMULUS_NAME_MAX + 8];
         csv_field(fp, st->id, 0);
         csv_field(fp, fface_complex_type_name(st->type), 0);
         csv_field(fp, rows[i].felt, 0);
@@ -276,10 +287,14 @@ static int write_manifest(const char *dir, const fface_stimuli_spec *spec, const
         fprintf(fp, "%.17g,", st->factor);
         for (int a = 0; a < m->n_areas; a++)
             fprintf(fp, "%s,", fface_source_name(rows[i].source[a]));
-        snprintf(buf, sizeof buf, "%s.fap", st->id);
-        csv_field(fp, buf, 0);
-        snprintf(buf, sizeof buf, "%s.xml", st->id);
-        csv_field(fp, buf, 1);
+        file_field(fp, st->id, "fap", 0);
+        file_field(fp, st->id, "xml", !drawn);
+        if (opt->png)
+            file_field(fp, st->id, "png", 0);
+        if (opt->mp4)
+            file_field(fp, st->id, "mp4", 0);
+        if (drawn)
+            fprintf(fp, "%.17g\n", opt->render.gain);
     }
     int bad = ferror(fp) != 0;
     bad |= fclose(fp) != 0;
@@ -346,7 +361,7 @@ static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *d
     }
     if (failed)
         return cli_report(&first);
-    return write_manifest(dir, spec, s, rows);
+    return write_manifest(dir, spec, s, a, rows);
 }
 
 static void apply_spec(const fface_stimuli_spec *spec, const args *a, cx_setup *setup)

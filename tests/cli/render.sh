@@ -227,6 +227,13 @@ expect_status 1 cmp -s "$WORK/st5/ms.png" "$WORK/st2/ms.png"
 expect_status 0 cmp "$WORK/st5/ms.fap" "$WORK/st2/ms.fap"     # the animation keeps the library's values
 expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st7" --render=png --quiet --gain 1
 expect_status 0 cmp "$WORK/st7/fj.png" "$WORK/st2/fj.png"
+# the manifest names the pictures and videos and the gain they were drawn with, and nothing else is there
+expect_status 0 grep -qx 'fj,fake,neutral,joy,1,neutral,neutral,fake,neutral,fake,fake,fake,fake,fj.fap,fj.xml,fj.png,fj.mp4,1' "$WORK/st/manifest.csv"
+expect_status 0 grep -q '^id,.*,fap,xml,png,gain$' "$WORK/st5/manifest.csv"
+expect_status 0 grep -q ',ms.fap,ms.xml,ms.png,2$' "$WORK/st5/manifest.csv"
+tail -n +2 "$WORK/st/manifest.csv" | cut -d, -f14-17 | tr , '\n' | sort > "$WORK/named"
+(cd "$WORK/st" && ls | grep -v '^manifest.csv$' | sort) > "$WORK/present"
+expect_status 0 cmp "$WORK/named" "$WORK/present"
 expect_status 2 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st6" --render --gain 0
 expect_stderr "stimuli: --gain: '0' is not a number in \(0, 10\]"
 expect_no_file "$WORK/st6"
