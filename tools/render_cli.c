@@ -4,6 +4,7 @@
 #include "render_cli.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -312,13 +313,23 @@ static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char 
                           "yuv420p", "-f", format, out, NULL};
     for (size_t i = 0; i < sizeof tail / sizeof tail[0]; i++)
         argv[n++] = tail[i];
-    int p[2];
-    if (pipe(p) != 0)
-        return -1;
-    job->pid = fork();
+    /* stimuli --render runs several ffmpegs at once from its threads: a pipe's write end inherited
+     * by another thread's ffmpeg would keep this one from ever seeing the end of its input (a
+     * deadlock), so pipes are close-on-exec, made and forked one thread at a time (no fork can
+     * happen between pipe() and fcntl()); dup2 gives the child's stdin without the flag. */
+    int p[2] = {-1, -1}, ok = 0;
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp critical(rc_ffmpeg_fork)
+#endif
+    {
+        ok = pipe(p) == 0 && fcntl(p[0], F_SETFD, FD_CLOEXEC) == 0 && fcntl(p[1], F_SETFD, FD_CLOEXEC) == 0;
+        job->pid = ok ? fork() : -1;
+    }
     if (job->pid < 0) {
-        close(p[0]);
-        close(p[1]);
+        if (p[0] >= 0)
+            close(p[0]);
+        if (p[1] >= 0)
+            close(p[1]);
         return -1;
     }
     if (job->pid == 0) {

@@ -220,6 +220,11 @@ expect_status 2 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st3" --render=gif
 expect_status 1 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st4" --render=mp4 --ffmpeg /nonexistent --quiet
 expect_stderr 'not found'
 expect_no_file "$WORK/st4"
+# two threads run two ffmpegs at once: neither may inherit the other's pipe (it would never see the
+# end of its input and the batch would hang; the timeout turns a hang into a failure)
+for i in 1 2 3 4; do
+  expect_status 0 timeout 60 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/par$i" --render=mp4 --threads 2 --size 64x64 --quiet
+done
 # --gain with --render: the pictures are exaggerated; a bad gain is a usage error
 expect_status 0 "$FF" stimuli "$WORK/spec.xml" -o "$WORK/st5" --render=png --quiet --gain 2
 expect_status 1 cmp -s "$WORK/st5/fj.png" "$WORK/st2/fj.png"
