@@ -202,7 +202,8 @@ static int plan_and_sample(const args *a, run *r, fface_error *err)
     return rc;
 }
 
-/* The three outputs, each to its temporary file; renamed together at the end. */
+/* The three outputs, each to its temporary file; renamed together at the end, once all are
+ * written. (Only a failing rename, beside its own target, could leave the earlier ones in place.) */
 static int write_outputs(const args *a, const run *r)
 {
     cli_out fap = {0}, wav = {0}, tl = {0};
