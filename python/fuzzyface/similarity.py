@@ -256,7 +256,8 @@ def similarity(a=None, b=None, *, rows=None, columns=None, areas=False, area_map
                profile=None, **model):
     """Similarity as ``fuzzyface similarity`` computes it.
 
-    * ``similarity()``: the bundled library against itself (the command's default table);
+    * ``similarity()``: the bundled library against itself with the paper's model (the command's
+      ``--profile paper``; ``profile="default"`` gives the command's fitted default table);
     * ``similarity(lib)``, ``similarity(lib, lib2)``: libraries (Library objects or paths); rows /
       columns restrict to lists of names;
     * ``similarity(e1, e2)``: two expressions, a number (``areas=True``: a dict per area); with

@@ -13,7 +13,7 @@ import pytest
 SRC = os.environ.get("FFACE_SRC", os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
 BIN = os.environ.get("FFACE_BIN", os.path.join(SRC, "build", "tools", "fuzzyface"))
 os.environ.setdefault("FUZZYFACE_DATADIR", SRC)
-# The bindings compute the paper's model (they do not read profiles): the program they are compared
+# Without profile= the bindings compute the paper's model: the program they are compared
 # with runs under the paper's profile, not the fitted default one (docs/python.md).
 os.environ["FUZZYFACE_PROFILE"] = "paper"
 
