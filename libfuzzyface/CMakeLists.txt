@@ -4,7 +4,7 @@
 configure_file(include/fuzzyface/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzyface/version.h @ONLY)
 
 set(FFACE_SRC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set(FFACE_BASE_SOURCES       base/base.c base/csv.c base/data.c base/error.c base/text.c base/xml.c)
+set(FFACE_BASE_SOURCES       base/base.c base/csv.c base/data.c base/error.c base/number.c base/text.c base/xml.c)
 set(FFACE_FUZZY_SOURCES      fuzzy/fuzzy.c fuzzy/measures.c fuzzy/owa.c)
 set(FFACE_FAP_SOURCES        fap/fap.c fap/anim.c fap/csv.c fap/file.c)
 set(FFACE_AU_SOURCES         au/au.c au/au_read.c)

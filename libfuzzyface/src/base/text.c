@@ -1,8 +1,7 @@
 /* Text input helpers of the fap module: a bounded line reader that rejects binary data, a
- * tokenizer that remembers columns, strict number parsing, and number printing (fuzzyface/number.h).
+ * tokenizer that remembers columns, and strict number parsing (the formatter of fuzzyface/number.h is base/number.c).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "base/text.h"
-#include "fuzzyface/number.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -30,7 +29,8 @@ static int is_binary_byte(int c)
     return (c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') || c == 0x7f;
 }
 
-int base_lr_next(base_linereader *lr, fface_error *err)
+/* base_lr_next with the stream locked by the caller: one lock a line, not one a byte. */
+static int next_line_locked(base_linereader *lr, fface_error *err)
 {
     if (!lr->buf) {
         lr->buf = malloc(BASE_LINE_MAX + 1);
@@ -40,7 +40,7 @@ int base_lr_next(base_linereader *lr, fface_error *err)
     size_t len = 0;
     int c;
     lr->newline = 0;
-    while ((c = getc(lr->fp)) != EOF) {
+    while ((c = getc_unlocked(lr->fp)) != EOF) {
         if (c == '\n') {
             lr->newline = 1;
             break;
@@ -63,6 +63,14 @@ int base_lr_next(base_linereader *lr, fface_error *err)
     lr->len = len;
     lr->line++;
     return 1;
+}
+
+int base_lr_next(base_linereader *lr, fface_error *err)
+{
+    flockfile(lr->fp);
+    int rc = next_line_locked(lr, err);
+    funlockfile(lr->fp);
+    return rc;
 }
 
 static int is_sep(char c)
@@ -159,25 +167,4 @@ int base_parse_integer(const char *s, size_t len, long *out)
         return 0;
     *out = v;
     return 1;
-}
-
-int fface_number_format(double x, int precision, char *buf, size_t n)
-{
-    if (isnan(x))
-        return snprintf(buf, n, "nan");
-    if (isinf(x))
-        return snprintf(buf, n, "%s", x < 0 ? "-inf" : "inf");
-    if (x == 0)
-        x = 0;   /* -0 is the same point */
-    if (precision >= 1 && precision <= FFACE_NUMBER_MAX_PRECISION)
-        return snprintf(buf, n, "%.*g", precision, x);
-    /* From 15 digits on, %g's own choice of fixed or exponent form is the plain one (150, not the
-     * 1.5e+02 that %.2g gives), and a shorter exact form would have come out of %.15g already. */
-    char tmp[32];
-    for (int digits = 15; digits < FFACE_NUMBER_MAX_PRECISION; digits++) {
-        snprintf(tmp, sizeof tmp, "%.*g", digits, x);
-        if (strtod(tmp, NULL) == x)
-            return snprintf(buf, n, "%s", tmp);
-    }
-    return snprintf(buf, n, "%.17g", x);
 }

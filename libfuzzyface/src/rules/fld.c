@@ -3,6 +3,7 @@
  * strict where fuzzylite is lax: every row must hold exactly one finite number per input.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rules/rules_internal.h"
+#include "base/number.h"
 #include "base/text.h"
 #include "fuzzyface/number.h"
 
@@ -13,14 +14,24 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void put_value(FILE *out, double x, int decimals)
+/* Room for one number in a row: the exact form takes at most 24 bytes, fixed decimals of a huge
+ * value up to 400 (rules_format_fixed's bound). */
+#define FLD_NUMBER_ROOM 400
+
+/* Append x and a separator to row (at least FLD_NUMBER_ROOM + 1 bytes free); returns the bytes added. */
+static size_t put_value(char *row, double x, int decimals, char sep)
 {
-    char buf[400];
+    size_t len;
     if (decimals < 0)
-        fface_number_format(x, 0, buf, sizeof buf);
-    else
-        rules_format_fixed(x, decimals, buf, sizeof buf);
-    fputs(buf, out);
+        len = (size_t)fface_number_format(x, 0, row, FLD_NUMBER_ROOM);
+    else {
+        rules_format_fixed(x, decimals, row, FLD_NUMBER_ROOM);
+        len = strlen(row);
+    }
+    if (len > FLD_NUMBER_ROOM - 1)
+        len = FLD_NUMBER_ROOM - 1;
+    row[len++] = sep;
+    return len;
 }
 
 static void write_header(const fface_engine *e, FILE *out)
@@ -45,7 +56,7 @@ static long read_row(const char *line, double *values, size_t n, long *bad_col)
         }
         char *end;
         errno = 0;
-        double v = strtod(s, &end);
+        double v = base_strtod(s, &end);   /* strtod's double, faster on plain decimals */
         if (end == s || (*end && !isspace((unsigned char)*end)) || errno == ERANGE) {
             *bad_col = (long)(s - line) + 1;
             return -1;
@@ -58,29 +69,27 @@ static long read_row(const char *line, double *values, size_t n, long *bad_col)
     return count;
 }
 
+/* Evaluate one row and write it through row (one write a row: one stream lock, no per-number calls). */
 static int eval_row(const fface_engine *e, const double *values, double *outputs, FILE *out, int decimals,
-                    fface_engine_workspace *ws, fface_error *err)
+                    char *row, fface_engine_workspace *ws, fface_error *err)
 {
     int rc = fface_engine_eval(e, values, outputs, ws, err);
     if (rc)
         return rc;
-    for (size_t i = 0; i < e->ninputs; i++) {
-        if (i)
-            fputc(' ', out);
-        put_value(out, values[i], decimals);
-    }
-    for (size_t j = 0; j < e->noutputs; j++) {
-        if (e->ninputs + j)
-            fputc(' ', out);
-        put_value(out, outputs[j], decimals);
-    }
-    fputc('\n', out);
+    size_t len = 0, total = e->ninputs + e->noutputs;
+    for (size_t i = 0; i < e->ninputs; i++)
+        len += put_value(row + len, values[i], decimals, i + 1 < total ? ' ' : '\n');
+    for (size_t j = 0; j < e->noutputs; j++)
+        len += put_value(row + len, outputs[j], decimals, e->ninputs + j + 1 < total ? ' ' : '\n');
+    if (len == 0)
+        row[len++] = '\n';
+    fwrite(row, 1, len, out);
     return FFACE_OK;
 }
 
 static int process_line(const fface_engine *e, char *line, long lineno, const char *name, double *values,
-                        double *outputs, FILE *out, int decimals, fface_engine_workspace *ws, size_t *rows,
-                        fface_error *err)
+                        double *outputs, FILE *out, int decimals, char *row, fface_engine_workspace *ws,
+                        size_t *rows, fface_error *err)
 {
     size_t len = strlen(line);
     while (len > 0 && isspace((unsigned char)line[len - 1]))
@@ -107,7 +116,7 @@ static int process_line(const fface_engine *e, char *line, long lineno, const ch
         if (isnan(values[i]) || isinf(values[i]))
             return fface_error_set(err, FFACE_EINVAL, name, lineno, 1, "value %zu ('%s') is not a finite number",
                                    i + 1, e->inputs[i].name);
-    int rc = eval_row(e, values, outputs, out, decimals, ws, err);
+    int rc = eval_row(e, values, outputs, out, decimals, row, ws, err);
     if (rc && err && err->line == 0) {
         err->line = lineno;
         snprintf(err->file, sizeof err->file, "%s", name);
@@ -128,8 +137,12 @@ int fface_engine_eval_fld(const fface_engine *e, FILE *in, const char *in_name, 
     if (!e || !in || !out || !ws)
         return fface_error_set(err, FFACE_EINVAL, name, 0, 0, "engine, input, output and workspace are needed");
     double *values = calloc(e->ninputs + e->noutputs + 1, sizeof *values);
-    if (!values)
+    char *row = malloc((e->ninputs + e->noutputs) * FLD_NUMBER_ROOM + 1);
+    if (!values || !row) {
+        free(values);
+        free(row);
         return fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
+    }
     write_header(e, out);
     /* A bounded reader: an endless line (or /dev/zero) is an error, not a buffer growing without
      * end (issue #16: 370 MB/s until the machine ran out). */
@@ -137,12 +150,14 @@ int fface_engine_eval_fld(const fface_engine *e, FILE *in, const char *in_name, 
     base_lr_init(&lr, in, name);
     int rc = FFACE_OK, got;
     while (!rc && (got = base_lr_next(&lr, err)) == 1)
-        rc = process_line(e, lr.buf, lr.line, name, values, values + e->ninputs, out, decimals, ws, &count, err);
+        rc = process_line(e, lr.buf, lr.line, name, values, values + e->ninputs, out, decimals, row, ws, &count,
+                          err);
     if (!rc && got != 0)   /* an error code of the reader (never 1: that is "a line") */
         rc = got;
     if (!rc && ferror(out))
         rc = fface_error_set(err, FFACE_EIO, name, 0, 0, "write error");
     base_lr_free(&lr);
+    free(row);
     free(values);
     if (rows)
         *rows = count;
