@@ -918,15 +918,5 @@ int fface_bml_sample(const fface_bml_realised *r, fface_fap_anim *anim, fface_er
 
 int fface_bml_pad_speech(fface_speech *sp, double duration, fface_error *err)
 {
-    if (!sp || !(duration >= 0) || duration > 1e5)
-        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "pad speech: no speech or a bad duration");
-    size_t want = (size_t)ceil(duration * sp->rate - 1e-6);   /* a duration that came from nsamples gives it back */
-    if (want <= sp->nsamples) return FFACE_OK;
-    int16_t *p = realloc(sp->samples, want * sizeof *p);
-    if (!p) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    memset(p + sp->nsamples, 0, (want - sp->nsamples) * sizeof *p);
-    sp->samples = p;
-    sp->nsamples = want;
-    sp->duration = (double)want / sp->rate;
-    return FFACE_OK;
+    return fface_speech_pad(sp, duration, NULL, NULL, err);
 }

@@ -237,16 +237,112 @@ typedef struct raw_event {
     char name[16];    /* phoneme */
 } raw_event;
 
+/* The energy the accents need, without the samples: the sum of the squared samples before sample
+ * index `at` (of the whole speech, leading silence included), exact in 64 bits (at most 2^30 a
+ * sample, 2^56 over 19 hours of 22 kHz). Every phoneme boundary is an event time, the leading
+ * silence's end or the spoken end, so marks at those indices give the energy of any phoneme. */
+typedef struct energy_mark {
+    size_t at;
+    uint64_t sum;
+    int known;        /* sum computed (its samples have all arrived) */
+} energy_mark;
+
+/* The last RING samples, for a mark that espeak-ng reports after its samples have gone by. */
+#define RING 65536
+
 typedef struct synth {
-    int16_t *samples;
-    size_t n, cap;
+    fface_speech_sink sink;
+    void *ctx;
+    fface_error *err;
+    int rate;
+    double shift;                /* seconds of leading silence */
+    size_t total;                /* samples sent to the sink, leading silence included */
+    size_t spoken;               /* where espeak-ng's samples end (total before the trailing silence) */
+    uint64_t sum;                /* their squares */
+    int16_t *ring;               /* ring[i % RING] = sample i, for the last RING samples */
+    energy_mark *mark;
+    size_t nmark, markcap;
+    size_t settled;              /* marks [0, settled) are all known */
     raw_event *ev;
     size_t nev, evcap;
-    int failed;
+    int failed;                  /* FFACE_ENOMEM, the sink's status, or FFACE_EIO (a mark out of reach) */
+    int sink_failed;             /* failed is the sink's (which filled err) */
 } synth;
 
 /* espeak-ng's callback has no context argument of its own and espeak-ng is global anyway. */
 static synth *current;
+
+/* The sum of squares before index at (at <= s->total, within the ring's reach); -1 out of reach. */
+static int energy_before(const synth *s, size_t at, uint64_t *out)
+{
+    if (at + RING < s->total) return -1;
+    uint64_t sum = s->sum;
+    for (size_t i = at; i < s->total; i++) {
+        int64_t x = s->ring[i % RING];
+        sum -= (uint64_t)(x * x);
+    }
+    *out = sum;
+    return 0;
+}
+
+/* Compute the marks whose samples have all arrived (espeak-ng reports events with the samples
+ * they fall in, so only the last few wait). */
+static void settle_marks(synth *s)
+{
+    for (size_t i = s->settled; i < s->nmark && !s->failed; i++) {
+        energy_mark *m = &s->mark[i];
+        if (m->known || m->at > s->total) continue;
+        if (energy_before(s, m->at, &m->sum)) s->failed = FFACE_EIO;
+        m->known = 1;
+    }
+    while (s->settled < s->nmark && s->mark[s->settled].known) s->settled++;
+}
+
+static int cmp_mark(const void *a, const void *b)
+{
+    size_t x = ((const energy_mark *)a)->at, y = ((const energy_mark *)b)->at;
+    return (x > y) - (x < y);
+}
+
+static int add_mark(synth *s, size_t at)
+{
+    if (BASE_GROW(s->mark, s->markcap, s->nmark)) return -1;
+    s->mark[s->nmark++] = (energy_mark){.at = at};
+    return 0;
+}
+
+/* n samples to the sink, counted and kept in the ring. */
+static int send(synth *s, const int16_t *x, size_t n)
+{
+    int rc = n ? s->sink(s->ctx, x, n, s->err) : 0;
+    if (rc) {
+        s->sink_failed = 1;
+        return rc;
+    }
+    for (size_t i = 0; i < n; i++) {
+        int64_t v = x[i];
+        s->ring[(s->total + i) % RING] = x[i];
+        s->sum += (uint64_t)(v * v);
+    }
+    s->total += n;
+    return 0;
+}
+
+/* n samples of silence to the sink, in blocks. */
+static int send_silence(synth *s, size_t n)
+{
+    static const int16_t zeros[4096];
+    for (size_t k; n; n -= k) {
+        k = n < 4096 ? n : 4096;
+        int rc = send(s, zeros, k);
+        if (rc) return rc;
+    }
+    return 0;
+}
+
+/* The sample index of an event time, as the accents compute it (same arithmetic: time, then the
+ * shift added, times the rate, truncated). */
+static size_t index_of(const synth *s, double time) { return (size_t)((time + s->shift) * s->rate); }
 
 static int keep_event(synth *s, const espeak_EVENT *e)
 {
@@ -257,6 +353,7 @@ static int keep_event(synth *s, const espeak_EVENT *e)
     if (e->type == espeakEVENT_PHONEME) {
         memcpy(r->name, e->id.string, 8);
         r->name[8] = '\0';   /* the name fills all 8 bytes without a terminator when it is that long */
+        if (add_mark(s, index_of(s, r->time))) return -1;
     }
     return 0;
 }
@@ -264,25 +361,12 @@ static int keep_event(synth *s, const espeak_EVENT *e)
 static int on_synth(short *wav, int n, espeak_EVENT *events)
 {
     synth *s = current;
-    if (n > 0 && !s->failed) {
-        if (s->n + (size_t)n > s->cap) {
-            size_t cap = s->cap ? s->cap : 65536;
-            while (cap < s->n + (size_t)n) cap *= 2;
-            int16_t *p = realloc(s->samples, cap * sizeof *p);
-            if (!p) s->failed = 1;
-            else {
-                s->samples = p;
-                s->cap = cap;
-            }
-        }
-        if (!s->failed) {
-            memcpy(s->samples + s->n, wav, (size_t)n * sizeof *wav);
-            s->n += (size_t)n;
-        }
-    }
+    if (n > 0 && !s->failed) s->failed = send(s, wav, (size_t)n);
     for (espeak_EVENT *e = events; e && e->type != espeakEVENT_LIST_TERMINATED && !s->failed; e++)
-        if ((e->type == espeakEVENT_WORD || e->type == espeakEVENT_PHONEME) && keep_event(s, e)) s->failed = 1;
-    return s->failed;   /* nonzero aborts the synthesis */
+        if ((e->type == espeakEVENT_WORD || e->type == espeakEVENT_PHONEME) && keep_event(s, e))
+            s->failed = FFACE_ENOMEM;
+    if (!s->failed) settle_marks(s);
+    return s->failed != 0;   /* nonzero aborts the synthesis */
 }
 
 /* espeak-ng is initialised once and kept: version 1.51 deadlocks in espeak_Terminate when it is
@@ -442,22 +526,54 @@ static int select_voice(const char *want, char *chosen, size_t n, fface_error *e
     return FFACE_OK;
 }
 
-static int run_espeak(const char *ssml, const fface_apml_doc *doc, const char *want, int wpm, synth *s, int *rate,
-                      char *voice, size_t vn, int *stress, fface_error *err)
+/* The marks of the leading silence's end and of the spoken end: phoneme boundaries that are no
+ * event's time (same arithmetic as the phonemes': the time in seconds, times the rate). */
+static int mark_at_time(synth *s, double t)
 {
-    if ((*rate = init_espeak(err)) <= 0) return FFACE_EIO;
+    if (add_mark(s, (size_t)(t * s->rate))) return FFACE_ENOMEM;
+    settle_marks(s);
+    return FFACE_OK;
+}
+
+/* The leading silence, espeak-ng's samples and events, the trailing silence; then every mark
+ * known (those past the end: the whole sum, as the samples there are silence) and sorted. */
+static int speak_all(const char *ssml, synth *s, size_t nlead, size_t ntrail, fface_error *err)
+{
+    int rc = send_silence(s, nlead);
+    if (!rc) rc = mark_at_time(s, s->shift);
+    if (rc) return rc;
+    current = s;
+    espeak_SetSynthCallback(on_synth);
+    espeak_ERROR e = espeak_Synth(ssml, strlen(ssml) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, NULL, NULL);
+    current = NULL;
+    if (s->failed) return s->failed;
+    if (e != EE_OK) return fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng synthesis failed (%d)", (int)e);
+    s->spoken = s->total;
+    if ((rc = mark_at_time(s, (double)s->total / s->rate)) || (rc = send_silence(s, ntrail))) return rc;
+    settle_marks(s);
+    for (size_t i = 0; i < s->nmark; i++)
+        if (!s->mark[i].known) s->mark[i] = (energy_mark){.at = s->mark[i].at, .sum = s->sum, .known = 1};
+    if (s->failed) return s->failed;
+    qsort(s->mark, s->nmark, sizeof *s->mark, cmp_mark);
+    return FFACE_OK;
+}
+
+static int run_espeak(const char *ssml, const fface_apml_doc *doc, const char *want, int wpm, synth *s, double lead,
+                      double trail, char *voice, size_t vn, int *stress, fface_error *err)
+{
     int rc = select_voice(want, voice, vn, err);
     if (!rc && espeak_SetParameter(espeakRATE, wpm, 0) != EE_OK)
         rc = fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng refuses the rate %d wpm", wpm);
-    if (!rc) {
-        current = s;
-        espeak_SetSynthCallback(on_synth);
-        espeak_ERROR e =
-            espeak_Synth(ssml, strlen(ssml) + 1, 0, POS_CHARACTER, 0, espeakCHARS_UTF8 | espeakSSML, NULL, NULL);
-        current = NULL;
-        if (s->failed) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory during synthesis");
-        else if (e != EE_OK) rc = fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng synthesis failed (%d)", (int)e);
-    }
+    if (rc) return rc;
+    size_t nlead = (size_t)lround(lead * s->rate), ntrail = (size_t)lround(trail * s->rate);
+    s->shift = (double)nlead / s->rate;
+    rc = speak_all(ssml, s, nlead, ntrail, err);
+    if (rc == FFACE_ENOMEM && !s->sink_failed)
+        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory during synthesis");
+    else if (rc == FFACE_EIO && !s->sink_failed && (!err || !err->message[0]))
+        rc = fface_error_set(err, FFACE_EIO, NULL, 0, 0, "espeak-ng reported a phoneme long after its samples");
+    else if (rc && s->sink_failed && (!err || !err->message[0]))
+        fface_error_set(err, rc, NULL, 0, 0, "the speech's samples could not be written");
     for (size_t i = 0; !rc && i < doc->nwords; i++) stress[i] = stressed_vowel(doc->words[i].text);
     return rc;
 }
@@ -524,13 +640,27 @@ static int make_phonemes(const synth *s, const long *pos, size_t nwords, double 
     return FFACE_OK;
 }
 
-static double rms(const fface_speech *sp, const fface_phoneme *p)
+/* The sum of squares before sample index at: the mark there (every phoneme boundary has one). */
+static uint64_t energy_at(const synth *s, size_t at)
+{
+    size_t lo = 0, hi = s->nmark;   /* the last mark at or before at */
+    while (lo < hi) {
+        size_t mid = (lo + hi) / 2;
+        if (s->mark[mid].at <= at) lo = mid + 1;
+        else hi = mid;
+    }
+    return lo ? s->mark[lo - 1].sum : 0;
+}
+
+/* The RMS of a phoneme's samples, from the marks: the difference of two exact integer sums, so
+ * the same double as summing its squared samples one by one. */
+static double rms(const fface_speech *sp, const synth *s, const fface_phoneme *p)
 {
     size_t a = (size_t)(p->start * sp->rate), b = (size_t)(p->end * sp->rate);
     if (b > sp->nsamples) b = sp->nsamples;
-    double sum = 0;
-    for (size_t i = a; i < b; i++) sum += (double)sp->samples[i] * sp->samples[i];
-    return b > a ? sqrt(sum / (double)(b - a)) : 0;
+    if (b <= a) return 0;
+    double sum = (double)(energy_at(s, b) - energy_at(s, a));
+    return sqrt(sum / (double)(b - a));
 }
 
 /* The accent of a word spoken in [start, end): the centre of its vowel number `stressed` (from
@@ -549,7 +679,7 @@ static size_t first_phoneme_at(const fface_speech *sp, double t)
     return lo;
 }
 
-static double accent_of(const fface_speech *sp, double start, double end, int stressed)
+static double accent_of(const fface_speech *sp, const synth *s, double start, double end, int stressed)
 {
     double best = -1, loudest = start;
     int k = 0, want = stressed < 0 ? 0 : stressed;
@@ -557,7 +687,7 @@ static double accent_of(const fface_speech *sp, double start, double end, int st
         const fface_phoneme *p = &sp->phonemes[i];
         if (!ipa_vowel(p->name)) continue;
         if (k++ == want) return (p->start + p->end) / 2;
-        double r = rms(sp, p);
+        double r = rms(sp, s, p);
         if (r > best) {
             best = r;
             loudest = (p->start + p->end) / 2;
@@ -570,7 +700,7 @@ static double accent_of(const fface_speech *sp, double start, double end, int st
  * come up to ~40 ms before the first phoneme, so they are not used for times). A word without
  * phonemes (punctuation, or a word espeak-ng joins to the one before, as "on the") gets the
  * zero-length span at the end of the word before. */
-static void time_words(const int *stress, fface_speech *sp)
+static void time_words(const int *stress, const synth *s, fface_speech *sp)
 {
     size_t n = sp->nwords;
     for (size_t i = 0; i < n; i++) sp->word_start[i] = sp->word_end[i] = -1;
@@ -588,27 +718,21 @@ static void time_words(const int *stress, fface_speech *sp)
         }
         sp->word_start[i] = fmax(sp->word_start[i], prev_end);
         sp->word_end[i] = fmax(sp->word_end[i], sp->word_start[i]);
-        sp->word_accent[i] = accent_of(sp, sp->word_start[i], sp->word_end[i], stress[i]);
+        sp->word_accent[i] = accent_of(sp, s, sp->word_start[i], sp->word_end[i], stress[i]);
         prev_end = sp->word_end[i];
     }
 }
 
 /* ==== Public entry points ==== */
 
-/* The samples: lead seconds of silence, espeak-ng's samples, trail seconds of silence; event times
- * shifted by lead; the phonemes. (A document without words has only its leading silence.) */
-static int assemble(synth *s, const long *pos, size_t nwords, double lead, double trail, fface_speech *sp,
-                    fface_error *err)
+/* The counts and the phonemes, from what was sent: lead silence, espeak-ng's samples up to
+ * s->spoken, trail silence. (A document without words has only its leading silence.) */
+static int assemble(synth *s, const long *pos, size_t nwords, fface_speech *sp, fface_error *err)
 {
-    size_t nlead = (size_t)lround(lead * sp->rate), ntrail = (size_t)lround(trail * sp->rate);
-    sp->nsamples = nlead + s->n + ntrail;
-    sp->samples = calloc(sp->nsamples ? sp->nsamples : 1, sizeof *sp->samples);
-    if (!sp->samples) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    if (s->n) memcpy(sp->samples + nlead, s->samples, s->n * sizeof *s->samples);
-    double shift = (double)nlead / sp->rate;
-    for (size_t i = 0; i < s->nev; i++) s->ev[i].time += shift;
+    sp->nsamples = s->total;
+    for (size_t i = 0; i < s->nev; i++) s->ev[i].time += s->shift;
     sp->duration = (double)sp->nsamples / sp->rate;
-    if (make_phonemes(s, pos, nwords, shift, (double)(nlead + s->n) / sp->rate, sp))
+    if (make_phonemes(s, pos, nwords, s->shift, (double)s->spoken / sp->rate, sp))
         return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     return FFACE_OK;
 }
@@ -637,51 +761,200 @@ static fface_speech *speech_alloc(size_t nwords)
     return sp;
 }
 
-int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *opts, fface_speech **out,
-                            fface_error *err)
+static void synth_free(synth *s)
 {
-    *out = NULL;
-    fface_speech_opts o;
-    if (opts) o = *opts;
-    else fface_speech_opts_default(&o);
-    int rc = check_opts(&o, err);
-    if (rc) return rc;
-    const char *want = o.voice && o.voice[0] ? o.voice : doc->lang[0] ? doc->lang : "en";
+    free(s->ring);
+    free(s->mark);
+    free(s->ev);
+}
+
+/* Discards the samples (a synthesis for the times only). */
+static int null_sink(void *ctx, const int16_t *samples, size_t n, fface_error *err)
+{
+    (void)ctx, (void)samples, (void)n, (void)err;
+    return FFACE_OK;
+}
+
+/* The text, espeak-ng, the phonemes and the word times; the samples to sink. */
+static int synthesize(const fface_apml_doc *doc, const fface_speech_opts *o, synth *s, fface_speech *sp,
+                      fface_error *err)
+{
+    const char *want = o->voice && o->voice[0] ? o->voice : doc->lang[0] ? doc->lang : "en";
     text t = {0};
-    synth s = {0};
     long *pos = malloc((doc->nwords ? doc->nwords : 1) * sizeof *pos);
     int *stress = malloc((doc->nwords ? doc->nwords : 1) * sizeof *stress);
-    fface_speech *sp = speech_alloc(doc->nwords);
-    if (!pos || !stress || !sp) rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    int rc = FFACE_OK;
+    if (!pos || !stress || !(s->ring = calloc(RING, sizeof *s->ring)))
+        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     double lead = 0, trail = 0;
-    if (!rc && (rc = build_text(doc, &o, &t, pos, &lead, &trail))) {
+    if (!rc && (rc = build_text(doc, o, &t, pos, &lead, &trail))) {
         if (rc == FFACE_ERANGE)
             fface_error_set(err, rc, doc->name, 0, 0, "the pauses and boundaries add up to more than %g s",
                             FFACE_SPEECH_MAX_SILENCE);
         else fface_error_set(err, rc, NULL, 0, 0, "out of memory");
     }
-    if (!rc) rc = run_espeak(t.s, doc, want, o.wpm, &s, &sp->rate, sp->voice, sizeof sp->voice, stress, err);
-    if (!rc) rc = assemble(&s, pos, doc->nwords, lead, trail, sp, err);
-    if (!rc) time_words(stress, sp);
-    free(s.samples);
-    free(s.ev);
+    if (!rc && (sp->rate = s->rate = init_espeak(err)) <= 0) rc = FFACE_EIO;
+    if (!rc) rc = run_espeak(t.s, doc, want, o->wpm, s, lead, trail, sp->voice, sizeof sp->voice, stress, err);
+    if (!rc) rc = assemble(s, pos, doc->nwords, sp, err);
+    if (!rc) time_words(stress, s, sp);
     free(t.s);
     free(pos);
     free(stress);
+    return rc;
+}
+
+int fface_speech_synthesize_to(const fface_apml_doc *doc, const fface_speech_opts *opts, fface_speech_sink sink,
+                               void *ctx, fface_speech **out, fface_error *err)
+{
+    *out = NULL;
+    fface_speech_opts o;
+    if (opts) o = *opts;
+    else fface_speech_opts_default(&o);
+    fface_error_clear(err);
+    int rc = check_opts(&o, err);
+    if (rc) return rc;
+    fface_speech *sp = speech_alloc(doc->nwords);
+    if (!sp) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    synth s = {.sink = sink ? sink : null_sink, .ctx = ctx, .err = err};
+    rc = synthesize(doc, &o, &s, sp, err);
+    synth_free(&s);
     if (rc) fface_speech_free(sp);
     else *out = sp;
     return rc;
 }
 
+/* The samples kept in memory (fface_speech_synthesize). */
+typedef struct memory {
+    int16_t *x;
+    size_t n, cap;
+} memory;
+
+static int memory_sink(void *ctx, const int16_t *samples, size_t n, fface_error *err)
+{
+    memory *m = ctx;
+    if (m->n + n > m->cap) {
+        size_t cap = m->cap ? m->cap : 65536;
+        while (cap < m->n + n) cap *= 2;
+        int16_t *p = realloc(m->x, cap * sizeof *p);
+        if (!p) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+        m->x = p;
+        m->cap = cap;
+    }
+    memcpy(m->x + m->n, samples, n * sizeof *samples);
+    m->n += n;
+    return FFACE_OK;
+}
+
+int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *opts, fface_speech **out,
+                            fface_error *err)
+{
+    memory m = {0};
+    int rc = fface_speech_synthesize_to(doc, opts, memory_sink, &m, out, err);
+    if (!rc && !m.x && !(m.x = calloc(1, sizeof *m.x))) {   /* no sample at all: still a buffer */
+        fface_speech_free(*out);
+        *out = NULL;
+        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    }
+    if (rc) {
+        free(m.x);
+        return rc;
+    }
+    int16_t *fit = m.n ? realloc(m.x, m.n * sizeof *fit) : NULL;
+    (*out)->samples = fit ? fit : m.x;
+    return FFACE_OK;
+}
+
+int fface_speech_sample_rate(int *rate, fface_error *err)
+{
+    int r = init_espeak(err);
+    if (r <= 0) return FFACE_EIO;
+    *rate = r;
+    return FFACE_OK;
+}
+
+int fface_speech_pad(fface_speech *sp, double duration, fface_speech_sink sink, void *ctx, fface_error *err)
+{
+    if (!sp || !(duration >= 0) || duration > 1e5 || sp->rate <= 0 || (!sink && !sp->samples && sp->nsamples))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "pad speech: no speech or a bad duration");
+    size_t want = (size_t)ceil(duration * sp->rate - 1e-6);   /* a duration that came from nsamples gives it back */
+    if (want <= sp->nsamples) return FFACE_OK;
+    if (sink) {
+        static const int16_t zeros[4096];
+        for (size_t n = sp->nsamples, k; n < want; n += k) {
+            k = want - n < 4096 ? want - n : 4096;
+            int rc = sink(ctx, zeros, k, err);
+            if (rc) return rc;
+        }
+    } else {
+        int16_t *p = realloc(sp->samples, want * sizeof *p);
+        if (!p) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+        memset(p + sp->nsamples, 0, (want - sp->nsamples) * sizeof *p);
+        sp->samples = p;
+    }
+    sp->nsamples = want;
+    sp->duration = (double)want / sp->rate;
+    return FFACE_OK;
+}
+
+/* ==== wav files (libsndfile) ==== */
+
+struct fface_wav_writer {
+    SNDFILE *f;
+    char *path;
+};
+
+int fface_wav_writer_open(const char *path, int rate, fface_wav_writer **out, fface_error *err)
+{
+    *out = NULL;
+    if (!path || rate <= 0)
+        return fface_error_set(err, FFACE_EINVAL, path, 0, 0, "wav writer: no path or a bad rate %d", rate);
+    fface_wav_writer *w = calloc(1, sizeof *w);
+    if (!w || !(w->path = base_strdup(path))) {
+        free(w);
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    }
+    SF_INFO info = {.samplerate = rate, .channels = 1, .format = SF_FORMAT_WAV | SF_FORMAT_PCM_16};
+    if (!(w->f = sf_open(path, SFM_WRITE, &info))) {
+        free(w->path);
+        free(w);
+        return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write the wav: %s", sf_strerror(NULL));
+    }
+    *out = w;
+    return FFACE_OK;
+}
+
+int fface_wav_writer_write(fface_wav_writer *w, const int16_t *samples, size_t n, fface_error *err)
+{
+    if (!w || (n && !samples)) return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "wav writer: no writer or samples");
+    if (!n) return FFACE_OK;
+    if (sf_write_short(w->f, samples, (sf_count_t)n) != (sf_count_t)n)
+        return fface_error_set(err, FFACE_EIO, w->path, 0, 0, "cannot write the wav: %s", sf_strerror(w->f));
+    return FFACE_OK;
+}
+
+int fface_wav_writer_sink(void *writer, const int16_t *samples, size_t n, fface_error *err)
+{
+    return fface_wav_writer_write(writer, samples, n, err);
+}
+
+int fface_wav_writer_close(fface_wav_writer *w, fface_error *err)
+{
+    if (!w) return FFACE_OK;
+    int rc = FFACE_OK;
+    if (sf_close(w->f)) rc = fface_error_set(err, FFACE_EIO, w->path, 0, 0, "cannot close the wav");
+    free(w->path);
+    free(w);
+    return rc;
+}
+
 int fface_speech_save_wav(const fface_speech *sp, const char *path, fface_error *err)
 {
-    SF_INFO info = {.samplerate = sp->rate, .channels = 1, .format = SF_FORMAT_WAV | SF_FORMAT_PCM_16};
-    SNDFILE *f = sf_open(path, SFM_WRITE, &info);
-    if (!f) return fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write the wav: %s", sf_strerror(NULL));
-    sf_count_t n = (sf_count_t)sp->nsamples;
-    int rc = FFACE_OK;
-    if (sf_write_short(f, sp->samples, n) != n)
-        rc = fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot write the wav: %s", sf_strerror(f));
-    if (sf_close(f) && !rc) rc = fface_error_set(err, FFACE_EIO, path, 0, 0, "cannot close the wav");
-    return rc;
+    if (!sp || (!sp->samples && sp->nsamples))
+        return fface_error_set(err, FFACE_EINVAL, path, 0, 0, "save wav: the speech holds no samples");
+    fface_wav_writer *w;
+    int rc = fface_wav_writer_open(path, sp->rate, &w, err);
+    if (rc) return rc;
+    rc = fface_wav_writer_write(w, sp->samples, sp->nsamples, err);
+    int rc2 = fface_wav_writer_close(w, rc ? NULL : err);
+    return rc ? rc : rc2;
 }

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "fuzzyface/anim/speech.h"
@@ -466,6 +467,271 @@ static void test_marytts_example(void **state)
 }
 
 /* Last: after fface_speech_shutdown espeak-ng is gone for good (it cannot be initialised again). */
+/* ---- Streaming: the samples to a sink ---- */
+
+/* A sink that keeps what it gets, and fails at its call number fail_at (0: never). */
+typedef struct collect {
+    int16_t *x;
+    size_t n, calls, fail_at, biggest;
+    int set_message;
+} collect;
+
+static int collect_sink(void *ctx, const int16_t *samples, size_t n, fface_error *err)
+{
+    collect *c = ctx;
+    assert_true(n > 0);
+    if (++c->calls == c->fail_at)
+        return c->set_message ? fface_error_set(err, FFACE_EIO, "sink", 0, 0, "disk full") : FFACE_EIO;
+    c->x = realloc(c->x, (c->n + n) * sizeof *c->x);
+    assert_non_null(c->x);
+    memcpy(c->x + c->n, samples, n * sizeof *samples);
+    c->n += n;
+    if (n > c->biggest) c->biggest = n;
+    return 0;
+}
+
+/* Several sentences, pauses at both edges and between, emphases: every kind of silence. */
+static const char multi[] =
+    "<apml xml:lang=\"en-US\"><pause sec=\"0.3\"/><performative type=\"inform\"><theme>The results of the "
+    "<emphasis level=\"strong\">second</emphasis> study are in</theme><rheme>and they are much better"
+    "<boundary type=\"LL\"/> than we expected</rheme></performative><pause sec=\"0.7\"/>"
+    "<performative type=\"greet\"><theme>Hello again, and thank you for coming back !</theme></performative>"
+    "<pause sec=\"0.25\"/></apml>";
+
+static void slurp(const char *path, char **data, long *n)
+{
+    FILE *fp = fopen(path, "rb");
+    assert_non_null(fp);
+    fseek(fp, 0, SEEK_END);
+    *n = ftell(fp);
+    rewind(fp);
+    *data = malloc((size_t)*n);
+    assert_int_equal(fread(*data, 1, (size_t)*n, fp), (size_t)*n);
+    fclose(fp);
+}
+
+/* What a synthesis gives, dumped to path: counts, the samples (the sink's when streamed), the word
+ * times and accents, the phonemes. */
+static int dump(const fface_speech *sp, const int16_t *samples, const char *path)
+{
+    FILE *fp = fopen(path, "wb");
+    if (!fp) return 1;
+    fwrite(&sp->nsamples, sizeof sp->nsamples, 1, fp);
+    fwrite(&sp->duration, sizeof sp->duration, 1, fp);
+    fwrite(samples, sizeof *samples, sp->nsamples, fp);
+    fwrite(sp->word_start, sizeof(double), sp->nwords, fp);
+    fwrite(sp->word_end, sizeof(double), sp->nwords, fp);
+    fwrite(sp->word_accent, sizeof(double), sp->nwords, fp);
+    for (size_t i = 0; i < sp->nphonemes; i++) {   /* field by field: the bytes after a name's NUL are not set */
+        const fface_phoneme *p = &sp->phonemes[i];
+        fprintf(fp, "%s %.17g %.17g %ld\n", p->name, p->start, p->end, p->word);
+    }
+    fputs(sp->voice, fp);
+    return fclose(fp) != 0;
+}
+
+/* espeak-ng carries state from one synthesis to the next (the same text twice in a process can
+ * differ by a few samples), so the two ways are compared in two children forked from the same
+ * state: fface_speech_synthesize (streamed 0) and fface_speech_synthesize_to into a sink (1) or
+ * with no sink (2, the samples then left out of the dump). */
+static void synth_in_child(const fface_apml_doc *doc, int streamed, const char *path)
+{
+    fflush(NULL);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        fface_speech *sp;
+        fface_error err;
+        collect c = {0};
+        int rc = streamed == 0   ? fface_speech_synthesize(doc, NULL, &sp, &err)
+                 : streamed == 1 ? fface_speech_synthesize_to(doc, NULL, collect_sink, &c, &sp, &err)
+                                 : fface_speech_synthesize_to(doc, NULL, NULL, NULL, &sp, &err);
+        if (rc || (streamed && sp->samples) || (streamed == 1 && c.n != sp->nsamples)) _exit(2);
+        fface_speech copy = *sp;
+        if (streamed == 2) copy.nsamples = 0;
+        _exit(dump(&copy, streamed == 1 ? c.x : sp->samples, path) ? 3 : 0);
+    }
+    int status;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 0);
+}
+
+static void test_synthesize_to(void **state)
+{
+    (void)state;
+    fface_apml_doc *doc = parse(multi);
+    char paths[3][4096];
+    for (int k = 0; k < 3; k++) {
+        fface_test_tmpfile("", 0, paths[k], sizeof paths[k]);
+        synth_in_child(doc, k, paths[k]);
+    }
+    char *mem, *streamed, *none;
+    long nm, ns, nn;
+    slurp(paths[0], &mem, &nm);
+    slurp(paths[1], &streamed, &ns);
+    slurp(paths[2], &none, &nn);
+    /* the same samples, silences included, word times, accents and phonemes */
+    assert_true(nm > 100000);
+    assert_int_equal(ns, nm);
+    assert_memory_equal(mem, streamed, (size_t)nm);
+    size_t nsamples;
+    memcpy(&nsamples, mem, sizeof nsamples);
+    assert_int_equal(nn, nm - (long)(nsamples * sizeof(int16_t)));
+    size_t head = sizeof nsamples + sizeof(double), body = nsamples * sizeof(int16_t);
+    assert_memory_equal(none + head, mem + head + body, (size_t)nn - head);
+    /* 0.3 s of leading silence: 6615 zero samples before espeak-ng's */
+    const int16_t *x = (const int16_t *)(void *)(mem + head);
+    for (size_t i = 0; i < 6615; i++) assert_int_equal(x[i], 0);
+    assert_true(x[6615 + 2205] != 0 || x[6615 + 4410] != 0);
+    free(mem);
+    free(streamed);
+    free(none);
+    for (int k = 0; k < 3; k++) unlink(paths[k]);
+    /* in this process: chunks, each smaller than the whole */
+    collect c = {0};
+    fface_speech *sp;
+    fface_error err;
+    assert_int_equal(fface_speech_synthesize_to(doc, NULL, collect_sink, &c, &sp, &err), FFACE_OK);
+    check_speech(sp);
+    assert_int_equal(c.n, sp->nsamples);
+    assert_true(c.calls > 10 && c.biggest < sp->nsamples / 4);
+    free(c.x);
+    fface_speech_free(sp);
+    fface_apml_free(doc);
+}
+
+static void test_sink_fails(void **state)
+{
+    (void)state;
+    fface_apml_doc *doc = parse(multi);
+    fface_error err;
+    for (size_t at = 1; at <= 3; at += 2) {   /* in the leading silence, in espeak-ng's samples */
+        collect c = {.fail_at = at, .set_message = 1};
+        fface_speech *sp = (fface_speech *)1;
+        assert_int_equal(fface_speech_synthesize_to(doc, NULL, collect_sink, &c, &sp, &err), FFACE_EIO);
+        assert_null(sp);
+        assert_string_equal(err.message, "disk full");
+        assert_string_equal(err.file, "sink");
+        assert_int_equal(c.calls, at);   /* stopped at once */
+        free(c.x);
+    }
+    collect quiet = {.fail_at = 2};
+    fface_speech *sp;
+    assert_int_equal(fface_speech_synthesize_to(doc, NULL, collect_sink, &quiet, &sp, &err), FFACE_EIO);
+    assert_string_equal(err.message, "the speech's samples could not be written");
+    free(quiet.x);
+    fface_speech_opts o;
+    fface_speech_opts_default(&o);
+    o.wpm = 20;
+    assert_int_equal(fface_speech_synthesize_to(doc, &o, NULL, NULL, &sp, &err), FFACE_EINVAL);
+    fface_apml_free(doc);
+}
+
+static void test_sample_rate(void **state)
+{
+    (void)state;
+    int rate = 0;
+    fface_error err;
+    assert_int_equal(fface_speech_sample_rate(&rate, &err), FFACE_OK);
+    assert_int_equal(rate, 22050);
+}
+
+/* The wav written as the samples come is the file fface_speech_save_wav writes. */
+static void test_wav_writer(void **state)
+{
+    (void)state;
+    fface_apml_doc *doc = parse(multi);
+    fface_speech *mem = speak(doc, NULL), *st;
+    char whole[4096], streamed[4096];
+    fface_test_tmpfile("", 0, whole, sizeof whole);
+    fface_test_tmpfile("", 0, streamed, sizeof streamed);
+    fface_error err;
+    assert_int_equal(fface_speech_save_wav(mem, whole, &err), FFACE_OK);
+    fface_wav_writer *w;
+    /* the same samples in chunks of 1000 (the last one shorter) */
+    assert_int_equal(fface_wav_writer_open(streamed, 22050, &w, &err), FFACE_OK);
+    for (size_t i = 0; i < mem->nsamples; i += 1000) {
+        size_t k = mem->nsamples - i < 1000 ? mem->nsamples - i : 1000;
+        assert_int_equal(fface_wav_writer_sink(w, mem->samples + i, k, &err), FFACE_OK);
+    }
+    assert_int_equal(fface_wav_writer_write(w, NULL, 0, &err), FFACE_OK);
+    assert_int_equal(fface_wav_writer_close(w, &err), FFACE_OK);
+    char *a, *b;
+    long na, nb;
+    slurp(whole, &a, &na);
+    slurp(streamed, &b, &nb);
+    assert_int_equal(na, 44 + 2 * (long)mem->nsamples);
+    assert_int_equal(nb, na);
+    assert_memory_equal(a, b, (size_t)na);
+    free(a);
+    free(b);
+    /* a synthesis straight into the file: a wav of as many samples as the speech says */
+    assert_int_equal(fface_wav_writer_open(streamed, 22050, &w, &err), FFACE_OK);
+    assert_int_equal(fface_speech_synthesize_to(doc, NULL, fface_wav_writer_sink, w, &st, &err), FFACE_OK);
+    assert_int_equal(fface_wav_writer_close(w, &err), FFACE_OK);
+    SF_INFO info = {0};
+    SNDFILE *f = sf_open(streamed, SFM_READ, &info);
+    assert_non_null(f);
+    assert_int_equal(info.frames, (sf_count_t)st->nsamples);
+    sf_close(f);
+    unlink(whole);
+    unlink(streamed);
+    /* errors */
+    assert_int_equal(fface_wav_writer_open(NULL, 22050, &w, &err), FFACE_EINVAL);
+    assert_null(w);
+    assert_int_equal(fface_wav_writer_open(streamed, 0, &w, &err), FFACE_EINVAL);
+    assert_int_equal(fface_wav_writer_open("/nonexistent/dir/x.wav", 22050, &w, &err), FFACE_EIO);
+    assert_string_equal(err.file, "/nonexistent/dir/x.wav");
+    assert_int_equal(fface_wav_writer_write(NULL, NULL, 0, &err), FFACE_EINVAL);
+    assert_int_equal(fface_wav_writer_open(streamed, 22050, &w, &err), FFACE_OK);
+    assert_int_equal(fface_wav_writer_write(w, NULL, 3, &err), FFACE_EINVAL);
+    assert_int_equal(fface_wav_writer_close(w, &err), FFACE_OK);
+    unlink(streamed);
+    assert_int_equal(fface_wav_writer_close(NULL, &err), FFACE_OK);
+    /* speech without samples has nothing to save */
+    assert_int_equal(fface_speech_save_wav(st, streamed, &err), FFACE_EINVAL);
+    assert_int_equal(access(streamed, F_OK), -1);
+    fface_speech_free(st);
+    fface_speech_free(mem);
+    fface_apml_free(doc);
+}
+
+static void test_pad(void **state)
+{
+    (void)state;
+    fface_apml_doc *doc = theme("hello");
+    fface_speech *mem = speak(doc, NULL), *st;
+    collect c = {0};
+    fface_error err;
+    assert_int_equal(fface_speech_synthesize_to(doc, NULL, collect_sink, &c, &st, &err), FFACE_OK);
+    size_t before = c.n;
+    /* 3 s: 66150 samples, the zeros in memory or to the sink */
+    assert_int_equal(fface_speech_pad(mem, 3.0, NULL, NULL, &err), FFACE_OK);
+    assert_int_equal(mem->nsamples, 66150);
+    assert_close(mem->duration, 3.0, 0);
+    assert_int_equal(mem->samples[66149], 0);
+    assert_int_equal(fface_speech_pad(st, 3.0, collect_sink, &c, &err), FFACE_OK);
+    assert_int_equal(st->nsamples, 66150);
+    assert_int_equal(c.n, 66150);
+    for (size_t i = before; i < c.n; i++) assert_int_equal(c.x[i], 0);
+    /* shorter than the speech: nothing */
+    assert_int_equal(fface_speech_pad(st, 1.0, collect_sink, &c, &err), FFACE_OK);
+    assert_int_equal(c.n, 66150);
+    /* errors: no sink for speech without samples, bad durations, the sink's own */
+    assert_int_equal(fface_speech_pad(st, 4.0, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_speech_pad(st, -1.0, collect_sink, &c, &err), FFACE_EINVAL);
+    assert_int_equal(fface_speech_pad(NULL, 1.0, NULL, NULL, &err), FFACE_EINVAL);
+    c.fail_at = c.calls + 1;
+    c.set_message = 1;
+    assert_int_equal(fface_speech_pad(st, 4.0, collect_sink, &c, &err), FFACE_EIO);
+    assert_string_equal(err.message, "disk full");
+    free(c.x);
+    fface_speech_free(st);
+    fface_speech_free(mem);
+    fface_apml_free(doc);
+}
+
 static void test_shutdown(void **state)
 {
     (void)state;
@@ -497,6 +763,9 @@ int main(void)
         cmocka_unit_test(test_bad_options),    cmocka_unit_test(test_wav),
         cmocka_unit_test(test_no_words),       cmocka_unit_test(test_time_functions),
         cmocka_unit_test(test_marytts_example), cmocka_unit_test(test_punctuation_is_not_spoken),
+        cmocka_unit_test(test_synthesize_to), cmocka_unit_test(test_sink_fails),
+        cmocka_unit_test(test_sample_rate),  cmocka_unit_test(test_wav_writer),
+        cmocka_unit_test(test_pad),
         cmocka_unit_test(test_shutdown),   /* last: espeak-ng cannot start again after it */
     };
     return cmocka_run_group_tests(tests, NULL, teardown);

@@ -49,7 +49,7 @@ FFACE_API void fface_speech_opts_default(fface_speech_opts *opts);
  * (punctuation such as "!", or a word espeak-ng joins to the one before: "on the" is spoken as one)
  * gets the zero-length span at the end of the word before it. */
 typedef struct fface_speech {
-    int16_t *samples;        /* mono 16-bit PCM */
+    int16_t *samples;        /* mono 16-bit PCM; NULL when they went to a sink (fface_speech_synthesize_to) */
     size_t nsamples;
     int rate;                /* samples per second (espeak-ng's: 22050) */
     double duration;         /* nsamples / rate */
@@ -77,13 +77,58 @@ typedef struct fface_speech {
 FFACE_API int fface_speech_synthesize(const fface_apml_doc *doc, const fface_speech_opts *opts, fface_speech **out,
                             fface_error *err);
 
+/* Where fface_speech_synthesize_to sends the samples as they are made, in order: n > 0 samples at
+ * a time (the buffer is the sink's to read during the call only). ctx is the caller's. Return 0 to
+ * go on; any other status stops the synthesis, which then fails with that status (the sink fills
+ * err with its reason; a generic message is set when it does not). */
+typedef int (*fface_speech_sink)(void *ctx, const int16_t *samples, size_t n, fface_error *err);
+
+/* fface_speech_synthesize without keeping the samples: they go to sink (NULL: discarded, for the
+ * times alone) as espeak-ng makes them, the leading silence first and the trailing silence last,
+ * so memory does not grow with the speech's duration (a few bytes per phoneme; espeak-ng's own
+ * buffers). The speech, words, phonemes and accents are exactly fface_speech_synthesize's (the
+ * accents' loudness is computed from exact sums of squares taken as the samples pass), except
+ * that (*out)->samples is NULL; nsamples counts what the sink got. Errors: those of
+ * fface_speech_synthesize, and the sink's status. Not thread safe (see above). */
+FFACE_API int fface_speech_synthesize_to(const fface_apml_doc *doc, const fface_speech_opts *opts,
+                                         fface_speech_sink sink, void *ctx, fface_speech **out, fface_error *err);
+
+/* espeak-ng's sample rate into *rate (22050), initialising espeak-ng: what a wav writer opened
+ * before the synthesis needs. FFACE_EIO when espeak-ng cannot initialise. Not thread safe. */
+FFACE_API int fface_speech_sample_rate(int *rate, fface_error *err);
+
+/* Lengthen sp with silence to `duration` seconds, i.e. ceil(duration * rate - 1e-6) samples
+ * (nothing when it is already as long): with sink NULL the samples in memory grow (sp->samples
+ * must hold them), else the zeros go to sink (the speech of fface_speech_synthesize_to).
+ * nsamples and duration follow. FFACE_EINVAL (no speech, a duration < 0 or over 1e5 s, no sink
+ * for speech without samples), FFACE_ENOMEM, the sink's status. */
+FFACE_API int fface_speech_pad(fface_speech *sp, double duration, fface_speech_sink sink, void *ctx, fface_error *err);
+
 /* Free speech; NULL is a no-op. */
 FFACE_API void fface_speech_free(fface_speech *sp);
 
 /* Write the samples as a 16-bit PCM mono wav (libsndfile) to path, created or truncated. For an
  * all-or-nothing output the caller writes a temporary file and renames it (cli_out_reserve).
- * FFACE_EIO with libsndfile's message. */
+ * FFACE_EIO with libsndfile's message; FFACE_EINVAL for speech whose samples went to a sink. */
 FFACE_API int fface_speech_save_wav(const fface_speech *sp, const char *path, fface_error *err);
+
+/* A 16-bit PCM mono wav written as the samples come (libsndfile): the file the samples of
+ * fface_speech_synthesize_to go to, whatever the duration, byte for byte the file
+ * fface_speech_save_wav writes of the same samples. */
+typedef struct fface_wav_writer fface_wav_writer;
+
+/* Create or truncate path for a wav of rate samples per second. On success *out is the caller's,
+ * to close with fface_wav_writer_close. FFACE_EINVAL (NULL path, rate <= 0), FFACE_EIO with
+ * libsndfile's message, FFACE_ENOMEM. */
+FFACE_API int fface_wav_writer_open(const char *path, int rate, fface_wav_writer **out, fface_error *err);
+/* Append n samples (samples may be NULL when n is 0). FFACE_EINVAL (NULL writer or samples),
+ * FFACE_EIO with libsndfile's message (the file is then incomplete: remove it). */
+FFACE_API int fface_wav_writer_write(fface_wav_writer *w, const int16_t *samples, size_t n, fface_error *err);
+/* fface_wav_writer_write as a fface_speech_sink: writer is the fface_wav_writer. */
+FFACE_API int fface_wav_writer_sink(void *writer, const int16_t *samples, size_t n, fface_error *err);
+/* Finish the file (libsndfile writes the sizes in the header) and free the writer; NULL is a
+ * no-op returning 0. FFACE_EIO when closing fails; the writer is freed in every case. */
+FFACE_API int fface_wav_writer_close(fface_wav_writer *w, fface_error *err);
 
 /* The languages of espeak-ng's voices, sorted, unique, separated by ", " into buf (size n,
  * truncated with "..." when too small); *count (may be NULL) gets how many there are. FFACE_EIO when
