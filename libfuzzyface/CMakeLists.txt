@@ -91,7 +91,7 @@ if(FFACE_BUILD_ANIM)
   pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET GLOBAL sndfile)
   set(FFACE_ANIM_SOURCES anim/apml.c anim/apml_time.c anim/cf.c anim/consistency.c
       anim/affect.c anim/gaze.c anim/head.c anim/keyframes.c anim/lips.c anim/plan.c anim/speech.c
-      anim/anim_xml.c anim/fml.c anim/fml_time.c anim/bml.c anim/bml_realise.c anim/bml_write.c)
+      anim/anim_xml.c anim/fml.c anim/fml_time.c anim/bml.c anim/bml_realise.c anim/bml_write.c anim/stream.c)
   list(TRANSFORM FFACE_ANIM_SOURCES PREPEND ${FFACE_SRC}/)
   add_library(fuzzyface-anim STATIC ${FFACE_ANIM_SOURCES})
   set_target_properties(fuzzyface-anim PROPERTIES C_VISIBILITY_PRESET hidden)

@@ -16,6 +16,7 @@
 #include "fuzzyface/anim/lips.h"
 #include "fuzzyface/anim/plan.h"
 #include "fuzzyface/anim/speech.h"
+#include "fuzzyface/anim/stream.h"
 
 const char fface_usage_animate[] =
     "Usage: fuzzyface animate INPUT -o OUT.fap [--wav OUT.wav] [--timeline FILE.json] [--bml OUT.bml]\n"
@@ -183,7 +184,9 @@ static int check_outputs(const args *a)
     return CLI_OK;
 }
 
-/* Everything a run holds, freed in one place. */
+/* Everything a run holds, freed in one place. Only sparse data is held (words, phonemes, keys,
+ * intervals): the samples go to the wav as espeak-ng makes them and the frames to the .fap a
+ * window at a time, so memory does not grow with the speech's duration (docs/animate.md). */
 typedef struct run {
     cx_session cx;
     animate_format format;
@@ -196,14 +199,14 @@ typedef struct run {
     fface_speech *speech;
     fface_cf_list cfs;
     fface_plan *plan;
-    fface_fap_anim *anim, *mouth;
     fface_lips *lips;
+    cli_out fap, wav, tl, bmlout;    /* the outputs' temporaries, opened before the synthesis */
+    fface_wav_writer *wavw;          /* --wav: the samples' way to wav.tmp */
 } run;
 
 static void run_free(run *r)
 {
-    fface_fap_anim_free(r->mouth);
-    fface_fap_anim_free(r->anim);
+    fface_wav_writer_close(r->wavw, NULL);
     fface_lips_free(r->lips);
     fface_plan_free(r->plan);
     fface_cf_list_clear(&r->cfs);
@@ -238,15 +241,52 @@ static int read_input(const args *a, run *r, fface_error *err)
     return rc;
 }
 
-/* Input -> speech -> timed functions (a BML block: its behaviours resolved and realised). */
-static int read_and_speak(const args *a, run *r, fface_error *err)
+/* Samples the run does not keep (no --wav). */
+static int discard(void *ctx, const int16_t *samples, size_t n, fface_error *err)
 {
-    int rc = read_input(a, r, err);
+    (void)ctx, (void)samples, (void)n, (void)err;
+    return FFACE_OK;
+}
+
+/* The outputs, each to its temporary file (every target checked when it is opened: a folder or a
+ * file that cannot be replaced fails before anything is written); the wav's writer on its
+ * temporary, for the samples as they are made. */
+static int open_outputs(const args *a, run *r)
+{
+    int rate = 0;
+    fface_error e, *err = &e;
+    fface_error_clear(err);
+    int rc = cli_out_open(&r->fap, a->output);
+    if (!rc && a->wav) rc = cli_out_reserve(&r->wav, a->wav);
+    if (!rc && a->timeline) rc = cli_out_open(&r->tl, a->timeline);
+    if (!rc && a->bml) rc = cli_out_open(&r->bmlout, a->bml);
+    if (rc) return rc;
+    if (a->wav && (fface_speech_sample_rate(&rate, err) || fface_wav_writer_open(r->wav.tmp, rate, &r->wavw, err)))
+        return cli_report(err);
+    return CLI_OK;
+}
+
+static void abort_outputs(run *r)
+{
+    fface_wav_writer_close(r->wavw, NULL);
+    r->wavw = NULL;
+    cli_out_abort(&r->fap);
+    cli_out_abort(&r->wav);
+    cli_out_abort(&r->tl);
+    cli_out_abort(&r->bmlout);
+}
+
+/* Speech (its samples straight to the wav) -> timed functions (a BML block: its behaviours
+ * resolved and realised). */
+static int speak(const args *a, run *r, fface_error *err)
+{
+    int rc = FFACE_OK;
     fface_speech_opts so;
     fface_speech_opts_default(&so);
     so.voice = a->voice;
     so.wpm = (int)a->wpm;
-    if (!rc) rc = fface_speech_synthesize(r->words, &so, &r->speech, err);
+    fface_speech_sink sink = r->wavw ? fface_wav_writer_sink : discard;
+    if (!rc) rc = fface_speech_synthesize_to(r->words, &so, sink, r->wavw, &r->speech, err);
     if (rc) return rc;
     if (r->format == ANIMATE_FML) return fface_fml_time(r->fml, r->speech, &a->expr, &r->cfs, err);
     if (r->format == ANIMATE_APML) return fface_speech_time(r->doc, r->speech, &a->expr, &r->cfs, err);
@@ -259,14 +299,14 @@ static int read_and_speak(const args *a, run *r, fface_error *err)
     bo.aus = r->aus;
     rc = fface_bml_realise(r->bml, r->speech, &bo, &r->realised, err);
     animate_warn_bml(r->bml);
-    if (!rc) rc = fface_bml_pad_speech(r->speech, r->realised->duration, err);
+    if (!rc) rc = fface_speech_pad(r->speech, r->realised->duration, sink, r->wavw, err);
     /* the functions the speech itself makes, for the timeline (the planners do not run) */
     if (!rc) rc = fface_speech_time(r->bml->speech, r->speech, &a->expr, &r->cfs, err);
     return rc;
 }
 
-/* Behaviour plan sampled into frames, then the lips mixed in on the mouth. */
-static int plan_and_sample(const args *a, run *r, fface_error *err)
+/* The behaviour plan (a BML block is realised already); the lips' table. */
+static int plan(const args *a, run *r, fface_error *err)
 {
     fface_plan_opts po;
     fface_plan_opts_default(&po);
@@ -280,49 +320,37 @@ static int plan_and_sample(const args *a, run *r, fface_error *err)
     po.gaze = a->gaze;
     po.face = a->face;
     po.consistency = a->head && a->gaze;
-    int rc = FFACE_OK;
-    long nframes;
-    if (r->format == ANIMATE_BML) {
-        nframes = r->realised->nframes;
-    } else {
-        rc = fface_plan_compute(&r->cfs, &po, &r->plan, err);
-        nframes = rc ? 0 : r->plan->nframes;
-    }
+    int rc = r->format == ANIMATE_BML ? FFACE_OK : fface_plan_compute(&r->cfs, &po, &r->plan, err);
     if (rc && !err->file[0] && err->line > 0)   /* an affect's error: its APML line, in our file */
         snprintf(err->file, sizeof err->file, "%s", a->input);
-    if (rc) return rc;
-    /* The .fap header names the animation: the input's file name, without its folders. */
-    const char *slash = strrchr(a->input, '/');
-    r->anim = fface_fap_anim_alloc(slash ? slash + 1 : a->input, a->fps, nframes);
-    if (!r->anim) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    rc = r->plan ? fface_plan_sample(r->plan, r->anim, err) : fface_bml_sample(r->realised, r->anim, err);
-    if (rc || !a->lips) return rc;
-    rc = fface_lips_load(NULL, &r->lips, err);
-    if (!rc && !(r->mouth = fface_fap_anim_alloc(NULL, a->fps, nframes)))
-        rc = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    if (!rc) rc = fface_lips_apply(r->lips, r->speech->phonemes, r->speech->nphonemes, r->mouth, err);
-    if (!rc) rc = fface_plan_mix_lips_anim(r->anim, r->mouth, err);
+    if (!rc && a->lips) rc = fface_lips_load(NULL, &r->lips, err);
     return rc;
 }
 
-/* The outputs, each to its temporary file (every target checked when it is opened: a folder or a
- * file that cannot be replaced fails before anything is written); renamed together at the end,
- * once all are written, with no interruption between the renames (cli_out_commit_all). */
-static int write_outputs(const args *a, const run *r)
+/* The frames sampled and the lips mixed in on the mouth a window at a time, written to the .fap
+ * as they are made; the header names the animation: the input's file name, without its folders. */
+static int write_fap(const args *a, const run *r)
 {
-    cli_out fap = {0}, wav = {0}, tl = {0}, bml = {0};
+    fface_anim_source src = {.plan = r->plan, .realised = r->plan ? NULL : r->realised, .lips = r->lips,
+                             .phonemes = r->speech->phonemes, .nphonemes = r->speech->nphonemes};
+    const char *slash = strrchr(a->input, '/');
     fface_error err;
     fface_error_clear(&err);
-    int rc = cli_out_open(&fap, a->output);
-    if (!rc && a->wav) rc = cli_out_reserve(&wav, a->wav);
-    if (!rc && a->timeline) rc = cli_out_open(&tl, a->timeline);
-    if (!rc && a->bml) rc = cli_out_open(&bml, a->bml);
-    if (!rc && fface_fap_anim_write(r->anim, fap.fp, &err)) rc = cli_report(&err);
-    if (!rc && a->wav && fface_speech_save_wav(r->speech, wav.tmp, &err)) rc = cli_report(&err);
+    return fface_anim_write_fap(&src, slash ? slash + 1 : a->input, 0, r->fap.fp, &err) ? cli_report(&err) : CLI_OK;
+}
+
+/* The .fap, the timeline and the BML written to their temporaries, the wav finished; all renamed
+ * together at the end, once all are written, with no interruption between the renames
+ * (cli_out_commit_all). On a failure every temporary is removed. */
+static int write_outputs(const args *a, run *r)
+{
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = write_fap(a, r);
+    long frames = r->plan ? r->plan->nframes : r->realised->nframes;
     if (!rc && a->timeline) {
         animate_timeline tlin = {.input = a->input, .doc = r->words, .speech = r->speech, .cfs = &r->cfs,
-                                 .plan = r->plan, .fps = a->fps, .seed = (unsigned long)a->seed,
-                                 .frames = r->anim->nframes};
+                                 .plan = r->plan, .fps = a->fps, .seed = (unsigned long)a->seed, .frames = frames};
         if (r->fml) {
             tlin.extra_key = "fml";
             tlin.extra = animate_fml_json(r->fml, &r->cx);
@@ -330,23 +358,22 @@ static int write_outputs(const args *a, const run *r)
             tlin.extra_key = "bml";
             tlin.extra = animate_bml_json(r->bml, r->realised);
         }
-        if (animate_timeline_write(tl.fp, &tlin)) {
+        if (animate_timeline_write(r->tl.fp, &tlin)) {
             cli_error("%s: cannot write the timeline", a->timeline);
             rc = CLI_FAIL;
         }
     }
     if (!rc && a->bml &&
-        animate_write_bml(bml.fp, r->bml && r->bml->id[0] ? r->bml->id : NULL, r->words,
+        animate_write_bml(r->bmlout.fp, r->bml && r->bml->id[0] ? r->bml->id : NULL, r->words,
                           r->realised ? r->realised->duration : r->plan->duration, r->plan, r->bml, r->realised,
                           &r->cx, r->aus))
         rc = CLI_FAIL;
-    cli_out *const all[] = {&fap, &wav, &tl, &bml};
-    if (!rc)
-        return cli_out_commit_all(all, 4);
-    cli_out_abort(&fap);
-    cli_out_abort(&wav);
-    cli_out_abort(&tl);
-    cli_out_abort(&bml);
+    fface_wav_writer *w = r->wavw;
+    r->wavw = NULL;
+    if (fface_wav_writer_close(w, &err) && !rc) rc = cli_report(&err);
+    cli_out *const all[] = {&r->fap, &r->wav, &r->tl, &r->bmlout};
+    if (!rc) return cli_out_commit_all(all, 4);
+    abort_outputs(r);
     return rc;
 }
 
@@ -389,8 +416,16 @@ int fface_cmd_animate(int argc, char **argv)
         run_free(&r);
         return CLI_FAIL;
     }
-    rc = read_and_speak(&a, &r, &err);
-    if (!rc) rc = plan_and_sample(&a, &r, &err);
+    /* the input read and checked first, then the outputs opened, then the work */
+    rc = read_input(&a, &r, &err);
+    if (!rc && open_outputs(&a, &r)) {   /* reported */
+        abort_outputs(&r);
+        run_free(&r);
+        fface_speech_shutdown();
+        return CLI_FAIL;
+    }
+    if (!rc) rc = speak(&a, &r, &err);
+    if (!rc) rc = plan(&a, &r, &err);
     if (rc && a.format == ANIMATE_AUTO && err.code == FFACE_ESCHEMA && strstr(err.message, "the root element is <")) {
         cli_report(&err);
         cli_error("animate reads APML (<apml>), FML-APML (<fml-apml>) and BML 1.0 (<bml>)");
@@ -398,6 +433,7 @@ int fface_cmd_animate(int argc, char **argv)
     } else {
         rc = rc ? cli_report(&err) : write_outputs(&a, &r);
     }
+    if (rc) abort_outputs(&r);
     run_free(&r);
     fface_speech_shutdown();   /* espeak-ng's buffers and voices, so leak checkers see only ours */
     return rc;

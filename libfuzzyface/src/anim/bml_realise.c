@@ -876,6 +876,49 @@ static void set(fface_fap_frame *f, int fap, double v)
     f->active[fap] = 1;
 }
 
+/* One frame at time t: the head and face tracks summed, the eyes. */
+static void sample_frame(const fface_bml_realised *r, size_t *cursor, double t, fface_fap_frame *f)
+{
+    double v[DIM], head[3] = {0, 0, 0}, face[DIM] = {0}, pos[DIM] = {0}, neg[DIM] = {0};
+    for (size_t i = 0; i < r->ntracks; i++) {
+        fface_keytrack_eval(r->tracks[i], t, &cursor[i], v);
+        size_t dim = r->track_is_face[i] ? DIM : 3;
+        double *sum = r->track_is_face[i] ? face : head;
+        for (size_t c = 0; r->track_is_face[i] == 2 && c < dim; c++) {   /* the AU rule */
+            pos[c] = fmax(pos[c], v[c]);
+            neg[c] = fmin(neg[c], v[c]);
+        }
+        for (size_t c = 0; r->track_is_face[i] != 2 && c < dim; c++) sum[c] += v[c];
+    }
+    for (size_t c = 0; c < DIM; c++) face[c] += pos[c] + neg[c];
+    set(f, 48, head[0]);
+    set(f, 49, head[1]);
+    set(f, 50, head[2]);
+    const fface_bml_behaviour *g = NULL;
+    for (size_t i = 0; i < r->ngaze; i++)
+        if (r->gaze[i]->t[FFACE_BML_START] <= t && t < r->gaze[i]->t[FFACE_BML_END]) g = r->gaze[i];
+    double yaw = g ? g->yaw : -head[1], pitch = g ? g->pitch : -head[0];
+    set(f, 23, yaw);
+    set(f, 24, yaw);
+    set(f, 25, pitch);
+    set(f, 26, pitch);
+    for (int k = 1; k < DIM; k++)
+        if (r->used[k]) set(f, k, face[k]);
+}
+
+int fface_bml_sample_frames(const fface_bml_realised *r, size_t *cursors, fface_fap_frame *frames, size_t n,
+                            fface_error *err)
+{
+    if (!r || (r->ntracks && !cursors) || (n && !frames))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "bml sample: no realisation, cursors or frames");
+    for (size_t i = 0; i < n; i++)
+        if (frames[i].number < 0 || frames[i].number >= r->nframes)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "bml sample: frame %ld is not in 0..%ld",
+                                   frames[i].number, r->nframes - 1);
+    for (size_t i = 0; i < n; i++) sample_frame(r, cursors, (double)frames[i].number / r->fps, &frames[i]);
+    return FFACE_OK;
+}
+
 int fface_bml_sample(const fface_bml_realised *r, fface_fap_anim *anim, fface_error *err)
 {
     if (!r || !anim || anim->nframes != r->nframes || anim->header.fps != r->fps)
@@ -883,35 +926,7 @@ int fface_bml_sample(const fface_bml_realised *r, fface_fap_anim *anim, fface_er
                                r ? r->nframes : 0, r ? r->fps : 0);
     size_t *cursor = calloc(r->ntracks ? r->ntracks : 1, sizeof *cursor);
     if (!cursor) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    double v[DIM];
-    for (long n = 0; n < anim->nframes; n++) {
-        fface_fap_frame *f = &anim->frames[n];
-        double t = (double)n / r->fps, head[3] = {0, 0, 0}, face[DIM] = {0}, pos[DIM] = {0}, neg[DIM] = {0};
-        for (size_t i = 0; i < r->ntracks; i++) {
-            fface_keytrack_eval(r->tracks[i], t, &cursor[i], v);
-            size_t dim = r->track_is_face[i] ? DIM : 3;
-            double *sum = r->track_is_face[i] ? face : head;
-            for (size_t c = 0; r->track_is_face[i] == 2 && c < dim; c++) {   /* the AU rule */
-                pos[c] = fmax(pos[c], v[c]);
-                neg[c] = fmin(neg[c], v[c]);
-            }
-            for (size_t c = 0; r->track_is_face[i] != 2 && c < dim; c++) sum[c] += v[c];
-        }
-        for (size_t c = 0; c < DIM; c++) face[c] += pos[c] + neg[c];
-        set(f, 48, head[0]);
-        set(f, 49, head[1]);
-        set(f, 50, head[2]);
-        const fface_bml_behaviour *g = NULL;
-        for (size_t i = 0; i < r->ngaze; i++)
-            if (r->gaze[i]->t[FFACE_BML_START] <= t && t < r->gaze[i]->t[FFACE_BML_END]) g = r->gaze[i];
-        double yaw = g ? g->yaw : -head[1], pitch = g ? g->pitch : -head[0];
-        set(f, 23, yaw);
-        set(f, 24, yaw);
-        set(f, 25, pitch);
-        set(f, 26, pitch);
-        for (int k = 1; k < DIM; k++)
-            if (r->used[k]) set(f, k, face[k]);
-    }
+    for (long n = 0; n < anim->nframes; n++) sample_frame(r, cursor, (double)n / r->fps, &anim->frames[n]);
     free(cursor);
     return FFACE_OK;
 }

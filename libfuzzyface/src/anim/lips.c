@@ -323,39 +323,88 @@ static void blend(const fface_lips *l, const target *tg, size_t lo, size_t hi, d
     for (int j = 0; j < l->nfaps; j++) v[j] /= w;
 }
 
-int fface_lips_apply(const fface_lips *lips, const fface_phoneme *ph, size_t n, fface_fap_anim *anim,
-                     fface_error *err)
+struct fface_lips_track {
+    const fface_lips *lips;
+    target *tg;        /* the visemes' targets, by time */
+    size_t m;
+    double reach;      /* FFACE_LIPS_CUTOFF times the table's largest tau */
+};
+
+int fface_lips_track_alloc(const fface_lips *lips, const fface_phoneme *ph, size_t n, fface_lips_track **out,
+                           fface_error *err)
 {
+    *out = NULL;
+    if (!lips || (n && !ph)) return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "lips: no table or phonemes");
     int rc = check_phonemes(ph, n, err);
     if (rc) return rc;
-    target *tg = malloc((n ? n : 1) * sizeof *tg);
-    if (!tg) return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
-    size_t m = 0;
+    fface_lips_track *tr = calloc(1, sizeof *tr);
+    if (!tr || !(tr->tg = malloc((n ? n : 1) * sizeof *tr->tg))) {
+        free(tr);
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    }
+    tr->lips = lips;
     for (size_t i = 0; i < n; i++) {
         int v = fface_lips_viseme(lips, ph[i].name);
         if (v >= 0)
-            tg[m++] = (target){.time = (ph[i].start + ph[i].end) / 2, .dominance = lips->dominance[v],
-                               .tau = lips->tau[v], .viseme = v};
+            tr->tg[tr->m++] = (target){.time = (ph[i].start + ph[i].end) / 2, .dominance = lips->dominance[v],
+                                       .tau = lips->tau[v], .viseme = v};
     }
     /* Overlapping phonemes may put centres out of order; the window below needs them sorted. */
-    qsort(tg, m, sizeof *tg, cmp_target);
+    qsort(tr->tg, tr->m, sizeof *tr->tg, cmp_target);
     double tau_max = 0;
     for (int k = 0; k < FFACE_LIPS_NVISEMES; k++) tau_max = fmax(tau_max, lips->tau[k]);
-    double reach = FFACE_LIPS_CUTOFF * tau_max, fps = anim->header.fps;
-    size_t lo = 0, hi = 0;
-    for (long f = 0; f < anim->nframes; f++) {
-        fface_fap_frame *fr = &anim->frames[f];
-        double t = (double)fr->number / fps, v[FFACE_NFAPS];
-        while (lo < m && tg[lo].time < t - reach) lo++;
-        if (hi < lo) hi = lo;
-        while (hi < m && tg[hi].time <= t + reach) hi++;
-        blend(lips, tg, lo, hi, t, v);
-        for (int j = 0; j < lips->nfaps; j++) {
-            int fap = lips->fap[j];
-            fr->value[fap] = (fr->active[fap] ? fr->value[fap] : 0) + v[j];
-            fr->active[fap] = 1;
-        }
+    tr->reach = FFACE_LIPS_CUTOFF * tau_max;
+    *out = tr;
+    return FFACE_OK;
+}
+
+void fface_lips_track_free(fface_lips_track *track)
+{
+    if (!track) return;
+    free(track->tg);
+    free(track);
+}
+
+/* The blend at the time of frame fr added to it; the window [lo, hi) of targets moves forward. */
+static void apply_frame(const fface_lips_track *tr, fface_lips_cursor *c, double fps, fface_fap_frame *fr)
+{
+    const fface_lips *lips = tr->lips;
+    double t = (double)fr->number / fps, v[FFACE_NFAPS];
+    while (c->lo < tr->m && tr->tg[c->lo].time < t - tr->reach) c->lo++;
+    if (c->hi < c->lo) c->hi = c->lo;
+    while (c->hi < tr->m && tr->tg[c->hi].time <= t + tr->reach) c->hi++;
+    blend(lips, tr->tg, c->lo, c->hi, t, v);
+    for (int j = 0; j < lips->nfaps; j++) {
+        int fap = lips->fap[j];
+        fr->value[fap] = (fr->active[fap] ? fr->value[fap] : 0) + v[j];
+        fr->active[fap] = 1;
     }
-    free(tg);
+}
+
+int fface_lips_track_apply(const fface_lips_track *track, fface_lips_cursor *cursor, double fps,
+                           fface_fap_frame *frames, size_t n, fface_error *err)
+{
+    if (!track || !cursor || (n && !frames) || !(fps > 0) || !isfinite(fps))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "lips: no track, cursor or frames, or a bad fps");
+    for (size_t i = 0; i < n; i++) {
+        long prev = i ? frames[i - 1].number : cursor->last;
+        if (frames[i].number < 0 || frames[i].number < prev)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "lips: frame %ld comes after frame %ld",
+                                   frames[i].number, prev);
+    }
+    for (size_t i = 0; i < n; i++) apply_frame(track, cursor, fps, &frames[i]);
+    if (n) cursor->last = frames[n - 1].number;
+    return FFACE_OK;
+}
+
+int fface_lips_apply(const fface_lips *lips, const fface_phoneme *ph, size_t n, fface_fap_anim *anim,
+                     fface_error *err)
+{
+    fface_lips_track *tr;
+    int rc = fface_lips_track_alloc(lips, ph, n, &tr, err);
+    if (rc) return rc;
+    fface_lips_cursor c = {0, 0, 0};
+    for (long f = 0; f < anim->nframes; f++) apply_frame(tr, &c, anim->header.fps, &anim->frames[f]);
+    fface_lips_track_free(tr);
     return FFACE_OK;
 }

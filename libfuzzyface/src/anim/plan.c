@@ -147,39 +147,56 @@ static void set(fface_fap_frame *f, int fap, double v)
     f->active[fap] = 1;
 }
 
+/* One frame at time t: the head, the eyes, the face. */
+static void sample_frame(const fface_plan *plan, fface_plan_cursor *cur, double t, fface_fap_frame *f)
+{
+    double face[FFACE_NFAPS + 1], head[3] = {0, 0, 0};
+    if (plan->head) {
+        fface_keytrack_eval(plan->head->track, t, &cur->head, head);
+        set(f, 48, head[0]);
+        set(f, 49, head[1]);
+        set(f, 50, head[2]);
+    }
+    long g = plan->gaze ? fface_gaze_plan_find(plan->gaze, t, &cur->gaze) : -1;
+    if (g >= 0) {
+        const fface_gaze_interval *iv = &plan->gaze->iv[g];
+        int at = iv->state == FFACE_GAZE_LOOKAT;
+        double yaw = at ? -head[1] : iv->yaw, pitch = at ? -head[0] : iv->pitch;
+        set(f, 23, yaw);
+        set(f, 24, yaw);
+        set(f, 25, pitch);
+        set(f, 26, pitch);
+    }
+    if (plan->face) {
+        fface_keytrack_eval(plan->face->track, t, &cur->face, face);
+        for (int k = 1; k <= FFACE_NFAPS; k++)
+            if (plan->face->used[k])
+                set(f, k, face[k]);
+    }
+}
+
+int fface_plan_sample_frames(const fface_plan *plan, fface_plan_cursor *cursor, fface_fap_frame *frames, size_t n,
+                             fface_error *err)
+{
+    if (!plan || !cursor || (n && !frames))
+        return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "plan sample: no plan, cursor or frames");
+    for (size_t i = 0; i < n; i++)
+        if (frames[i].number < 0 || frames[i].number >= plan->nframes)
+            return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "plan sample: frame %ld is not in 0..%ld",
+                                   frames[i].number, plan->nframes - 1);
+    for (size_t i = 0; i < n; i++)
+        sample_frame(plan, cursor, (double)frames[i].number / plan->fps, &frames[i]);
+    return FFACE_OK;
+}
+
 int fface_plan_sample(const fface_plan *plan, fface_fap_anim *anim, fface_error *err)
 {
     if (!plan || !anim || anim->nframes != plan->nframes || anim->header.fps != plan->fps)
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "plan sample: the animation must have %ld frames at %g fps",
                                plan ? plan->nframes : 0, plan ? plan->fps : 0);
-    size_t hc = 0, gc = 0, fc = 0;
-    double face[FFACE_NFAPS + 1];
-    for (long n = 0; n < anim->nframes; n++) {
-        fface_fap_frame *f = &anim->frames[n];
-        double t = (double)n / plan->fps, head[3] = {0, 0, 0};
-        if (plan->head) {
-            fface_keytrack_eval(plan->head->track, t, &hc, head);
-            set(f, 48, head[0]);
-            set(f, 49, head[1]);
-            set(f, 50, head[2]);
-        }
-        long g = plan->gaze ? fface_gaze_plan_find(plan->gaze, t, &gc) : -1;
-        if (g >= 0) {
-            const fface_gaze_interval *iv = &plan->gaze->iv[g];
-            int at = iv->state == FFACE_GAZE_LOOKAT;
-            double yaw = at ? -head[1] : iv->yaw, pitch = at ? -head[0] : iv->pitch;
-            set(f, 23, yaw);
-            set(f, 24, yaw);
-            set(f, 25, pitch);
-            set(f, 26, pitch);
-        }
-        if (plan->face) {
-            fface_keytrack_eval(plan->face->track, t, &fc, face);
-            for (int k = 1; k <= FFACE_NFAPS; k++)
-                if (plan->face->used[k])
-                    set(f, k, face[k]);
-        }
-    }
+    fface_plan_cursor cur = {0, 0, 0};
+    for (long n = 0; n < anim->nframes; n++)
+        sample_frame(plan, &cur, (double)n / plan->fps, &anim->frames[n]);
     return FFACE_OK;
 }
 

@@ -747,6 +747,48 @@ static void test_params_and_pad(void **state)
     assert_null(fface_bml_sync_name(FFACE_BML_HEAD, 99));
 }
 
+/* Windows sampled in turn with one cursor array are fface_bml_sample, exactly. */
+static void test_sample_frames(void **state)
+{
+    (void)state;
+    fface_library *lib = library();
+    fface_bml_doc *doc = read_ok(BLOCK "<head id=\"h\" lexeme=\"NOD\" amount=\"0.5\" repetition=\"2\" start=\"1\" end=\"2.3\"/>"
+                                       "<gaze id=\"g\" target=\"camera\" offsetDirection=\"LEFT\" offsetAngle=\"10\" "
+                                       "start=\"0.2\" end=\"0.6\"/>"
+                                       "<faceLexeme id=\"l\" lexeme=\"joy\" amount=\"0.5\" start=\"0.5\" end=\"2.5\"/></bml>");
+    fface_bml_realised *r = realise_ok(doc, lib, 40);
+    fface_fap_anim *whole = sample(r);
+    assert_int_equal(whole->nframes, r->nframes);
+    assert_true(r->ntracks >= 2 && r->nframes >= 100);
+    fface_error err;
+    size_t *cur = calloc(r->ntracks, sizeof *cur);
+    fface_fap_frame w[9];
+    for (long first = 0; first < r->nframes; first += 9) {
+        size_t n = r->nframes - first < 9 ? (size_t)(r->nframes - first) : 9;
+        for (size_t i = 0; i < n; i++) {
+            fface_fap_frame_clear(&w[i]);
+            w[i].number = first + (long)i;
+        }
+        assert_int_equal(fface_bml_sample_frames(r, cur, w, n, &err), FFACE_OK);
+        for (size_t i = 0; i < n; i++) assert_true(fface_fap_frame_equal(&w[i], &whole->frames[first + (long)i]));
+    }
+    assert_true(whole->frames[60].active[48] && whole->frames[60].value[48] != 0);   /* the nod at 1.5 s */
+    /* errors: a frame past the end (nothing written), NULLs */
+    fface_fap_frame_clear(&w[0]);
+    fface_fap_frame_clear(&w[1]);
+    w[1].number = r->nframes;
+    assert_int_equal(fface_bml_sample_frames(r, cur, w, 2, &err), FFACE_EINVAL);
+    assert_false(w[0].active[48]);
+    assert_int_equal(fface_bml_sample_frames(NULL, cur, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_bml_sample_frames(r, NULL, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_bml_sample_frames(r, cur, NULL, 1, &err), FFACE_EINVAL);
+    free(cur);
+    fface_fap_anim_free(whole);
+    fface_bml_realised_free(r);
+    fface_bml_free(doc);
+    fface_library_free(lib);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -754,7 +796,7 @@ int main(void)
         cmocka_unit_test(test_face_and_refs), cmocka_unit_test(test_round_trip), cmocka_unit_test(test_read_errors),
         cmocka_unit_test(test_sync_errors),   cmocka_unit_test(test_params_and_pad), cmocka_unit_test(test_aus_layer),
         cmocka_unit_test(test_aus_errors),    cmocka_unit_test(test_core_lexemes), cmocka_unit_test(test_write_facs),
-        cmocka_unit_test(test_facs_round_trip),
+        cmocka_unit_test(test_facs_round_trip), cmocka_unit_test(test_sample_frames),
     };
     return cmocka_run_group_tests_name("anim_bml", tests, NULL, NULL);
 }

@@ -6,6 +6,7 @@
 #include "testutil.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "anim_cf_helpers.h"
@@ -315,6 +316,60 @@ static void test_mix_lips(void **state)
     fface_fap_anim_free(c);
 }
 
+/* Windows of every size, sampled in turn with one cursor, are the whole sampling, exactly; a
+ * window on its own with a fresh cursor too. */
+static void test_sample_frames(void **state)
+{
+    fixture *fx = *state;
+    fface_cf_list l = document();
+    fface_plan_opts o;
+    opts_of(fx, &o);
+    fface_plan *p;
+    fface_fap_anim *whole = sample(&l, &o, &p);
+    assert_int_equal(whole->nframes, 183);   /* ceil(7.3 * 25) */
+    fface_error err;
+    const size_t windows[] = {1, 7, 50, 183, 400};
+    fface_fap_frame *w = calloc(400, sizeof *w);
+    for (size_t k = 0; k < sizeof windows / sizeof *windows; k++) {
+        fface_plan_cursor cur = {0, 0, 0};
+        for (long first = 0; first < whole->nframes; first += (long)windows[k]) {
+            size_t n = (size_t)(whole->nframes - first) < windows[k] ? (size_t)(whole->nframes - first) : windows[k];
+            for (size_t i = 0; i < n; i++) {
+                fface_fap_frame_clear(&w[i]);
+                w[i].number = first + (long)i;
+            }
+            assert_int_equal(fface_plan_sample_frames(p, &cur, w, n, &err), FFACE_OK);
+            for (size_t i = 0; i < n; i++) assert_true(fface_fap_frame_equal(&w[i], &whole->frames[first + (long)i]));
+        }
+    }
+    /* frames 120..129 alone, a fresh cursor: the same */
+    fface_plan_cursor fresh = {0, 0, 0};
+    for (size_t i = 0; i < 10; i++) {
+        fface_fap_frame_clear(&w[i]);
+        w[i].number = 120 + (long)i;
+    }
+    assert_int_equal(fface_plan_sample_frames(p, &fresh, w, 10, &err), FFACE_OK);
+    for (size_t i = 0; i < 10; i++) assert_true(fface_fap_frame_equal(&w[i], &whole->frames[120 + i]));
+    assert_true(w[0].active[48] && w[0].active[23] && !w[0].active[3]);
+    /* errors: a frame outside the plan (nothing written), NULL arguments; 0 frames is fine */
+    fface_fap_frame_clear(&w[0]);
+    fface_fap_frame_clear(&w[1]);
+    w[0].number = 5;
+    w[1].number = 183;
+    assert_int_equal(fface_plan_sample_frames(p, &fresh, w, 2, &err), FFACE_EINVAL);
+    assert_false(w[0].active[48]);
+    w[1].number = -1;
+    assert_int_equal(fface_plan_sample_frames(p, &fresh, w, 2, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_sample_frames(NULL, &fresh, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_sample_frames(p, NULL, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_sample_frames(p, &fresh, NULL, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_sample_frames(p, &fresh, NULL, 0, &err), FFACE_OK);
+    free(w);
+    fface_fap_anim_free(whole);
+    fface_plan_free(p);
+    fface_cf_list_clear(&l);
+}
+
 static void test_errors(void **state)
 {
     fixture *fx = *state;
@@ -365,6 +420,7 @@ int main(void)
         cmocka_unit_test(test_frames_and_faps),  cmocka_unit_test(test_seed),
         cmocka_unit_test(test_head_gaze_valid),  cmocka_unit_test(test_switches_and_expressivity),
         cmocka_unit_test(test_mix_lips),         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_sample_frames),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }

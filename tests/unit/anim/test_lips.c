@@ -254,6 +254,69 @@ static void test_ama(void **state)
     fface_lips_free(l);
 }
 
+/* The track applied a window at a time is fface_lips_apply, exactly, whatever the windows. */
+static void test_track_windows(void **state)
+{
+    (void)state;
+    fface_lips *l = bundled();
+    fface_phoneme s[] = {ph("_", 0, 0.3),   ph("ɑː", 0.3, 0.5), ph("m", 0.5, 0.58),
+                         ph("ɑː", 0.58, 0.78), ph("p", 0.78, 0.85), ph("iː", 0.85, 1.0), ph("_", 1.0, 1.2)};
+    fface_fap_anim *whole = fface_fap_anim_alloc("w", 100, 120);
+    fface_error err;
+    assert_int_equal(fface_lips_apply(l, s, 7, whole, &err), FFACE_OK);
+    fface_lips_track *tr;
+    assert_int_equal(fface_lips_track_alloc(l, s, 7, &tr, &err), FFACE_OK);
+    const size_t windows[] = {1, 13, 120, 500};
+    fface_fap_frame w[500];
+    for (size_t k = 0; k < 4; k++) {
+        fface_lips_cursor c = {0, 0, 0};
+        for (long first = 0; first < 120; first += (long)windows[k]) {
+            size_t n = (size_t)(120 - first) < windows[k] ? (size_t)(120 - first) : windows[k];
+            for (size_t i = 0; i < n; i++) {
+                fface_fap_frame_clear(&w[i]);
+                w[i].number = first + (long)i;
+            }
+            assert_int_equal(fface_lips_track_apply(tr, &c, 100, w, n, &err), FFACE_OK);
+            for (size_t i = 0; i < n; i++) assert_true(fface_fap_frame_equal(&w[i], &whole->frames[first + (long)i]));
+        }
+        assert_int_equal(c.last, 119);
+    }
+    assert_close(whole->frames[54].value[3], w[54].value[3], 0);
+    /* errors: a frame before the cursor's last, a decreasing window, NULLs, a bad fps */
+    fface_lips_cursor c = {0, 0, 0};
+    w[0].number = 50;
+    assert_int_equal(fface_lips_track_apply(tr, &c, 100, w, 1, &err), FFACE_OK);
+    fface_fap_frame_clear(&w[0]);
+    w[0].number = 49;
+    assert_int_equal(fface_lips_track_apply(tr, &c, 100, w, 1, &err), FFACE_EINVAL);
+    assert_false(w[0].active[3]);
+    w[0].number = 60;
+    w[1].number = 59;
+    assert_int_equal(fface_lips_track_apply(tr, &c, 100, w, 2, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_apply(NULL, &c, 100, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_apply(tr, NULL, 100, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_apply(tr, &c, 0, w, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_apply(tr, &c, 100, NULL, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_apply(tr, &c, 100, NULL, 0, &err), FFACE_OK);
+    fface_lips_track_free(tr);
+    fface_lips_track_free(NULL);
+    /* the track's own errors: phonemes out of order, no table, NULL phonemes */
+    fface_phoneme order[] = {ph("a", 0.2, 0.3), ph("m", 0.1, 0.2)};
+    assert_int_equal(fface_lips_track_alloc(l, order, 2, &tr, &err), FFACE_EINVAL);
+    assert_null(tr);
+    assert_int_equal(fface_lips_track_alloc(NULL, s, 7, &tr, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_alloc(l, NULL, 3, &tr, &err), FFACE_EINVAL);
+    assert_int_equal(fface_lips_track_alloc(l, NULL, 0, &tr, &err), FFACE_OK);   /* no phonemes: rest */
+    fface_fap_frame_clear(&w[0]);
+    c = (fface_lips_cursor){0, 0, 0};
+    assert_int_equal(fface_lips_track_apply(tr, &c, 25, w, 1, &err), FFACE_OK);
+    assert_true(w[0].active[3]);
+    assert_close(w[0].value[3], 0, 0);
+    fface_lips_track_free(tr);
+    fface_fap_anim_free(whole);
+    fface_lips_free(l);
+}
+
 /* Real speech: every phoneme espeak-ng says for a pangram has a viseme; "papa" opens and closes. */
 static void test_speech(void **state)
 {
@@ -303,7 +366,7 @@ int main(void)
         cmocka_unit_test(test_table),          cmocka_unit_test(test_lookup),
         cmocka_unit_test(test_table_errors),   cmocka_unit_test(test_blend_by_hand),
         cmocka_unit_test(test_bad_phonemes),   cmocka_unit_test(test_ama),
-        cmocka_unit_test(test_speech),
+        cmocka_unit_test(test_speech),         cmocka_unit_test(test_track_windows),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

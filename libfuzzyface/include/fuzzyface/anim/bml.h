@@ -202,8 +202,19 @@ FFACE_API void fface_bml_realised_free(fface_bml_realised *r);
  * mismatched animation. */
 FFACE_API int fface_bml_sample(const fface_bml_realised *r, fface_fap_anim *anim, fface_error *err);
 
+/* fface_bml_sample for the n frames frames[0..n) only, a window of the animation: frame i samples
+ * time frames[i].number / r->fps and gets exactly what fface_bml_sample gives that frame number.
+ * cursors: r->ntracks entries (the caller's workspace), zeroed before the first window and kept
+ * from one window to the next (any values give the same frames; kept ones make each frame cost
+ * O(tracks)). FFACE_EINVAL (NULL r, NULL cursors with tracks, NULL frames with n > 0, a frame
+ * number outside 0..r->nframes-1; nothing written then). */
+FFACE_API int fface_bml_sample_frames(const fface_bml_realised *r, size_t *cursors, fface_fap_frame *frames, size_t n,
+                                      fface_error *err);
+
 /* Lengthen sp with silence to `duration` seconds (nothing when it is already as long), so the wav
- * lasts as long as a block whose behaviours end after the speech. FFACE_ENOMEM, FFACE_EINVAL. */
+ * lasts as long as a block whose behaviours end after the speech: fface_speech_pad with the samples
+ * in memory (a streamed speech pads through its sink with fface_speech_pad). FFACE_ENOMEM,
+ * FFACE_EINVAL. */
 FFACE_API int fface_bml_pad_speech(fface_speech *sp, double duration, fface_error *err);
 
 /* ---- BML out ---- */

@@ -74,6 +74,31 @@ FFACE_API double fface_lips_max_step(const fface_lips *lips, int fap, double fps
 FFACE_API int fface_lips_apply(const fface_lips *lips, const fface_phoneme *ph, size_t n, fface_fap_anim *anim,
                      fface_error *err);
 
+/* The same a window of frames at a time: the phonemes' targets prepared once (a few bytes a
+ * phoneme), then applied to consecutive windows of frames with a cursor. */
+typedef struct fface_lips_track fface_lips_track;
+
+/* Where the windows are: start it at {0, 0, 0}. */
+typedef struct fface_lips_cursor {
+    size_t lo, hi;   /* the targets within reach of the last frame */
+    long last;       /* number of the last frame applied */
+} fface_lips_cursor;
+
+/* The targets of phonemes ph[0..n) under table lips (which must outlive the track). On success
+ * *out is the caller's (fface_lips_track_free). Errors: FFACE_EINVAL (NULL table, NULL ph with
+ * n > 0, phonemes out of order or not finite), FFACE_ENOMEM. */
+FFACE_API int fface_lips_track_alloc(const fface_lips *lips, const fface_phoneme *ph, size_t n, fface_lips_track **out,
+                                     fface_error *err);
+/* Free a track; NULL is a no-op. */
+FFACE_API void fface_lips_track_free(fface_lips_track *track);
+/* Add the blend to frames[0..n) (frame at number / fps) as fface_lips_apply does to the frames of
+ * an animation: windows applied in turn with one cursor give the values fface_lips_apply gives,
+ * exactly. Frame numbers must not decrease, within the window and from the cursor's last frame.
+ * FFACE_EINVAL (NULL track or cursor, NULL frames with n > 0, fps not > 0, a frame number that is
+ * negative or decreases; nothing written then). */
+FFACE_API int fface_lips_track_apply(const fface_lips_track *track, fface_lips_cursor *cursor, double fps,
+                                     fface_fap_frame *frames, size_t n, fface_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -80,6 +80,21 @@ FFACE_API long fface_plan_frames(double duration, double fps);
  * direction. FFACE_EINVAL for a mismatched animation. */
 FFACE_API int fface_plan_sample(const fface_plan *plan, fface_fap_anim *anim, fface_error *err);
 
+/* Where a sampling a window at a time is in the plan's tracks and gaze intervals: start it at
+ * {0, 0, 0} (any value gives the same frames; a cursor kept from the frames before makes each
+ * frame cost O(1)). */
+typedef struct fface_plan_cursor {
+    size_t head, gaze, face;
+} fface_plan_cursor;
+
+/* fface_plan_sample for the n frames frames[0..n) only, a window of the animation: frame i samples
+ * time frames[i].number / plan->fps and gets exactly the FAPs and values fface_plan_sample gives
+ * frame number frames[i].number (the others left as they are), so windows sampled in turn with one
+ * cursor make the same animation in memory bounded by the window. FFACE_EINVAL (NULL plan or
+ * cursor, NULL frames with n > 0, a frame number outside 0..nframes-1; nothing written then). */
+FFACE_API int fface_plan_sample_frames(const fface_plan *plan, fface_plan_cursor *cursor, fface_fap_frame *frames,
+                                       size_t n, fface_error *err);
+
 /* Combine a frame of the lips module into a frame of the plan, on the mouth: every FAP active in
  * lips is made active in dst; where dst already holds a value of the face model the two
  * displacements are added (an expression's mouth shape displaced by speech), except FAP 3
