@@ -100,6 +100,13 @@ foreach(src ${oracle_programs})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/libfuzzyface/src)
 endforeach()
 
+# The in-memory animation path that cli/animate.sh compares the command's streamed outputs with.
+if(FFACE_BUILD_ANIM AND FFACE_BUILD_TOOLS)
+  add_executable(animate_inmemory cli/animate_inmemory.c)
+  target_link_libraries(animate_inmemory PRIVATE fuzzyface fface_flags GSL::gsl LibXml2::LibXml2 m)
+  fface_link_consumer(animate_inmemory anim)
+endif()
+
 # The fuzz harnesses and benchmarks of a consumer library.
 foreach(name fuzz_anim_gaze fuzz_anim_lexicon fuzz_anim_timing fuzz_anim_fml fuzz_anim_bml fuzz_apml fuzz_lips bench_anim bench_animate
              bench_speech)

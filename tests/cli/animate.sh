@@ -209,4 +209,37 @@ expect_no_file "$WORK/noprofile.fap"
 expect_status 1 "$FF" animate "$WORK/inhibited.apml" -o "$WORK/noprofile.fap" --profile nosuch && expect_stderr "unknown profile 'nosuch'"
 expect_no_file "$WORK/noprofile.fap"
 
+# ---- streaming: the samples go to the wav and the frames to the .fap a window (250 frames) at a
+# time; the outputs are byte for byte those of the in-memory path (tests/cli/animate_inmemory.c,
+# the whole wav and every frame held), on a generated document of twelve paragraphs (43 s, 1074
+# frames: five windows, the last one partial) and on the bundled examples of plain affects ----
+INMEM="$FFACE_BUILD/tests/animate_inmemory"
+if [ -x "$INMEM" ]; then
+  {
+    echo '<?xml version="1.0"?>'; echo '<apml xml:lang="en-US">'
+    for i in 0 1 2 3 4 5 6 7 8 9 10 11; do
+      a=(joy sadness anger surprise fear disgust); a=${a[i % 6]}
+      case $((i % 3)) in
+      0) echo "<performative type=\"inform\"><theme affect=\"$a\">The results of the second study are in</theme><rheme>and they are <emphasis level=\"strong\">much</emphasis> better than we expected<boundary type=\"LL\"/></rheme></performative>" ;;
+      1) echo "<performative type=\"suggest\"><theme>Perhaps we should</theme><rheme affect=\"$a\" certainty=\"uncertain\">look at the <emphasis level=\"medium\">other</emphasis> group first</rheme></performative><pause sec=\"0.4\"/>" ;;
+      2) echo "<performative type=\"greet\"><theme affect=\"$a\">Hello again, and thank you for coming back</theme><rheme meta-cognitive=\"thinking\">we will need <emphasis level=\"weak\">about</emphasis> ten minutes</rheme></performative>" ;;
+      esac
+    done
+    echo '</apml>'
+  } >"$WORK/twelve.apml"
+  for apml in "$WORK/twelve.apml" "$EX/greeting.apml" "$EX/emphasis.apml" "$EX/pauses.apml" "$EX/figure3-nods.apml"; do
+    name=$(basename "$apml" .apml)
+    expect_status 0 "$INMEM" "$apml" "$WORK/$name-mem.fap" "$WORK/$name-mem.wav"
+    expect_status 0 "$FF" animate "$apml" -o "$WORK/$name-stream.fap" --wav "$WORK/$name-stream.wav"
+    for ext in fap wav; do
+      checks=$((checks + 1))
+      cmp -s "$WORK/$name-mem.$ext" "$WORK/$name-stream.$ext" || fail "$name: the streamed .$ext differs from the in-memory one"
+    done
+  done
+  checks=$((checks + 1))
+  [ "$(fap_frames "$WORK/twelve-stream.fap")" -gt 1000 ] || fail "twelve: $(fap_frames "$WORK/twelve-stream.fap") frames, not over four windows"
+else
+  echo "skip: $INMEM not built (the streaming comparison needs it)" >&2
+fi
+
 finish
