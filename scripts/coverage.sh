@@ -4,7 +4,8 @@
 # (summary on stdout, build-coverage/coverage/index.html). Fails when the lines fall below
 # FFACE_COVERAGE_MIN_LINES (default 95) or the branches below FFACE_COVERAGE_MIN_BRANCHES (default 0,
 # report only; the issue's aim is 90).
-# Usage: scripts/coverage.sh [ctest arguments, e.g. -L unit]   (default: every test but the web ones)
+# Usage: scripts/coverage.sh [ctest arguments, e.g. -L unit]   (default: every test but the web ones
+#        and cli.install)
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,6 +15,9 @@ FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$build" -DFFACE_COVERAGE=ON -DF
   -DFFACE_COVERAGE_MIN_BRANCHES="${FFACE_COVERAGE_MIN_BRANCHES:-0}"
 find "$build" -name '*.gcda' -delete   # counts of earlier runs
 args=("$@")
-[ ${#args[@]} -gt 0 ] || args=(-E 'study_web|web\.')
-(cd "$build" && ctest -j "${FFACE_JOBS:-2}" --output-on-failure "${args[@]}") || echo "coverage: some tests failed; the report covers what ran" >&2
+# Left out by default: the web study (a browser, no library code) and cli.install, whose consumers link
+# the installed library without gcov's runtime.
+[ ${#args[@]} -gt 0 ] || args=(-E 'study_web|web\.|cli\.install')
+# -O0 and instrumentation make the slowest tests (the fit of the default profile) several times slower.
+(cd "$build" && ctest -j "${FFACE_JOBS:-2}" --timeout 3600 --output-on-failure "${args[@]}") || echo "coverage: some tests failed; the report covers what ran" >&2
 cmake --build "$build" --target coverage
