@@ -241,5 +241,39 @@ if [ -x "$INMEM" ]; then
 else
   echo "skip: $INMEM not built (the streaming comparison needs it)" >&2
 fi
+# the samples reach the wav's temporary while espeak-ng speaks (it grows past 1 MB long before the
+# 35 minutes of a 600-paragraph document are synthesised); SIGTERM then exits 143 with every
+# temporary removed and the previous outputs intact
+{
+  echo '<?xml version="1.0"?>'; echo '<apml xml:lang="en-US">'
+  for ((i = 0; i < 600; i++)); do
+    echo '<performative type="inform"><theme affect="joy">The results of the second study are in</theme><rheme>and they are much better than we expected</rheme></performative>'
+  done
+  echo '</apml>'
+} >"$WORK/long.apml"
+mkdir -p "$WORK/intr"
+echo old >"$WORK/intr/o.fap"
+echo oldwav >"$WORK/intr/o.wav"
+"$FF" animate "$WORK/long.apml" -o "$WORK/intr/o.fap" --wav "$WORK/intr/o.wav" --timeline "$WORK/intr/o.json" \
+  2>"$WORK/intr.err" &
+pid=$!
+grown=0
+for _ in $(seq 600); do
+  size=$(stat -c %s "$WORK"/intr/o.wav.tmp* 2>/dev/null | head -1)
+  [ -n "$size" ] && [ "$size" -gt 1000000 ] && { grown=1; break; }
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.05
+done
+kill -TERM $pid 2>/dev/null
+status=0
+wait $pid || status=$?
+checks=$((checks + 1))
+[ "$grown" = 1 ] || fail "the wav's temporary did not grow during the synthesis"
+checks=$((checks + 1))
+[ "$status" = 143 ] || fail "SIGTERM during the synthesis: exit $status, not 143"
+checks=$((checks + 1))
+[ "$(ls "$WORK/intr" | tr '\n' ' ')" = "o.fap o.wav " ] || fail "left in the folder: $(ls "$WORK/intr" | tr '\n' ' ')"
+checks=$((checks + 1))
+[ "$(cat "$WORK/intr/o.fap")" = old ] && [ "$(cat "$WORK/intr/o.wav")" = oldwav ] || fail "the previous outputs were replaced"
 
 finish
