@@ -105,6 +105,8 @@ if(FFACE_BUILD_ANIM AND FFACE_BUILD_TOOLS)
   add_executable(animate_inmemory cli/animate_inmemory.c)
   target_link_libraries(animate_inmemory PRIVATE fuzzyface fface_flags GSL::gsl LibXml2::LibXml2 m)
   fface_link_consumer(animate_inmemory anim)
+  add_executable(json_redump cli/json_redump.c)
+  target_link_libraries(json_redump PRIVATE fface_flags PkgConfig::JANSSON)
 endif()
 
 # The fuzz harnesses and benchmarks of a consumer library.

@@ -236,6 +236,13 @@ if [ -x "$INMEM" ]; then
       cmp -s "$WORK/$name-mem.$ext" "$WORK/$name-stream.$ext" || fail "$name: the streamed .$ext differs from the in-memory one"
     done
   done
+  # the timeline, written a piece at a time, is jansson's dump of the whole tree, byte for byte
+  for input in "$WORK/twelve.apml" "$EX/masked.apml" "$EX/regulation.fml" "$EX/head-gaze-face.bml"; do
+    expect_status 0 "$FF" animate "$input" -o "$WORK/tl.fap" --timeline "$WORK/tl.json"
+    checks=$((checks + 1))
+    "$FFACE_BUILD/tests/json_redump" "$WORK/tl.json" | cmp -s - "$WORK/tl.json" \
+      || fail "$(basename "$input"): the streamed timeline is not jansson's layout"
+  done
   checks=$((checks + 1))
   [ "$(fap_frames "$WORK/twelve-stream.fap")" -gt 1000 ] || fail "twelve: $(fap_frames "$WORK/twelve-stream.fap") frames, not over four windows"
 else
