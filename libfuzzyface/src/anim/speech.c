@@ -231,7 +231,7 @@ static int stressed_vowel(const char *word)
 
 
 typedef struct raw_event {
-    int type;         /* espeakEVENT_WORD or espeakEVENT_PHONEME */
+    int type;         /* espeakEVENT_PHONEME (the only events kept) */
     long pos;         /* text position (words) */
     double time;      /* seconds */
     char name[16];    /* phoneme */
@@ -363,7 +363,7 @@ static int on_synth(short *wav, int n, espeak_EVENT *events)
     synth *s = current;
     if (n > 0 && !s->failed) s->failed = send(s, wav, (size_t)n);
     for (espeak_EVENT *e = events; e && e->type != espeakEVENT_LIST_TERMINATED && !s->failed; e++)
-        if ((e->type == espeakEVENT_WORD || e->type == espeakEVENT_PHONEME) && keep_event(s, e))
+        if (e->type == espeakEVENT_PHONEME && keep_event(s, e))   /* word events give no times (header) */
             s->failed = FFACE_ENOMEM;
     if (!s->failed) settle_marks(s);
     return s->failed != 0;   /* nonzero aborts the synthesis */
