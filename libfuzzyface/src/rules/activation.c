@@ -649,6 +649,8 @@ int fface_engine_eval(const fface_engine *e, const double *inputs, double *outpu
     /* activate_rule sets the degree and clears the flag of every rule of an enabled block */
     for (size_t b = 0; b < e->nblocks; b++) {
         const rules_block *bl = &e->blocks[b];
+        if (bl->nrules == 0)
+            continue;   /* nothing to activate; the rule arrays may be NULL (no NULL + 0) */
         if (bl->enabled) {
             if (!bl->reads_outputs)
                 block_degrees(e, ws, bl);

@@ -522,12 +522,8 @@ static void test_accessors(void **state)
 
 /* ---- no allocation per evaluation --------------------------------------------------------- */
 
-#if !defined(__SANITIZE_ADDRESS__) && !defined(__has_feature)
+#if !FFACE_TEST_ASAN
 #define FFACE_COUNT_ALLOCS 1
-#elif defined(__has_feature)
-#if !__has_feature(address_sanitizer)
-#define FFACE_COUNT_ALLOCS 1
-#endif
 #endif
 
 #if defined(__has_include)
@@ -831,6 +827,45 @@ static void test_threshold_at_the_threshold(void **state)
         }
 }
 
+/* An engine whose only rule block is empty (so the engine has no rules at all) evaluates to the
+ * output's default under every activation method, enabled or not, and so does one whose empty block
+ * comes before a block with a rule (issue #16: the evaluation took &rules[first_rule] with no
+ * rules, NULL + 0, which clang's UBSan reports and GCC's does not). */
+static void test_empty_rule_block(void **state)
+{
+    (void)state;
+    const char *activations[] = {"General", "Highest 1", "Highest 2", "Lowest 1", "First", "Last 2 0.1",
+                                 "Threshold >= 0.5", "Threshold < 0.5"};
+    for (size_t i = 0; i < sizeof activations / sizeof *activations; i++)
+        for (int enabled = 0; enabled <= 1; enabled++)
+            for (int ruled = 0; ruled <= 1; ruled++) {
+                char text[1024];
+                snprintf(text, sizeof text,
+                         "Engine: t\nInputVariable: x\n  range: 0 2\n  term: a Triangle 0 1 2\n"
+                         "OutputVariable: y\n  range: 0 1\n  default: 0.25\n  aggregation: Maximum\n"
+                         "  defuzzifier: Centroid 100\n  term: one Triangle 0 0.5 1\n"
+                         "RuleBlock: empty\n  enabled: %s\n  activation: %s\n%s",
+                         enabled ? "true" : "false", activations[i],
+                         ruled ? "RuleBlock: b\n  implication: Minimum\n  activation: General\n"
+                                 "  rule: if x is a then y is one\n"
+                               : "");
+                fface_engine *e = parse(text);
+                assert_int_equal(fface_engine_rule_count(e), (size_t)ruled);
+                fface_engine_workspace *ws = fface_engine_workspace_alloc(e);
+                assert_non_null(ws);
+                double in = 1.5, out = -1;
+                assert_int_equal(fface_engine_eval(e, &in, &out, ws, NULL), FFACE_OK);
+                if (ruled) {   /* the rule fires at 0.5: the centroid of the clipped, symmetric term */
+                    assert_true(fface_engine_rule_activation(ws, 0) == 0.5);
+                    assert_close(out, 0.5, 1e-12);
+                } else {
+                    assert_true(out == 0.25);
+                }
+                fface_engine_workspace_free(ws);
+                fface_engine_free(e);
+            }
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -852,6 +887,7 @@ int main(void)
         cmocka_unit_test(test_fld),
         cmocka_unit_test(test_lint),
         cmocka_unit_test(test_threshold_at_the_threshold),
+        cmocka_unit_test(test_empty_rule_block),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
