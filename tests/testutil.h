@@ -8,6 +8,20 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+/* FFACE_TEST_ASAN is 1 under AddressSanitizer, which owns malloc: a test must not define its own
+ * malloc then (GCC says so with __SANITIZE_ADDRESS__, clang only through __has_feature; an own
+ * malloc under clang's ASan makes its runtime abort at start-up). */
+#if defined(__SANITIZE_ADDRESS__)
+#define FFACE_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FFACE_TEST_ASAN 1
+#endif
+#endif
+#ifndef FFACE_TEST_ASAN
+#define FFACE_TEST_ASAN 0
+#endif
+
 /* Assert |a - b| <= tol, printing both values on failure. */
 #define assert_close(a, b, tol) fface_assert_close((a), (b), (tol), #a, __FILE__, __LINE__)
 void fface_assert_close(double a, double b, double tol, const char *expr, const char *file, int line);

@@ -14,7 +14,7 @@ static const double values[4] = {0.9, 0.2, 0.6, 0.4};
 
 /* Allocation counting, to show that aggregation never allocates: the program's malloc, calloc and
  * realloc count and pass on to glibc's. Not under AddressSanitizer, which owns malloc. */
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !FFACE_TEST_ASAN
 #define COUNT_ALLOCATIONS 1
 extern void *__libc_malloc(size_t n);
 extern void *__libc_calloc(size_t n, size_t size);
