@@ -7,6 +7,9 @@
 #   cli/<name>.sh                 CLI test with golden outputs, label "cli" (needs the command)
 #   oracle/<name>.sh              checks against independent programs (fuzzylite), label "oracle"
 #   fuzz/fuzz_<parser>.c          libFuzzer harness; without FFACE_FUZZ its corpus is replayed as a test
+#                                 (label "unit"); with FFACE_FUZZ it is fuzzed for FFACE_FUZZ_SECONDS
+#                                 from a copy of that corpus (fuzz/run.sh, label "fuzz"; the target
+#                                 fuzz-harnesses builds them all)
 #   bench/bench_<name>.c          benchmark programs (built, never run as tests)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
@@ -120,6 +123,11 @@ endforeach()
 set(FFACE_CONSUMER_OF_fuzz_complex_json tools)
 set(FFACE_CONSUMER_OF_fuzz_analysis_json tools)   # a reader of the tools (jansson), not of the library
 
+if(FFACE_FUZZ)
+  set(FFACE_FUZZ_SECONDS 10 CACHE STRING "FFACE_FUZZ: how long each harness's test fuzzes (libFuzzer -max_total_time)")
+  set(FFACE_FUZZ_SEED 1 CACHE STRING "FFACE_FUZZ: libFuzzer's -seed in those tests")
+  add_custom_target(fuzz-harnesses)
+endif()
 file(GLOB fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_*.c)
 foreach(src ${fuzz_sources})
   get_filename_component(name ${src} NAME_WE)
@@ -143,7 +151,13 @@ foreach(src ${fuzz_sources})
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tools)
     target_link_libraries(${name} PRIVATE PkgConfig::JANSSON)
   endif()
-  if(NOT FFACE_FUZZ)
+  if(FFACE_FUZZ)
+    add_dependencies(fuzz-harnesses ${name})
+    add_test(NAME fuzz.${parser}.run COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh $<TARGET_FILE:${name}>
+             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${parser} ${CMAKE_CURRENT_BINARY_DIR}/fuzz-runs/${parser}
+             ${FFACE_FUZZ_SECONDS} ${FFACE_FUZZ_SEED})
+    fface_test_props(fuzz.${parser}.run fuzz)
+  else()
     add_test(NAME fuzz.${parser}.replay COMMAND ${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${parser})
     fface_test_props(fuzz.${parser}.replay unit)
   endif()
