@@ -317,6 +317,17 @@ typedef struct ffmpeg_job {
     int fd;          /* the write end of its standard input */
 } ffmpeg_job;
 
+/* In the forked child: the pipe's read end as standard input, then ffmpeg. Never returns. */
+static _Noreturn void ffmpeg_exec_child(int p[2], const char *const *argv)
+{
+    cli_child_sigmask();
+    dup2(p[0], STDIN_FILENO);
+    close(p[0]);
+    close(p[1]);
+    execvp(argv[0], cli_exec_argv(argv));
+    _exit(127);   /* not found or not executable: the parent says so */
+}
+
 /* Start ffmpeg reading raw RGB frames on its standard input. -1 when fork or pipe fail. */
 static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char *wav, const char *format,
                         const char *out, ffmpeg_job *job)
@@ -345,7 +356,9 @@ static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char 
     /* stimuli --render runs several ffmpegs at once from its threads: a pipe's write end inherited
      * by another thread's ffmpeg would keep this one from ever seeing the end of its input (a
      * deadlock), so pipes are close-on-exec, made and forked one thread at a time (no fork can
-     * happen between pipe() and fcntl()); dup2 gives the child's stdin without the flag. */
+     * happen between pipe() and fcntl()); dup2 gives the child's stdin without the flag. The
+     * child execs inside the critical section: leaving it would call into the OpenMP runtime,
+     * which LLVM's libomp has reset in a forked child (it aborts: "this_thr != NULL"). */
     int p[2] = {-1, -1}, ok = 0;
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp critical(rc_ffmpeg_fork)
@@ -354,10 +367,11 @@ static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char 
         ok = pipe(p) == 0 && fcntl(p[0], F_SETFD, FD_CLOEXEC) == 0 && fcntl(p[1], F_SETFD, FD_CLOEXEC) == 0;
         cli_child_lock();   /* no interruption between the fork and the registration (temps.h) */
         job->pid = ok ? fork() : -1;
+        if (job->pid == 0)
+            ffmpeg_exec_child(p, argv);
         if (job->pid > 0)
             cli_child_add(job->pid);
-        if (job->pid != 0)
-            cli_child_unlock();
+        cli_child_unlock();
     }
     if (job->pid < 0) {
         if (p[0] >= 0)
@@ -365,14 +379,6 @@ static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char 
         if (p[1] >= 0)
             close(p[1]);
         return -1;
-    }
-    if (job->pid == 0) {
-        cli_child_sigmask();
-        dup2(p[0], STDIN_FILENO);
-        close(p[0]);
-        close(p[1]);
-        execvp(argv[0], cli_exec_argv(argv));
-        _exit(127);   /* not found or not executable: the parent says so */
     }
     close(p[0]);
     job->fd = p[1];
