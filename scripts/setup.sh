@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install the Debian packages fuzzyface needs (only the missing ones), then configure and build.
 # Usage: scripts/setup.sh [BUILD_DIR [extra cmake args...]]
+# Environment: FFACE_BUILD_TYPE (default RelWithDebInfo); FFACE_TARGET builds that target only.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
@@ -8,7 +9,9 @@ shift || true
 
 packages=(
   build-essential cmake pkg-config git     # toolchain
-  clang libclang-rt-14-dev                 # libFuzzer harnesses, sanitizers
+  clang libclang-rt-14-dev                 # libFuzzer harnesses, sanitizers (clang builds of scripts/test.sh)
+  llvm                                     # llvm-symbolizer on PATH: file and line in clang's sanitizer reports
+  libomp-dev                               # OpenMP for the clang builds (GCC has its libgomp)
   libgsl-dev                               # interpolation, RNG, statistics, integration
   libxml2-dev libxml2-utils                # XML with RelaxNG/DTD validation
   libcmocka-dev                            # unit tests
@@ -49,4 +52,4 @@ if [ ! -f "$here/web/node_modules/.package-lock.json" ] || [ "$here/web/package-
 fi
 
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE="${FFACE_BUILD_TYPE:-RelWithDebInfo}" "$@" >/dev/null
-cmake --build "$build" -j "$(nproc)"
+cmake --build "$build" -j "$(nproc)" ${FFACE_TARGET:+--target "$FFACE_TARGET"}

@@ -1,18 +1,57 @@
 #!/usr/bin/env bash
-# Set everything up and run the whole test suite: unit, CLI, oracle tests on an optimised build,
-# the core alone (GSL and libxml2, no consumers or tools) with its unit tests, then the unit and CLI
-# tests again on an ASan+UBSan build.
+# Set everything up and run the whole test suite, in five stages:
+#   1. unit, CLI, oracle tests on an optimised build (build/);
+#   2. the core alone (GSL and libxml2, no consumers or tools) with its unit tests (build-core/);
+#   3. the unit and CLI tests again on a GCC ASan+UBSan build (build-asan/);
+#   4. the unit and CLI tests on a clang ASan+UBSan build (build-clang-asan/): clang's UBSan reports
+#      what GCC's does not (pointer arithmetic on NULL, e.g. NULL + 0);
+#   5. every libFuzzer harness fuzzed for FFACE_FUZZ_SECONDS (default 10) with a fixed -seed, from a
+#      copy of its seed corpus, on a clang ASan+UBSan build (build-clang-fuzz/, tests/fuzz/run.sh):
+#      a crash, leak, sanitizer report or broken property fails.
+# Each stage prints its wall time. FFACE_TEST_STAGES (e.g. "4 5") runs only those stages.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 jobs=$(nproc)
+stages=${FFACE_TEST_STAGES:-1 2 3 4 5}
+fuzz_seconds=${FFACE_FUZZ_SECONDS:-10}
+# every sanitizer report is fatal; leaks too
+asan_env=(ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1)
 
-"$here/scripts/setup.sh" "$here/build" -DFFACE_WERROR=ON
-(cd "$here/build" && ctest --output-on-failure -j "$jobs")
+wants() { [[ " $stages " == *" $1 "* ]]; }
+timed() { # timed NAME COMMAND...: run, then say how long it took
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "test.sh: stage $name took $((SECONDS - start)) s" >&2
+}
 
-"$here/scripts/setup.sh" "$here/build-core" -DFFACE_WERROR=ON -DFFACE_BENCH=OFF \
-  -DFFACE_BUILD_ANIM=OFF -DFFACE_BUILD_RENDER=OFF -DFFACE_BUILD_TOOLS=OFF
-(cd "$here/build-core" && ctest --output-on-failure -j "$jobs")
+stage1() {
+  "$here/scripts/setup.sh" "$here/build" -DFFACE_WERROR=ON
+  (cd "$here/build" && ctest --output-on-failure -j "$jobs")
+}
+stage2() {
+  "$here/scripts/setup.sh" "$here/build-core" -DFFACE_WERROR=ON -DFFACE_BENCH=OFF \
+    -DFFACE_BUILD_ANIM=OFF -DFFACE_BUILD_RENDER=OFF -DFFACE_BUILD_TOOLS=OFF
+  (cd "$here/build-core" && ctest --output-on-failure -j "$jobs")
+}
+stage3() {
+  FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$here/build-asan" -DFFACE_SANITIZE=ON -DFFACE_WERROR=ON \
+    -DFFACE_BENCH=OFF
+  (cd "$here/build-asan" && env "${asan_env[@]}" ctest --output-on-failure -j "$jobs" -LE oracle)
+}
+stage4() {
+  FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$here/build-clang-asan" -DCMAKE_C_COMPILER=clang \
+    -DFFACE_SANITIZE=ON -DFFACE_WERROR=ON -DFFACE_BENCH=OFF
+  (cd "$here/build-clang-asan" && env "${asan_env[@]}" ctest --output-on-failure -j "$jobs" -LE oracle)
+}
+stage5() {
+  FFACE_TARGET=fuzz-harnesses "$here/scripts/setup.sh" "$here/build-clang-fuzz" -DCMAKE_C_COMPILER=clang \
+    -DFFACE_FUZZ=ON -DFFACE_WERROR=ON -DFFACE_BENCH=OFF -DFFACE_FUZZ_SECONDS="$fuzz_seconds" -DFFACE_FUZZ_SEED=1
+  (cd "$here/build-clang-fuzz" && ctest --output-on-failure -j "$jobs" -L fuzz)
+}
 
-FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$here/build-asan" -DFFACE_SANITIZE=ON -DFFACE_WERROR=ON -DFFACE_BENCH=OFF
-(cd "$here/build-asan" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-   ctest --output-on-failure -j "$jobs" -LE oracle)
+total=$SECONDS
+for s in 1 2 3 4 5; do
+  if wants "$s"; then timed "$s" "stage$s"; fi
+done
+echo "test.sh: all stages took $((SECONDS - total)) s" >&2
