@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <math.h>
 #include <signal.h>
+#include <spawn.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -15,6 +16,7 @@
 
 #include "common/cli.h"
 #include "common/temps.h"
+extern char **environ;
 
 void rc_setup_init(rc_setup *s)
 {
@@ -317,18 +319,8 @@ typedef struct ffmpeg_job {
     int fd;          /* the write end of its standard input */
 } ffmpeg_job;
 
-/* In the forked child: the pipe's read end as standard input, then ffmpeg. Never returns. */
-static _Noreturn void ffmpeg_exec_child(int p[2], const char *const *argv)
-{
-    cli_child_sigmask();
-    dup2(p[0], STDIN_FILENO);
-    close(p[0]);
-    close(p[1]);
-    execvp(argv[0], cli_exec_argv(argv));
-    _exit(127);   /* not found or not executable: the parent says so */
-}
-
-/* Start ffmpeg reading raw RGB frames on its standard input. -1 when fork or pipe fail. */
+/* Start ffmpeg reading raw RGB frames on its standard input. -1 with errno set when the pipe or
+ * the start fail (ENOENT: no such program). */
 static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char *wav, const char *format,
                         const char *out, ffmpeg_job *job)
 {
@@ -355,32 +347,46 @@ static int ffmpeg_start(const rc_setup *s, long nframes, double fps, const char 
         argv[n++] = tail[i];
     /* stimuli --render runs several ffmpegs at once from its threads: a pipe's write end inherited
      * by another thread's ffmpeg would keep this one from ever seeing the end of its input (a
-     * deadlock), so pipes are close-on-exec, made and forked one thread at a time (no fork can
-     * happen between pipe() and fcntl()); dup2 gives the child's stdin without the flag. The
-     * child execs inside the critical section: leaving it would call into the OpenMP runtime,
-     * which LLVM's libomp has reset in a forked child (it aborts: "this_thr != NULL"). */
-    int p[2] = {-1, -1}, ok = 0;
+     * deadlock), so pipes are close-on-exec, made and started one thread at a time (no start can
+     * happen between pipe() and fcntl()); the dup2 action gives the child's stdin without the flag.
+     * posix_spawn, not fork: a forked child of this multi-threaded process runs the atfork handlers
+     * (LLVM's libomp allocates in its own, which deadlocks under ASan when another thread held the
+     * allocator's lock at the fork) and the code up to exec; posix_spawn runs none of ours. */
+    posix_spawn_file_actions_t fa;
+    posix_spawnattr_t attr;
+    if (posix_spawn_file_actions_init(&fa) != 0)
+        return -1;
+    if (cli_child_spawnattr(&attr) != 0) {
+        posix_spawn_file_actions_destroy(&fa);
+        errno = ENOMEM;
+        return -1;
+    }
+    int p[2] = {-1, -1}, rc = -1;
 #ifdef FFACE_HAVE_OPENMP
 #pragma omp critical(rc_ffmpeg_fork)
 #endif
     {
-        ok = pipe(p) == 0 && fcntl(p[0], F_SETFD, FD_CLOEXEC) == 0 && fcntl(p[1], F_SETFD, FD_CLOEXEC) == 0;
-        cli_child_lock();   /* no interruption between the fork and the registration (temps.h) */
-        job->pid = ok ? fork() : -1;
-        if (job->pid == 0)
-            ffmpeg_exec_child(p, argv);
-        if (job->pid > 0)
-            cli_child_add(job->pid);
-        cli_child_unlock();
+        if (pipe(p) == 0 && fcntl(p[0], F_SETFD, FD_CLOEXEC) == 0 && fcntl(p[1], F_SETFD, FD_CLOEXEC) == 0 &&
+            (rc = posix_spawn_file_actions_adddup2(&fa, p[0], STDIN_FILENO)) == 0) {
+            cli_child_lock();   /* no interruption between the start and the registration (temps.h) */
+            rc = posix_spawnp(&job->pid, argv[0], &fa, &attr, cli_exec_argv(argv), environ);
+            if (rc == 0)
+                cli_child_add(job->pid);
+            cli_child_unlock();
+        } else if (rc < 0) {
+            rc = errno;
+        }
     }
-    if (job->pid < 0) {
-        if (p[0] >= 0)
-            close(p[0]);
+    posix_spawnattr_destroy(&attr);
+    posix_spawn_file_actions_destroy(&fa);
+    if (p[0] >= 0)
+        close(p[0]);
+    if (rc != 0) {
         if (p[1] >= 0)
             close(p[1]);
+        errno = rc;
         return -1;
     }
-    close(p[0]);
     job->fd = p[1];
     return 0;
 }
@@ -463,7 +469,10 @@ static int encode(const rc_setup *s, const fface_mesh *face, const fface_fap_ani
     void (*saved)(int) = signal(SIGPIPE, SIG_IGN);
     int rc = ffmpeg_start(s, anim->nframes, anim->header.fps, wav, video_format(path), out.tmp, &job);
     if (rc != 0) {
-        cli_error("cannot start '%s': %s", s->ffmpeg, strerror(errno));
+        if (errno == ENOENT)
+            cli_error("cannot run '%s': not found (install ffmpeg, or give --ffmpeg PROGRAM)", s->ffmpeg);
+        else
+            cli_error("cannot start '%s': %s", s->ffmpeg, strerror(errno));
         rc = CLI_FAIL;
     } else {
         int write_failed;
