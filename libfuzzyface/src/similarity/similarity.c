@@ -4,6 +4,7 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "fuzzyface/similarity.h"
 #include "base/base.h"
+#include "similarity/kernel.h"
 
 #include <errno.h>
 #include <stdint.h>
@@ -649,6 +650,12 @@ static void views_precompute(views *v, size_t n, const pair_ctx *c, fface_sim_wo
         }
 }
 
+/* The kernel's views of a list of expressions (kernel.h), built from its reference views. */
+typedef struct kviews {
+    simk_view *v;
+    simk_entry *e;
+} kviews;
+
 typedef struct matrix_job {
     const fface_expr *const *rows, *const *cols;
     size_t nrows, ncols, block;
@@ -660,7 +667,18 @@ typedef struct matrix_job {
     pair_ctx ctx;
     entry zero[FFACE_NFAPS + 1];      /* the fuzzified 0 of every FAP */
     fface_set zset[FFACE_NFAPS + 1];
+    int kernel;                       /* 1: pairs go through the kernel (the reference when it says so) */
+    simk_ctx kctx;
+    kviews kr, kc;
+    const kviews *kpc;                /* &kc, or &kr when the columns are the rows */
 } matrix_job;
+
+static void kviews_free(kviews *k)
+{
+    free(k->v);
+    free(k->e);
+    memset(k, 0, sizeof *k);
+}
 
 static void job_free(matrix_job *job)
 {
@@ -668,7 +686,98 @@ static void job_free(matrix_job *job)
         return;
     views_free(&job->vr);
     views_free(&job->vc);
+    kviews_free(&job->kr);
+    kviews_free(&job->kc);
     free(job);
+}
+
+/* The kernel's view of expression i of v, its entries at out->e + v->offset[i]. */
+static void kview_one(const views *v, size_t i, const simk_ctx *k, kviews *out, int *fap, unsigned char *neutral)
+{
+    const entry *en = v->e + v->offset[i];
+    simk_entry *ke = out->e + v->offset[i];
+    int usable = 1;
+    for (size_t m = 0; m < v->count[i]; m++) {
+        ke[m] = simk_entry_make(en[m].set, en[m].value, en[m].d_vs_absent, en[m].d_absent_vs);
+        fap[m] = en[m].fap;
+        neutral[m] = (unsigned char)en[m].neutral;
+        usable &= en[m].has_absent;
+    }
+    simk_view_init(&out->v[i], k, ke, fap, neutral, v->count[i], usable);
+}
+
+/* The kernel's views of the n expressions of v (after views_precompute). */
+static int kviews_build(const views *v, size_t n, const simk_ctx *k, kviews *out)
+{
+    size_t total = 0, most = 1;
+    for (size_t i = 0; i < n; i++) {
+        total = v->offset[i] + v->count[i] > total ? v->offset[i] + v->count[i] : total;
+        most = v->count[i] > most ? v->count[i] : most;
+    }
+    out->v = malloc((n ? n : 1) * sizeof *out->v);
+    out->e = malloc((total ? total : 1) * sizeof *out->e);
+    int *fap = malloc(most * sizeof *fap);
+    unsigned char *neutral = malloc(most);
+    int status = out->v && out->e && fap && neutral ? FFACE_OK : FFACE_ENOMEM;
+    for (size_t i = 0; status == FFACE_OK && i < n; i++)
+        kview_one(v, i, k, out, fap, neutral);
+    free(fap);
+    free(neutral);
+    if (status != FFACE_OK)
+        kviews_free(out);
+    return status;
+}
+
+/* Turn the kernel on for a job whose views are precomputed: its context (the absent FAPs' degrees
+ * against themselves computed here) and the views. Off, silently, when the kernel cannot take the
+ * options; FFACE_ENOMEM only when out of memory. */
+static int job_kernel(matrix_job *job, fface_sim_workspace *ws)
+{
+    double zz[FFACE_NFAPS + 1] = {0};
+    int zz_ok = 1;
+    for (int k = FFACE_FAP_FIRST; k <= FFACE_NFAPS; k++)
+        if (fap_allowed(k, job->opts))
+            zz_ok &= fap_degree(&job->zero[k], &job->zero[k], &job->ctx, ws, &zz[k]) == FFACE_OK;
+    ws->msg[0] = '\0';
+    if (simk_ctx_init(&job->kctx, job->opts, job->ctx.fn, job->ctx.zero_when_apart, zz, zz_ok, job->n_areas > 0))
+        return FFACE_OK;
+    int shared = job->pc == &job->vr;
+    if (kviews_build(&job->vr, job->nrows, &job->kctx, &job->kr) != FFACE_OK ||
+        (!shared && kviews_build(&job->vc, job->ncols, &job->kctx, &job->kc) != FFACE_OK))
+        return FFACE_ENOMEM;
+    job->kpc = shared ? &job->kr : &job->kc;
+    job->kernel = 1;
+    return FFACE_OK;
+}
+
+/* Pair (i, j) by the kernel: 0 when done (row[j] and its areas written), else the reference must. */
+static int kernel_pair(const matrix_job *job, size_t i, size_t j, fface_sim_workspace *ws, double *row)
+{
+    const simk_view *a = &job->kr.v[i], *b = &job->kpc->v[j];
+    if (job->kctx.mode != SIMK_GENERIC)
+        return simk_similarity(&job->kctx, a, b, &row[j]);
+    size_t n;
+    if (simk_degrees(&job->kctx, a, b, ws->val, ws->fap, &n, &ws->nonzero) != 0)
+        return SIMK_REFERENCE;
+    ws->msg[0] = '\0';
+    int status = aggregate_face(n, job->opts, ws, &row[j]);
+    if (status == FFACE_OK && job->n_areas > 0)
+        status = split_areas(n, job->opts, job->areamap, ws, row + job->ncols + j * (size_t)job->n_areas);
+    return status == FFACE_OK ? 0 : SIMK_REFERENCE;
+}
+
+/* Pair (i, j) the reference way (collect_views, aggregate): FFACE_OK or the failure. */
+static int reference_pair(const matrix_job *job, size_t i, size_t j, fface_sim_workspace *ws, double *row)
+{
+    const views *vr = &job->vr, *vc = job->pc;
+    size_t n;
+    int status = collect_views(vr->e + vr->offset[i], vr->count[i], vc->e + vc->offset[j], vc->count[j], &job->ctx,
+                               ws, &n);
+    if (status == FFACE_OK)
+        status = aggregate_face(n, job->opts, ws, &row[j]);
+    if (status == FFACE_OK && job->n_areas > 0)
+        status = split_areas(n, job->opts, job->areamap, ws, row + job->ncols + j * (size_t)job->n_areas);
+    return status;
 }
 
 /* Rows r0 .. r0+nr-1 into buf (row r at buf + r*stride: ncols similarities, then the areas). On
@@ -676,17 +785,13 @@ static void job_free(matrix_job *job)
 static int compute_block(const matrix_job *job, size_t r0, size_t nr, fface_sim_workspace *ws, double *buf,
                          size_t stride, size_t *bad_row, size_t *bad_col)
 {
-    const views *vr = &job->vr, *vc = job->pc;
     for (size_t j = 0; j < job->ncols; j++) {
-        const entry *b = vc->e + vc->offset[j];
         for (size_t r = 0; r < nr; r++) {
-            size_t i = r0 + r, n;
+            size_t i = r0 + r;
             double *row = buf + r * stride;
-            int status = collect_views(vr->e + vr->offset[i], vr->count[i], b, vc->count[j], &job->ctx, ws, &n);
-            if (status == FFACE_OK)
-                status = aggregate_face(n, job->opts, ws, &row[j]);
-            if (status == FFACE_OK && job->n_areas > 0)
-                status = split_areas(n, job->opts, job->areamap, ws, row + job->ncols + j * (size_t)job->n_areas);
+            if (job->kernel && kernel_pair(job, i, j, ws, row) == 0)
+                continue;
+            int status = reference_pair(job, i, j, ws, row);
             if (status != FFACE_OK) {
                 *bad_row = i;
                 *bad_col = j;
@@ -855,7 +960,11 @@ int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const f
         views_precompute(&job->vr, nrows, &job->ctx, ws[0]);
         if (job->pc != &job->vr)
             views_precompute(&job->vc, ncols, &job->ctx, ws[0]);
-        status = run_blocks(job, nt, buf, stride, ws, res, fn, user, err);
+        status = job_kernel(job, ws[0]);
+        if (status == FFACE_OK)
+            status = run_blocks(job, nt, buf, stride, ws, res, fn, user, err);
+        else
+            status = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory for a similarity matrix");
     } else {
         status = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory for a similarity matrix");
     }
