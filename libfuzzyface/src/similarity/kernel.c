@@ -342,6 +342,10 @@ int simk_similarity(const simk_ctx *k, const simk_view *a, const simk_view *b, d
         }
     } else {
         double total = total_importance(k, incl, &n);
+        /* Beyond SIMK_OWA_STABLE_MAX values the OWA sorts with GSL's heapsort, whose order of ties
+         * is its own: the reference aggregates those. */
+        if (n > SIMK_OWA_STABLE_MAX)
+            return SIMK_REFERENCE;
         if (n > 0 && total > 0) {
             if (!isfinite(total))
                 return SIMK_REFERENCE;

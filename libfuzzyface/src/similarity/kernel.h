@@ -25,6 +25,10 @@
 
 #define SIMK_WORDS 2          /* FAP numbers 0..FFACE_NFAPS in two 64-bit words */
 #define SIMK_REFERENCE 1      /* status: compute this pair by the reference path */
+/* The weighted OWA sorts up to this many values stably (insertion), more with GSL's heapsort
+ * (fuzzy/owa.c, sort_into): the kernel's weighted mean, which must order ties as the OWA does,
+ * takes pairs of at most this many FAPs compared. */
+#define SIMK_OWA_STABLE_MAX 32
 
 /* One FAP an expression carries. A set of up to SIMK_POINTS breakpoints (a fuzzified crisp value
  * has 4) is copied in, so that a pair reads two small entries instead of two fface_sets (a row block
@@ -96,7 +100,8 @@ int simk_degrees(const simk_ctx *k, const simk_view *a, const simk_view *b, doub
                  size_t *nonzero);
 
 /* The similarity of a and b into *result for the modes SIMK_MEAN and SIMK_WMEAN (shortcut, OWA,
- * clamping and rounding as fface_similarity). 0, or SIMK_REFERENCE. */
+ * clamping and rounding as fface_similarity). 0, or SIMK_REFERENCE (also for a weighted pair of
+ * more than SIMK_OWA_STABLE_MAX FAPs compared: simk_degrees and the OWA then). */
 int simk_similarity(const simk_ctx *k, const simk_view *a, const simk_view *b, double *result);
 
 #endif

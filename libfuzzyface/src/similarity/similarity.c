@@ -754,8 +754,8 @@ static int job_kernel(matrix_job *job, fface_sim_workspace *ws)
 static int kernel_pair(const matrix_job *job, size_t i, size_t j, fface_sim_workspace *ws, double *row)
 {
     const simk_view *a = &job->kr.v[i], *b = &job->kpc->v[j];
-    if (job->kctx.mode != SIMK_GENERIC)
-        return simk_similarity(&job->kctx, a, b, &row[j]);
+    if (job->kctx.mode != SIMK_GENERIC && simk_similarity(&job->kctx, a, b, &row[j]) == 0)
+        return 0;
     size_t n;
     if (simk_degrees(&job->kctx, a, b, ws->val, ws->fap, &n, &ws->nonzero) != 0)
         return SIMK_REFERENCE;
