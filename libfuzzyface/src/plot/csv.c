@@ -287,20 +287,30 @@ int fface_plot_matrix_write_header(FILE *fp, const char *const *cols, size_t n, 
     return write_status(fp, err);
 }
 
+/* Room for one value: a separator and the longest number either formatter writes (%.17f of 1e308
+ * is 327 characters), with its NUL. */
+enum { VALUE_ROOM = 400, ROW_CHUNK = 16384 };
+
 int fface_plot_matrix_write_row(FILE *fp, const char *name, const double *v, size_t n, int decimals,
                                 fface_error *err)
 {
-    char buf[400];
+    /* The values are formatted into one buffer written in pieces of ROW_CHUNK bytes: a character
+     * at a time through stdio cost as much as the formatting (a matrix row is thousands of values). */
+    char buf[ROW_CHUNK];
+    size_t len = 0;
     put_field(fp, name);
     for (size_t j = 0; j < n; j++) {
-        if (decimals < 0)
-            fface_number_format(v[j], 0, buf, sizeof buf);
-        else
-            fface_similarity_format(v[j], decimals, buf, sizeof buf);
-        fputc(',', fp);
-        fputs(buf, fp);
+        if (len > sizeof buf - VALUE_ROOM) {
+            fwrite(buf, 1, len, fp);
+            len = 0;
+        }
+        buf[len++] = ',';
+        int k = decimals < 0 ? fface_number_format(v[j], 0, buf + len, sizeof buf - len)
+                             : fface_similarity_format(v[j], decimals, buf + len, sizeof buf - len);
+        len += k > 0 ? (size_t)k : 0;
     }
-    fputc('\n', fp);
+    buf[len++] = '\n';
+    fwrite(buf, 1, len, fp);
     return write_status(fp, err);
 }
 

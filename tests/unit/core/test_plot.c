@@ -670,6 +670,24 @@ static void test_matrix_csv_write(void **state)
     assert_int_equal(fface_plot_matrix_write_row(out.fp, "line\nbreak", row1, 1, 0, &err), FFACE_OK);
     assert_string_equal(script_close(&out), "\"line\nbreak\",1\n");
     free(out.text);
+    /* A row of 3000 values, some of them 1e308 at 17 decimals (327 characters): the row is written
+     * in several pieces, each value whole, as snprintf writes them one by one. */
+    enum { LONG = 3000 };
+    double *vals = malloc(LONG * sizeof *vals);
+    size_t cap = LONG * 340 + 64, len = (size_t)snprintf(NULL, 0, "long");
+    char *want = malloc(cap);
+    strcpy(want, "long");
+    for (int j = 0; j < LONG; j++) {
+        vals[j] = j % 97 == 0 ? -1e308 : (double)j / 7.0;
+        len += (size_t)snprintf(want + len, cap - len, ",%.17f", vals[j]);
+    }
+    strcpy(want + len, "\n");
+    script_open(&out);
+    assert_int_equal(fface_plot_matrix_write_row(out.fp, "long", vals, LONG, 17, &err), FFACE_OK);
+    assert_string_equal(script_close(&out), want);
+    free(out.text);
+    free(want);
+    free(vals);
     assert_int_equal(fface_plot_matrix_write_csv(stdout, NULL, 4, &err), FFACE_EINVAL);
     FILE *full = fopen("/dev/full", "w");
     if (!full)
