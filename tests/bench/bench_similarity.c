@@ -2,8 +2,9 @@
  * active FAPs each, crisp values drawn within the greta2007 FAP ranges) against itself. Measures a
  * single-thread baseline on the first rows, then the full N x N matrix on all cores streamed as CSV
  * to a file: pairs/s, FAP-pairs/s, wall time, the ratio to the baseline, peak memory (maxrss).
- *   bench_similarity [-n N] [-j THREADS] [-b BASELINE_ROWS] [-o FILE] [--save-library FILE]
+ *   bench_similarity [-n N] [-j THREADS] [-b BASELINE_ROWS] [-o FILE] [--save-library FILE [--save-only]]
  * Defaults: N 10000, all cores, 200 baseline rows, a temporary file (removed at the end).
+ * --save-only writes the library and stops (bench_similarity_cli.sh times the command on it).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <getopt.h>
 #include <gsl/gsl_rng.h>
@@ -151,7 +152,9 @@ int main(int argc, char **argv)
 {
     long n = 10000, threads = 0, baseline_rows = 200;
     const char *out = NULL, *save = NULL;
-    static const struct option opts[] = {{"save-library", required_argument, NULL, 's'}, {NULL, 0, NULL, 0}};
+    int save_only = 0;
+    static const struct option opts[] = {{"save-library", required_argument, NULL, 's'},
+                                         {"save-only", no_argument, NULL, 'S'}, {NULL, 0, NULL, 0}};
     int c;
     while ((c = getopt_long(argc, argv, "n:j:b:o:", opts, NULL)) != -1) {
         switch (c) {
@@ -160,9 +163,10 @@ int main(int argc, char **argv)
         case 'b': baseline_rows = atol(optarg); break;
         case 'o': out = optarg; break;
         case 's': save = optarg; break;
+        case 'S': save_only = 1; break;
         default:
             fprintf(stderr, "usage: bench_similarity [-n N] [-j THREADS] [-b BASELINE_ROWS] [-o FILE] "
-                            "[--save-library FILE]\n");
+                            "[--save-library FILE [--save-only]]\n");
             return 2;
         }
     }
@@ -184,6 +188,11 @@ int main(int argc, char **argv)
         FILE *fp = fopen(save, "w");
         if (!fp || fface_library_save(lib, fp, &err) != FFACE_OK || fclose(fp) != 0)
             die("cannot save the library");
+    }
+    if (save_only) {
+        free(masks);
+        fface_library_free(lib);
+        return save ? 0 : 2;
     }
 
     /* As the CLI does by default: ranges of the library loaded, divisor 15, MODEL.md §3 options. */

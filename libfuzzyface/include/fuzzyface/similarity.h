@@ -111,18 +111,20 @@ typedef struct fface_sim_row {
  * (never on one of its worker threads, never concurrently), so a callback may use thread-local
  * state and need not be thread-safe: a binding's callback into an interpreter (Python through cffi)
  * runs where the interpreter called. Return 0 to go on; any other value stops the computation
- * (before the next chunk of rows is computed) and is returned by fface_similarity_matrix. The
- * row's memory is reused after the call returns. */
+ * (no row after it is delivered, no chunk of rows after the one being computed meanwhile is
+ * started) and is returned by fface_similarity_matrix. The row's memory is reused after the call
+ * returns. */
 typedef int (*fface_sim_row_fn)(const fface_sim_row *row, void *user);
 
 /* Compute the similarity of every rows[i] to every cols[j] and stream the rows in order to fn.
  * Rows are computed in parallel when built with OpenMP: nthreads threads (0 = all cores, 1 =
  * sequential), each taking blocks of up to 16 rows that it compares with every column in turn.
  * The rows go in chunks of 8 blocks per thread: a chunk is computed in parallel, then the calling
- * thread hands its rows to fn (see fface_sim_row_fn) while the workers wait.
- * Memory beyond the inputs is O(nrows + ncols): per thread 8 blocks of finished rows
- * (8 * block * ncols * (1 + n_areas) doubles), and once per expression a compact view of its FAPs with
- * its crisp values fuzzified (about 260 bytes per FAP entry). The results are those of
+ * thread hands its rows to fn (see fface_sim_row_fn) while the others compute the next chunk (it
+ * joins them when it is done).
+ * Memory beyond the inputs is O(nrows + ncols): per thread two chunks of 8 blocks of finished rows
+ * (16 * block * ncols * (1 + n_areas) doubles), and once per expression a compact view of its FAPs
+ * with its crisp values fuzzified (about 400 bytes per FAP entry). The results are those of
  * fface_similarity / fface_similarity_areas on each pair, bit for bit. areamap may be NULL (no
  * per-area values). Errors: FFACE_EINVAL (bad arguments or a failed pair, message in err naming
  * the pair), FFACE_ENOMEM, or the callback's non-zero value (err untouched). */

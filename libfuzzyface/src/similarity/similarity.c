@@ -592,7 +592,8 @@ size_t fface_similarity_nearest(const double *sim, size_t n, size_t k, size_t ex
 /* ---- Matrices ----
  * Rows are handled in blocks: a thread takes a block of rows and runs over the columns once,
  * comparing each column with every row of the block while its view is in cache. The blocks of one
- * chunk are computed in parallel and delivered in order after the parallel region. */
+ * chunk are computed in parallel and delivered in order by the calling thread while the next chunk
+ * is computed. */
 
 /* Rows per block at most, and blocks per thread in one chunk (computed in parallel, then delivered
  * by the calling thread): enough blocks that dynamic scheduling keeps the threads busy. */
@@ -864,43 +865,82 @@ typedef struct block_result {
     char msg[sizeof ((fface_sim_workspace *)0)->msg];
 } block_result;
 
-/* Blocks b0 .. b0+nb-1 computed in parallel, block k of the chunk into buf + k * block * stride. */
-static void compute_chunk(const matrix_job *job, int nt, long long b0, long long nb, double *buf, size_t stride,
-                          fface_sim_workspace **ws, block_result *res)
+/* Block b0 + k of the chunk at b0 into buf + k * block * stride, its result in res[k]. */
+static void compute_one(const matrix_job *job, long long b0, long long k, double *buf, size_t stride,
+                        fface_sim_workspace *w, block_result *res)
 {
-    (void)nt; /* without OpenMP the blocks run in this thread */
-#ifdef FFACE_HAVE_OPENMP
-#pragma omp parallel for num_threads(nt) schedule(dynamic, 1) if (nt > 1)
-#endif
-    for (long long k = 0; k < nb; k++) {
-        fface_sim_workspace *w = ws[thread_id()];
-        size_t r0 = (size_t)(b0 + k) * job->block, nr = job->nrows - r0 < job->block ? job->nrows - r0 : job->block;
-        block_result *br = &res[k];
-        br->status = compute_block(job, r0, nr, w, buf + (size_t)k * job->block * stride, stride, &br->bad_row,
-                                   &br->bad_col);
-        if (br->status != FFACE_OK)
-            snprintf(br->msg, sizeof br->msg, "%s", w->msg);
-    }
+    size_t r0 = (size_t)(b0 + k) * job->block, nr = job->nrows - r0 < job->block ? job->nrows - r0 : job->block;
+    block_result *br = &res[k];
+    br->status = compute_block(job, r0, nr, w, buf + (size_t)k * job->block * stride, stride, &br->bad_row,
+                               &br->bad_col);
+    if (br->status != FFACE_OK)
+        snprintf(br->msg, sizeof br->msg, "%s", w->msg);
 }
 
-/* The rows in chunks of CHUNK_BLOCKS blocks per thread: each chunk is computed in parallel, then
- * delivered in order by the calling thread, so the callback never runs on a worker thread (a
- * binding's callback, Python's through cffi, may only run on the thread that called). A failed
- * block or a callback's non-zero value stops before the next chunk. */
-static int run_blocks(const matrix_job *job, int nt, double *buf, size_t stride, fface_sim_workspace **ws,
-                      block_result *res, fface_sim_row_fn fn, void *user, fface_error *err)
+/* One chunk of rows: nb blocks from block b0, their values in buf, their results in res. */
+typedef struct chunk {
+    long long b0, nb;
+    double *buf;
+    block_result *res;
+} chunk;
+
+/* Hand the rows of chunk c to the callback in order (on the calling thread); the new status. */
+static int deliver_chunk(const matrix_job *job, const chunk *c, size_t stride, fface_sim_row_fn fn, void *user,
+                         fface_error *err)
+{
+    int status = FFACE_OK;
+    for (long long k = 0; status == FFACE_OK && k < c->nb; k++) {
+        size_t r0 = (size_t)(c->b0 + k) * job->block, nr = job->nrows - r0 < job->block ? job->nrows - r0 : job->block;
+        const block_result *br = &c->res[k];
+        status = deliver_block(job, r0, nr, br->status, br->bad_row, br->bad_col, br->msg,
+                               c->buf + (size_t)k * job->block * stride, stride, fn, user, err);
+    }
+    return status;
+}
+
+/* Deliver chunk `done` (NULL: none) on the calling thread while the team computes chunk `next`: the
+ * calling thread is the team's master, which joins the computation once it has delivered (blocks
+ * are taken one at a time, so it takes fewer). Returns the delivery's status. */
+static int deliver_and_compute(const matrix_job *job, int nt, const chunk *done, const chunk *next, size_t stride,
+                               fface_sim_workspace **ws, fface_sim_row_fn fn, void *user, fface_error *err)
+{
+    int status = FFACE_OK;
+    (void)nt; /* without OpenMP: deliver, then compute, in this thread */
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp parallel num_threads(nt) if (nt > 1)
+#endif
+    {
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp master
+#endif
+        if (done)
+            status = deliver_chunk(job, done, stride, fn, user, err);
+#ifdef FFACE_HAVE_OPENMP
+#pragma omp for schedule(dynamic, 1)
+#endif
+        for (long long k = 0; k < next->nb; k++)
+            compute_one(job, next->b0, k, next->buf, stride, ws[thread_id()], next->res);
+    }
+    return status;
+}
+
+/* The rows in chunks of CHUNK_BLOCKS blocks per thread, delivered in order by the calling thread,
+ * so the callback never runs on a worker thread (a binding's callback, Python's through cffi, may
+ * only run on the thread that called). Two chunk buffers: while the calling thread delivers one
+ * chunk, the others compute the next (writing the rows out no longer leaves the workers idle). A
+ * failed block or a callback's non-zero value stops: no row after it is delivered and no chunk
+ * after the one being computed is started. */
+static int run_blocks(const matrix_job *job, int nt, double *buf[2], size_t stride, fface_sim_workspace **ws,
+                      block_result *res[2], fface_sim_row_fn fn, void *user, fface_error *err)
 {
     const long long nblocks = (long long)((job->nrows + job->block - 1) / job->block);
     const long long per_chunk = (long long)CHUNK_BLOCKS * nt;
     int status = FFACE_OK;
-    for (long long b0 = 0; status == FFACE_OK && b0 < nblocks; b0 += per_chunk) {
-        long long nb = nblocks - b0 < per_chunk ? nblocks - b0 : per_chunk;
-        compute_chunk(job, nt, b0, nb, buf, stride, ws, res);
-        for (long long k = 0; status == FFACE_OK && k < nb; k++) {
-            size_t r0 = (size_t)(b0 + k) * job->block, nr = job->nrows - r0 < job->block ? job->nrows - r0 : job->block;
-            status = deliver_block(job, r0, nr, res[k].status, res[k].bad_row, res[k].bad_col, res[k].msg,
-                                   buf + (size_t)k * job->block * stride, stride, fn, user, err);
-        }
+    chunk c[2];
+    for (long long b0 = 0, i = 0; status == FFACE_OK && b0 < nblocks + per_chunk; b0 += per_chunk, i ^= 1) {
+        chunk *next = &c[i], *done = b0 > 0 ? &c[i ^ 1] : NULL;
+        *next = (chunk){b0, b0 < nblocks ? (nblocks - b0 < per_chunk ? nblocks - b0 : per_chunk) : 0, buf[i], res[i]};
+        status = deliver_and_compute(job, nt, done, next, stride, ws, fn, user, err);
     }
     return status;
 }
@@ -949,9 +989,11 @@ int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const f
     matrix_job *job = job_alloc(rows, nrows, cols, ncols, opts, areamap, nt);
     size_t stride = ncols * (1 + (size_t)(areamap ? areamap->n_areas : 0));
     size_t per_block = (stride ? stride : 1) * (job ? job->block : 1);
-    size_t chunk = (size_t)CHUNK_BLOCKS * (size_t)nt;
-    double *buf = malloc(per_block * chunk * sizeof *buf);
-    block_result *res = calloc(chunk, sizeof *res);
+    size_t nchunk = (size_t)CHUNK_BLOCKS * (size_t)nt;
+    double *buf = malloc(2 * per_block * nchunk * sizeof *buf);
+    block_result *res = calloc(2 * nchunk, sizeof *res);
+    double *bufs[2] = {buf, buf ? buf + per_block * nchunk : NULL};
+    block_result *ress[2] = {res, res ? res + nchunk : NULL};
     fface_sim_workspace **ws = calloc((size_t)nt, sizeof *ws);
     int ok = job && buf && res && ws;
     for (int t = 0; ok && t < nt; t++)
@@ -962,7 +1004,7 @@ int fface_similarity_matrix(const fface_expr *const *rows, size_t nrows, const f
             views_precompute(&job->vc, ncols, &job->ctx, ws[0]);
         status = job_kernel(job, ws[0]);
         if (status == FFACE_OK)
-            status = run_blocks(job, nt, buf, stride, ws, res, fn, user, err);
+            status = run_blocks(job, nt, bufs, stride, ws, ress, fn, user, err);
         else
             status = fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory for a similarity matrix");
     } else {
