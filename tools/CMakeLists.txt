@@ -1,21 +1,48 @@
 # The `fuzzyface` command: main.c dispatches (commands.def) to one thin file per subcommand in cmd/;
-# common/ holds what several subcommands share.
-set(FFACE_TOOL_SOURCES main.c
+# common/ holds what several subcommands share. Two programs come out of these sources: `fuzzyface`
+# with the core's commands, linked against the core's libraries only (its start-up loads about 15
+# shared libraries), and fuzzyface-media with every command, linked against the media libraries
+# too (espeak-ng, libsndfile, cairo and theirs: 57), which `fuzzyface` runs for the commands marked
+# FFACE_COMMAND_MEDIA (common/media.h).
+set(FFACE_TOOL_CORE_SOURCES
     common/analysis_json.c common/cli.c common/number.c common/complex_cli.c common/complex_json.c common/gnuplot.c
-    common/plot_input.c common/profile_cli.c common/render_cli.c common/temps.c
-    cmd/animate.c cmd/animate_input.c cmd/animate_timeline.c cmd/complex.c cmd/fap.c cmd/library.c cmd/owa.c
-    cmd/plot.c cmd/render.c cmd/render_html.c cmd/rules.c cmd/sets.c cmd/similarity.c cmd/stimuli.c cmd/study.c
-    cmd/study_files.c cmd/study_results.c cmd/fit.c cmd/analyze.c cmd/analyze_out.c)
-add_executable(fuzzyface-cli ${FFACE_TOOL_SOURCES})
-set_target_properties(fuzzyface-cli PROPERTIES OUTPUT_NAME fuzzyface)
+    common/media.c common/plot_input.c common/profile_cli.c common/temps.c
+    cmd/complex.c cmd/fap.c cmd/library.c cmd/owa.c cmd/plot.c cmd/rules.c cmd/sets.c cmd/similarity.c cmd/fit.c
+    cmd/analyze.c cmd/analyze_out.c)
+set(FFACE_TOOL_MEDIA_SOURCES common/render_cli.c
+    cmd/animate.c cmd/animate_input.c cmd/animate_timeline.c cmd/render.c cmd/render_html.c cmd/stimuli.c cmd/study.c
+    cmd/study_files.c cmd/study_results.c)
 find_package(Threads REQUIRED)
-target_include_directories(fuzzyface-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fuzzyface-cli PRIVATE fuzzyface fuzzyface-anim fuzzyface-render PkgConfig::JANSSON Threads::Threads fface_flags)
+file(RELATIVE_PATH FFACE_MEDIA_RELPATH "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_LIBEXECDIR}/fuzzyface/fuzzyface-media")
+
+add_library(fuzzyface-tool-objects OBJECT ${FFACE_TOOL_CORE_SOURCES})
+target_include_directories(fuzzyface-tool-objects PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fuzzyface-tool-objects PRIVATE fuzzyface PkgConfig::JANSSON fface_flags)
+target_compile_definitions(fuzzyface-tool-objects PRIVATE FFACE_MEDIA_RELPATH="${FFACE_MEDIA_RELPATH}")
+
+add_executable(fuzzyface-media main.c ${FFACE_TOOL_MEDIA_SOURCES} $<TARGET_OBJECTS:fuzzyface-tool-objects>)
+target_link_libraries(fuzzyface-media PRIVATE fuzzyface fuzzyface-anim fuzzyface-render PkgConfig::JANSSON
+                      Threads::Threads fface_flags)
+add_executable(fuzzyface-cli main.c $<TARGET_OBJECTS:fuzzyface-tool-objects>)
+set_target_properties(fuzzyface-cli PROPERTIES OUTPUT_NAME fuzzyface)
+target_compile_definitions(fuzzyface-cli PRIVATE FFACE_TOOL_CORE=1)
+target_link_libraries(fuzzyface-cli PRIVATE fuzzyface PkgConfig::JANSSON Threads::Threads fface_flags)
+add_dependencies(fuzzyface-cli fuzzyface-media)   # whoever builds the command gets both programs
+foreach(t fuzzyface-cli fuzzyface-media)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  if(FFACE_OPENMP AND OpenMP_C_FOUND)
+    target_link_libraries(${t} PRIVATE OpenMP::OpenMP_C)
+  endif()
+endforeach()
 if(FFACE_OPENMP AND OpenMP_C_FOUND)
-  target_link_libraries(fuzzyface-cli PRIVATE OpenMP::OpenMP_C)
+  target_link_libraries(fuzzyface-tool-objects PRIVATE OpenMP::OpenMP_C)
+  target_compile_definitions(fuzzyface-tool-objects PUBLIC FFACE_HAVE_OPENMP=1)
+  target_compile_definitions(fuzzyface-media PRIVATE FFACE_HAVE_OPENMP=1)
   target_compile_definitions(fuzzyface-cli PRIVATE FFACE_HAVE_OPENMP=1)
 endif()
 install(TARGETS fuzzyface-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS fuzzyface-media RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/fuzzyface)
 
 # Man pages fuzzyface(1) and fuzzyface-COMMAND(1), written by the built command from its own --help
 # texts (scripts/manpages.sh), so that the pages say what --help says.

@@ -7,6 +7,8 @@
 #define FFACE_COMMAND(name, summary) \
     int fface_cmd_##name(int argc, char **argv); \
     extern const char fface_usage_##name[];
+#define FFACE_COMMAND_MEDIA FFACE_COMMAND
 #include "commands.def"
+#undef FFACE_COMMAND_MEDIA
 #undef FFACE_COMMAND
 #endif

@@ -1,4 +1,4 @@
-/* `fuzzyface`: dispatch to a subcommand. SPDX-License-Identifier: GPL-3.0-or-later */
+/* `fuzzyface` (and fuzzyface-media, built from the same file): dispatch to a subcommand. SPDX-License-Identifier: GPL-3.0-or-later */
 #include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_errno.h>
@@ -7,6 +7,7 @@
 #include "fuzzyface/version.h"
 
 #include "commands.h"
+#include "common/media.h"
 #include "common/temps.h"
 
 struct command {
@@ -18,7 +19,13 @@ struct command {
 
 static const struct command commands[] = {
 #define FFACE_COMMAND(name, summary) {#name, fface_cmd_##name, summary, fface_usage_##name},
+#ifdef FFACE_TOOL_CORE   /* `fuzzyface`: the media commands run in fuzzyface-media, which prints their help */
+#define FFACE_COMMAND_MEDIA(name, summary) {#name, cli_run_media, summary, ""},
+#else                    /* fuzzyface-media: every command */
+#define FFACE_COMMAND_MEDIA FFACE_COMMAND
+#endif
 #include "commands.def"
+#undef FFACE_COMMAND_MEDIA
 #undef FFACE_COMMAND
     {NULL, NULL, NULL, NULL}};
 

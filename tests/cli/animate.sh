@@ -171,8 +171,8 @@ expect_stderr "is named for two outputs"
 cache="${FFACE_BUILD:-}/CMakeCache.txt"
 if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
   VG=(valgrind --leak-check=full --error-exitcode=99 -q)
-  expect_status 0 "${VG[@]}" "$FF" animate "$EX/masked.apml" -o "$WORK/vg.fap" --wav "$WORK/vg.wav" --timeline "$WORK/vg.json"
-  expect_status 1 "${VG[@]}" "$FF" animate "$DATA/unknown-complex.apml" -o "$WORK/vg2.fap"
+  expect_status 0 "${VG[@]}" "$FF_MEDIA" animate "$EX/masked.apml" -o "$WORK/vg.fap" --wav "$WORK/vg.wav" --timeline "$WORK/vg.json"
+  expect_status 1 "${VG[@]}" "$FF_MEDIA" animate "$DATA/unknown-complex.apml" -o "$WORK/vg2.fap"
 else
   echo "skipped the valgrind checks: valgrind absent or an instrumented build"
 fi

@@ -42,6 +42,9 @@ expect_status 0 "$WORK/consumer-static" && expect_stdout ' 0\.066667 head_pitch$
 expect_status 0 env -u FUZZYFACE_DATADIR "$prefix/bin/fuzzyface" library list
 expect_status 0 env FUZZYFACE_DATADIR="$prefix/share/fuzzyface" "$prefix/bin/fuzzyface" library aus
 expect_stdout '^AU12 +Lip corner puller'
+# its media commands run the installed fuzzyface-media (libexec), not the build tree's
+checks=$((checks + 1)); [ -x "$prefix/libexec/fuzzyface/fuzzyface-media" ] || fail "not installed: libexec/fuzzyface/fuzzyface-media"
+expect_status 0 env -u FUZZYFACE_MEDIA "$prefix/bin/fuzzyface" render --help && expect_stdout '^Usage: fuzzyface render'
 
 # The Python package (when the build has it): installed for Debian's python3 under the prefix, it
 # finds the installed library and program by their place relative to itself.

@@ -4,6 +4,9 @@
 # (then read the diff before committing it).
 set -u
 FF=${FFACE_BIN:?FFACE_BIN unset}
+# the program `fuzzyface` runs for the media commands (tools/common/media.h): valgrind checks it
+# directly, as it does not follow the exec
+FF_MEDIA="$(dirname "$FF")/fuzzyface-media"
 SRC=${FFACE_SRC:?FFACE_SRC unset}
 GOLDEN="$SRC/tests/cli/golden"
 WORK=$(mktemp -d)
