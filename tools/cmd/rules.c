@@ -320,6 +320,8 @@ static int eval_data(const fface_engine *e, const options *o, FILE *fp, fface_en
         cli_error("%s: cannot open", o->data);
         return CLI_FAIL;
     }
+    static char buffer[1 << 16];   /* 64 KiB reads, not 4 KiB ones (glibc ignores a size without a buffer) */
+    setvbuf(in, buffer, _IOFBF, sizeof buffer);
     fface_error err;
     int rc = fface_engine_eval_fld(e, in, std_in ? "<stdin>" : o->data, fp, o->decimals, ws, NULL, &err);
     if (!std_in)

@@ -9,7 +9,9 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,21 +19,71 @@
 /* Room for one number in a row: the exact form takes at most 24 bytes, fixed decimals of a huge
  * value up to 400 (rules_format_fixed's bound). */
 #define FLD_NUMBER_ROOM 400
+#define FLD_MEMO 16         /* slots of the row's memo: a power of two */
+#define FLD_BATCH 65536     /* rows are written in batches of about this many bytes */
 
-/* Append x and a separator to row (at least FLD_NUMBER_ROOM + 1 bytes free); returns the bytes added. */
-static size_t put_value(char *row, double x, int decimals, char sep)
+/* Rows being written: a batch of them, written by one fwrite when it exceeds FLD_BATCH bytes (one
+ * stream lock and, past stdio's buffer, one system call a batch), and a memo of the exact forms
+ * the current row holds: a magnitude met again in the same row (outputs that copy an input's
+ * intensity, with or without a sign) is copied, not formatted again. The same double always has
+ * the same text, and -x's text is "-" then x's (fface_number_format), so the row is unchanged. */
+typedef struct fld_row {
+    FILE *out;
+    char *text;
+    size_t len;                   /* bytes of the batch */
+    uint64_t row;                 /* the current row's number: slots of other rows are stale */
+    uint64_t slot_row[FLD_MEMO];
+    double mag[FLD_MEMO];
+    size_t off[FLD_MEMO], n[FLD_MEMO];   /* the unsigned text of mag within text */
+} fld_row;
+
+/* Append x's exact form to r. */
+static void put_exact(fld_row *r, double x)
 {
-    size_t len;
-    if (decimals < 0)
-        len = (size_t)fface_number_format(x, 0, row, FLD_NUMBER_ROOM);
-    else {
-        rules_format_fixed(x, decimals, row, FLD_NUMBER_ROOM);
-        len = strlen(row);
+    char *dst = r->text + r->len;
+    double a = fabs(x);
+    if (!(a > 0 && a <= DBL_MAX)) {   /* 0, nan, inf: nothing to save */
+        r->len += (size_t)fface_number_format(x, 0, dst, FLD_NUMBER_ROOM);
+        return;
     }
-    if (len > FLD_NUMBER_ROOM - 1)
-        len = FLD_NUMBER_ROOM - 1;
-    row[len++] = sep;
-    return len;
+    uint64_t b;
+    memcpy(&b, &a, sizeof b);
+    size_t k = (size_t)((b ^ (b >> 17) ^ (b >> 35)) & (FLD_MEMO - 1));
+    size_t sign = x < 0;
+    if (r->slot_row[k] == r->row && r->mag[k] == a) {
+        if (sign)
+            *dst = '-';
+        memcpy(dst + sign, r->text + r->off[k], r->n[k]);
+        r->len += sign + r->n[k];
+        return;
+    }
+    size_t len = (size_t)fface_number_format(x, 0, dst, FLD_NUMBER_ROOM);
+    r->slot_row[k] = r->row;
+    r->mag[k] = a;
+    r->off[k] = r->len + sign;
+    r->n[k] = len - sign;
+    r->len += len;
+}
+
+/* Write the batch. */
+static void flush_rows(fld_row *r)
+{
+    if (r->len)
+        fwrite(r->text, 1, r->len, r->out);
+    r->len = 0;
+}
+
+/* Append x and a separator to r (FLD_NUMBER_ROOM + 1 bytes free). */
+static void put_value(fld_row *r, double x, int decimals, char sep)
+{
+    if (decimals < 0) {
+        put_exact(r, x);
+    } else {
+        rules_format_fixed(x, decimals, r->text + r->len, FLD_NUMBER_ROOM);
+        size_t len = strlen(r->text + r->len);
+        r->len += len < FLD_NUMBER_ROOM ? len : FLD_NUMBER_ROOM - 1;
+    }
+    r->text[r->len++] = sep;
 }
 
 static void write_header(const fface_engine *e, FILE *out)
@@ -69,27 +121,29 @@ static long read_row(const char *line, double *values, size_t n, long *bad_col)
     return count;
 }
 
-/* Evaluate one row and write it through row (one write a row: one stream lock, no per-number calls). */
-static int eval_row(const fface_engine *e, const double *values, double *outputs, FILE *out, int decimals,
-                    char *row, fface_engine_workspace *ws, fface_error *err)
+/* Evaluate one row and write it through r. */
+static int eval_row(const fface_engine *e, const double *values, double *outputs, int decimals, fld_row *r,
+                    fface_engine_workspace *ws, fface_error *err)
 {
     int rc = fface_engine_eval(e, values, outputs, ws, err);
     if (rc)
         return rc;
-    size_t len = 0, total = e->ninputs + e->noutputs;
+    size_t total = e->ninputs + e->noutputs, start = r->len;
+    r->row++;
     for (size_t i = 0; i < e->ninputs; i++)
-        len += put_value(row + len, values[i], decimals, i + 1 < total ? ' ' : '\n');
+        put_value(r, values[i], decimals, i + 1 < total ? ' ' : '\n');
     for (size_t j = 0; j < e->noutputs; j++)
-        len += put_value(row + len, outputs[j], decimals, e->ninputs + j + 1 < total ? ' ' : '\n');
-    if (len == 0)
-        row[len++] = '\n';
-    fwrite(row, 1, len, out);
+        put_value(r, outputs[j], decimals, e->ninputs + j + 1 < total ? ' ' : '\n');
+    if (r->len == start)
+        r->text[r->len++] = '\n';
+    if (r->len > FLD_BATCH)
+        flush_rows(r);
     return FFACE_OK;
 }
 
 static int process_line(const fface_engine *e, char *line, long lineno, const char *name, double *values,
-                        double *outputs, FILE *out, int decimals, char *row, fface_engine_workspace *ws,
-                        size_t *rows, fface_error *err)
+                        double *outputs, int decimals, fld_row *row, fface_engine_workspace *ws, size_t *rows,
+                        fface_error *err)
 {
     size_t len = strlen(line);
     while (len > 0 && isspace((unsigned char)line[len - 1]))
@@ -100,7 +154,9 @@ static int process_line(const fface_engine *e, char *line, long lineno, const ch
     if (*s == '#')
         return FFACE_OK;
     if (*s == '\0') {
-        fputc('\n', out);
+        row->text[row->len++] = '\n';   /* a blank line is kept; the batch has room for a row */
+        if (row->len > FLD_BATCH)
+            flush_rows(row);
         return FFACE_OK;
     }
     long bad_col = 0;
@@ -116,7 +172,7 @@ static int process_line(const fface_engine *e, char *line, long lineno, const ch
         if (isnan(values[i]) || isinf(values[i]))
             return fface_error_set(err, FFACE_EINVAL, name, lineno, 1, "value %zu ('%s') is not a finite number",
                                    i + 1, e->inputs[i].name);
-    int rc = eval_row(e, values, outputs, out, decimals, row, ws, err);
+    int rc = eval_row(e, values, outputs, decimals, row, ws, err);
     if (rc && err && err->line == 0) {
         err->line = lineno;
         snprintf(err->file, sizeof err->file, "%s", name);
@@ -137,10 +193,13 @@ int fface_engine_eval_fld(const fface_engine *e, FILE *in, const char *in_name, 
     if (!e || !in || !out || !ws)
         return fface_error_set(err, FFACE_EINVAL, name, 0, 0, "engine, input, output and workspace are needed");
     double *values = calloc(e->ninputs + e->noutputs + 1, sizeof *values);
-    char *row = malloc((e->ninputs + e->noutputs) * FLD_NUMBER_ROOM + 1);
-    if (!values || !row) {
+    fld_row row;
+    memset(&row, 0, sizeof row);
+    row.out = out;
+    row.text = malloc(FLD_BATCH + (e->ninputs + e->noutputs) * (FLD_NUMBER_ROOM + 1) + 1);
+    if (!values || !row.text) {
         free(values);
-        free(row);
+        free(row.text);
         return fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
     }
     write_header(e, out);
@@ -150,14 +209,14 @@ int fface_engine_eval_fld(const fface_engine *e, FILE *in, const char *in_name, 
     base_lr_init(&lr, in, name);
     int rc = FFACE_OK, got;
     while (!rc && (got = base_lr_next(&lr, err)) == 1)
-        rc = process_line(e, lr.buf, lr.line, name, values, values + e->ninputs, out, decimals, row, ws, &count,
-                          err);
+        rc = process_line(e, lr.buf, lr.line, name, values, values + e->ninputs, decimals, &row, ws, &count, err);
     if (!rc && got != 0)   /* an error code of the reader (never 1: that is "a line") */
         rc = got;
+    flush_rows(&row);   /* the rows before an error too, as they were written before batching */
     if (!rc && ferror(out))
         rc = fface_error_set(err, FFACE_EIO, name, 0, 0, "write error");
     base_lr_free(&lr);
-    free(row);
+    free(row.text);
     free(values);
     if (rows)
         *rows = count;
