@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzzyface/number.h"
 #include "fuzzyface/rules.h"
 #include "rules/rules_internal.h"
 
@@ -356,6 +357,72 @@ static void test_flat_blocks_match(void **state)
     gsl_rng_free(r);
 }
 
+/* FLD rows are written in batches, with a magnitude repeated within a row copied from its first
+ * text: the file is what formatting each number of each row on its own gives, past several
+ * batches, with repeated and negated values, blank lines and comments kept, and the rows before a
+ * bad one written. */
+static void test_fld_batches_and_repeats(void **state)
+{
+    (void)state;
+    fface_engine *e = parse("Engine: t\nInputVariable: a\n  range: -1 1\n  term: lo Ramp 1 -1\n  term: hi Ramp -1 1\n"
+                            "InputVariable: b\n  range: -1 1\n  term: hi Ramp -1 1\n"
+                            "InputVariable: c\n  range: -1 1\n  term: hi Ramp -1 1\n"
+                            "OutputVariable: y\n  range: -1 1\n  aggregation: Maximum\n  defuzzifier: Centroid 100\n  default: nan\n"
+                            "  term: lo Triangle -1 -0.5 0\n  term: hi Triangle 0 0.5 1\n"
+                            "OutputVariable: z\n  range: -1 1\n  aggregation: Maximum\n  defuzzifier: Centroid 100\n  default: 0.25\n"
+                            "  term: hi Triangle 0 0.5 1\n"
+                            "RuleBlock: r\n  conjunction: Minimum\n  implication: Minimum\n  activation: General\n  rule: if a is lo then y is lo\n  rule: if b is hi then y is hi\n"
+                            "  rule: if c is hi then z is hi\n");
+    fface_engine_workspace *ws = fface_engine_workspace_alloc(e);
+    assert_non_null(ws);
+    char *in_text = NULL, *want = NULL, *got = NULL;
+    size_t in_len = 0, want_len = 0, got_len = 0;
+    FILE *in = open_memstream(&in_text, &in_len), *expect = open_memstream(&want, &want_len);
+    fprintf(expect, "a b c y z\n");
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 7);
+    char num[64];
+    for (int row = 0; row < 6000; row++) {   /* about 450 KB of output: several batches */
+        double v[3], out[2];
+        v[0] = gsl_rng_uniform(rng) * 2 - 1;
+        v[1] = row % 3 == 0 ? -v[0] : row % 3 == 1 ? v[0] : gsl_rng_uniform(rng);   /* repeats, +-, or not */
+        v[2] = row % 5 == 0 ? 0.0 : row % 5 == 1 ? -0.0 : v[row % 2];
+        for (int k = 0; k < 3; k++)
+            fprintf(in, "%s%.17g", k ? " " : "", v[k]);
+        fputc('\n', in);
+        assert_int_equal(fface_engine_eval(e, v, out, ws, NULL), FFACE_OK);
+        double all[5] = {v[0], v[1], v[2], out[0], out[1]};
+        for (int k = 0; k < 5; k++) {
+            fface_number_format(all[k], 0, num, sizeof num);
+            fprintf(expect, "%s%s", k ? " " : "", num);
+        }
+        fputc('\n', expect);
+        if (row % 1000 == 999) {   /* a comment (dropped) and a blank line (kept) */
+            fputs("# note\n\n", in);
+            fputc('\n', expect);
+        }
+    }
+    fputs("1 2 x\n", in);   /* a bad row at the end: the rows before it are written */
+    fclose(in);
+    fclose(expect);
+    FILE *inf = fmemopen(in_text, in_len, "r"), *out = open_memstream(&got, &got_len);
+    size_t rows = 0;
+    fface_error err;
+    assert_int_equal(fface_engine_eval_fld(e, inf, "t.fld", out, -1, ws, &rows, &err), FFACE_EPARSE);
+    fclose(inf);
+    fclose(out);
+    assert_int_equal(rows, 6000);
+    assert_int_equal(err.line, 6000 + 6 * 2 + 1);
+    assert_int_equal(got_len, want_len);
+    assert_memory_equal(got, want, want_len);
+    gsl_rng_free(rng);
+    free(in_text);
+    free(want);
+    free(got);
+    fface_engine_workspace_free(ws);
+    fface_engine_free(e);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -365,6 +432,7 @@ int main(void)
         cmocka_unit_test(test_triangle_trapezoid_bounds),
         cmocka_unit_test(test_tsukamoto_inline),
         cmocka_unit_test(test_flat_blocks_match),
+        cmocka_unit_test(test_fld_batches_and_repeats),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
