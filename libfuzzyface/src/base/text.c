@@ -29,38 +29,72 @@ static int is_binary_byte(int c)
     return (c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') || c == 0x7f;
 }
 
-/* base_lr_next with the stream locked by the caller: one lock a line, not one a byte. */
+/* The index of the first binary byte of s[0..n), or n. */
+static size_t first_binary(const char *s, size_t n)
+{
+    unsigned bad = 0;
+    for (size_t i = 0; i < n; i++)   /* no branch a byte: lines are text, almost always */
+        bad |= (unsigned char)s[i] < 0x20 || (unsigned char)s[i] == 0x7f;
+    if (!bad)
+        return n;
+    for (size_t i = 0; i < n; i++)
+        if (is_binary_byte((unsigned char)s[i]))
+            return i;
+    return n;
+}
+
+/* The buffer: a longest line, its '\n' and the NUL fgets adds. */
+#define LR_SIZE (BASE_LINE_MAX + 2)
+
+/* base_lr_next with the stream locked by the caller. Lines come through fgets (a memchr in stdio's
+ * buffer, not a call a byte). What fgets read ends at the last NUL of the buffer, as the buffer holds
+ * no other: it is filled with 1s when allocated, and the bytes of the line before (or the caller's
+ * NULs in them) are set to 1 again before each read. strlen finds it at once when the line ends in
+ * '\n' (a NUL byte in the line would stop strlen before); else (end of file, an over-long line, a
+ * NUL byte) the buffer is searched from its end. */
 static int next_line_locked(base_linereader *lr, fface_error *err)
 {
     if (!lr->buf) {
-        lr->buf = malloc(BASE_LINE_MAX + 1);
+        lr->buf = malloc(LR_SIZE);
         if (!lr->buf)
             return fface_error_set(err, FFACE_ENOMEM, lr->label, 0, 0, "out of memory");
+        lr->used = LR_SIZE;
     }
-    size_t len = 0;
-    int c;
+    memset(lr->buf, 1, lr->used);
+    lr->used = 0;
     lr->newline = 0;
-    while ((c = getc_unlocked(lr->fp)) != EOF) {
-        if (c == '\n') {
-            lr->newline = 1;
-            break;
-        }
-        if (is_binary_byte(c))
-            return fface_error_set(err, FFACE_EPARSE, lr->label, lr->line + 1, (long)len + 1,
-                                   "binary data (byte 0x%02x): not a text file", (unsigned)c);
-        if (len == BASE_LINE_MAX)
-            return fface_error_set(err, FFACE_EPARSE, lr->label, lr->line + 1, 0,
-                                   "line longer than %d bytes", BASE_LINE_MAX);
-        lr->buf[len++] = (char)c;
+    char *b = lr->buf;
+    if (!fgets(b, LR_SIZE, lr->fp)) {
+        lr->used = LR_SIZE;   /* after a read error the buffer is indeterminate */
+        if (ferror(lr->fp))
+            return fface_error_set(err, FFACE_EIO, lr->label, lr->line + 1, 0, "read error");
+        return 0;
     }
+    size_t k = strlen(b);
+    if (k == 0 || b[k - 1] != '\n') {
+        k = LR_SIZE - 1;
+        while (b[k] != '\0')
+            k--;
+    }
+    lr->used = k + 1;
+    size_t n = k;
+    if (n > 0 && b[n - 1] == '\n') {
+        lr->newline = 1;
+        n--;
+    }
+    size_t bad = first_binary(b, n);
+    if (bad < n)
+        return fface_error_set(err, FFACE_EPARSE, lr->label, lr->line + 1, (long)bad + 1,
+                               "binary data (byte 0x%02x): not a text file", (unsigned)(unsigned char)b[bad]);
+    if (n > BASE_LINE_MAX)
+        return fface_error_set(err, FFACE_EPARSE, lr->label, lr->line + 1, 0, "line longer than %d bytes",
+                               BASE_LINE_MAX);
     if (ferror(lr->fp))
         return fface_error_set(err, FFACE_EIO, lr->label, lr->line + 1, 0, "read error");
-    if (c == EOF && len == 0)
-        return 0;
-    if (len > 0 && lr->buf[len - 1] == '\r')
-        len--;
-    lr->buf[len] = '\0';
-    lr->len = len;
+    if (n > 0 && b[n - 1] == '\r')
+        n--;
+    b[n] = '\0';
+    lr->len = n;
     lr->line++;
     return 1;
 }

@@ -19,6 +19,7 @@ typedef struct base_linereader {
     size_t len;
     long line;          /* number of the current line, 1-based; 0 before the first */
     int newline;        /* 1 when the current line ended with '\n' (0: cut by end of file) */
+    size_t used;        /* bytes of buf the last read may have left a NUL in */
 } base_linereader;
 
 /* Prepare lr on fp; the buffer is allocated on the first read. */
