@@ -56,13 +56,19 @@ static int exact_digits_of(double a, exact_digits *d)
     int E = floor_log10_pow2(e + 52);
     if (E < -4)
         E = -4;   /* a >= 1e-4 */
-    u128 p10 = E > -4 ? (u128)pow10_u64[16 - E] : (u128)pow10_u64[19] * 10;
-    u128 scaled = (u128)(4 * m) * p10;
+    u128 p10, scaled;
+    if (E > -4) {   /* 10^Q below 2^64: one 64 x 64 multiplication */
+        p10 = pow10_u64[16 - E];
+        scaled = (u128)(4 * m) * pow10_u64[16 - E];
+    } else {
+        p10 = (u128)pow10_u64[19] * 10;
+        scaled = (u128)(4 * m) * p10;
+    }
     uint64_t q = (uint64_t)(scaled >> S);
     if (q >= pow10_u64[17]) {
         E++;
         p10 = pow10_u64[16 - E];
-        scaled = (u128)(4 * m) * p10;
+        scaled = (u128)(4 * m) * pow10_u64[16 - E];
         q = (uint64_t)(scaled >> S);
     }
     d->n17 = q;
