@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/base.h"
+
 #define DEFAULT_BLOCK 4096
 
 void fface_analysis_opts_default(fface_analysis_opts *opts)
@@ -21,13 +23,8 @@ void fface_analysis_opts_default(fface_analysis_opts *opts)
 
 void fface_analysis_free(fface_analysis *a)
 {
-    if (!a)
-        return;
-    free(a->sim);
-    free(a->nearest);
-    free(a->nearest_areas);
-    free(a->episode);
-    free(a);
+    if (a)
+        BASE_FREE(a->sim, a->nearest, a->nearest_areas, a->episode, a);
 }
 
 /* State of one run, shared with the matrix's row callback. */
@@ -107,10 +104,7 @@ static void block_free(block_buf *b)
 {
     for (size_t i = 0; b->expr && i < b->cap; i++)
         fface_expr_free(&b->expr[i]);
-    free(b->expr);
-    free(b->rows);
-    free(b->cols);
-    free(b->frame_of_row);
+    BASE_FREE(b->expr, b->rows, b->cols, b->frame_of_row);
 }
 
 static int block_alloc(block_buf *b, size_t cap, const fface_library *lib)

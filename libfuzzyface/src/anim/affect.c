@@ -97,8 +97,7 @@ int fface_affect_timing_parse(const char *data, size_t len, const char *name, ff
     fface_affect_timing *t = calloc(1, sizeof *t);
     base_csv *r = malloc(sizeof *r);
     if (!t || !r) {
-        free(t);
-        free(r);
+        BASE_FREE(t, r);
         return fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
     }
     base_csv_init(r, data, len, name);
@@ -112,34 +111,15 @@ int fface_affect_timing_parse(const char *data, size_t len, const char *name, ff
     return FFACE_OK;
 }
 
-int fface_affect_timing_load(const char *path, fface_affect_timing **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *out = NULL;
-    int rc = base_csv_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface_affect_timing_parse(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_affect_timing_load, fface_affect_timing, fface_affect_timing_parse, BASE_CSV_FILE_MAX)
 
-int fface_affect_timing_load_bundled(fface_affect_timing **out, fface_error *err)
-{
-    char path[4096];
-    *out = NULL;
-    if (base_data_file("datasets/anim/face_timing.csv", path, sizeof path, err))
-        return FFACE_ERANGE;
-    return fface_affect_timing_load(path, out, err);
-}
+BASE_DEFINE_LOAD_BUNDLED(fface_affect_timing_load_bundled, fface_affect_timing, fface_affect_timing_load,
+                         "datasets/anim/face_timing.csv")
 
 void fface_affect_timing_free(fface_affect_timing *t)
 {
-    if (!t)
-        return;
-    free(t->row);
-    free(t);
+    if (t)
+        BASE_FREE(t->row, t);
 }
 
 const fface_affect_timing_row *fface_affect_timing_find(const fface_affect_timing *t, const char *expression)

@@ -407,10 +407,7 @@ void fface_apml_free(fface_apml_doc *doc)
 {
     if (!doc) return;
     for (size_t i = 0; i < doc->nwords; i++) free(doc->words[i].text);
-    free(doc->words);
-    free(doc->tags);
-    free(doc->name);
-    free(doc);
+    BASE_FREE(doc->words, doc->tags, doc->name, doc);
 }
 
 int fface_apml_read_memory(const char *data, size_t len, const char *name, fface_apml_doc **out,
@@ -436,17 +433,7 @@ int fface_apml_read_memory(const char *data, size_t len, const char *name, fface
     return FFACE_OK;
 }
 
-int fface_apml_load(const char *path, fface_apml_doc **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *out = NULL;
-    int rc = base_xml_slurp(path, &data, &len, err);
-    if (rc) return rc;
-    rc = fface_apml_read_memory(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_apml_load, fface_apml_doc, fface_apml_read_memory, BASE_XML_MAX_BYTES)
 
 int fface_apml_check_library(const fface_apml_doc *doc, const fface_library *lib, fface_error *err)
 {

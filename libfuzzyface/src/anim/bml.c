@@ -593,12 +593,8 @@ void fface_bml_free(fface_bml_doc *doc)
         for (size_t k = 0; k < doc->items[i].nkeys; k++) free(doc->items[i].keys[k].v);
         free(doc->items[i].keys);
     }
-    free(doc->items);
-    free(doc->points);
-    free(doc->warnings);
     fface_apml_free(doc->speech);
-    free(doc->name);
-    free(doc);
+    BASE_FREE(doc->items, doc->points, doc->warnings, doc->name, doc);
 }
 
 int fface_bml_read_memory(const char *data, size_t len, const char *name, fface_bml_doc **out, fface_error *err)
@@ -626,14 +622,4 @@ int fface_bml_read_memory(const char *data, size_t len, const char *name, fface_
     return FFACE_OK;
 }
 
-int fface_bml_load(const char *path, fface_bml_doc **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *out = NULL;
-    int rc = base_xml_slurp(path, &data, &len, err);
-    if (rc) return rc;
-    rc = fface_bml_read_memory(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_bml_load, fface_bml_doc, fface_bml_read_memory, BASE_XML_MAX_BYTES)

@@ -14,6 +14,7 @@
 #include "fuzzyface/anim/affect.h"
 #include "fuzzyface/anim/plan.h"
 #include "fuzzyface/data.h"
+#include "base/base.h"
 
 #define DIM (FFACE_NFAPS + 1)
 #define MAX_HEAD_KEYS 8
@@ -813,11 +814,7 @@ void fface_bml_realised_free(fface_bml_realised *r)
 {
     if (!r) return;
     for (size_t i = 0; i < r->ntracks; i++) fface_keytrack_free(r->tracks[i]);
-    free(r->tracks);
-    free(r->track_is_face);
-    free(r->gaze);
-    free(r->behaviour_track);
-    free(r);
+    BASE_FREE(r->tracks, r->track_is_face, r->gaze, r->behaviour_track, r);
 }
 
 static int resolve_all(fface_bml_doc *doc, const fface_speech *sp, const fface_bml_params *p, fface_error *err)
@@ -826,8 +823,7 @@ static int resolve_all(fface_bml_doc *doc, const fface_speech *sp, const fface_b
                    .stack = malloc((doc->n ? doc->n : 1) * sizeof(size_t))};
     int rc = rs.state && rs.stack ? FFACE_OK : fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
     for (size_t i = 0; i < doc->n && !rc; i++) rc = resolve_behaviour(&rs, i);
-    free(rs.state);
-    free(rs.stack);
+    BASE_FREE(rs.state, rs.stack);
     return rc;
 }
 

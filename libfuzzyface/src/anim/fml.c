@@ -519,12 +519,7 @@ void fface_fml_free(fface_fml_doc *doc)
 {
     if (!doc) return;
     fface_apml_free(doc->speech);
-    free(doc->markers);
-    free(doc->items);
-    free(doc->warnings);
-    free(doc->affects);
-    free(doc->name);
-    free(doc);
+    BASE_FREE(doc->markers, doc->items, doc->warnings, doc->affects, doc->name, doc);
 }
 
 static fface_fml_doc *doc_alloc(const char *name)
@@ -558,17 +553,7 @@ int fface_fml_read_memory(const char *data, size_t len, const char *name, fface_
     return FFACE_OK;
 }
 
-int fface_fml_load(const char *path, fface_fml_doc **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *out = NULL;
-    int rc = base_xml_slurp(path, &data, &len, err);
-    if (rc) return rc;
-    rc = fface_fml_read_memory(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_fml_load, fface_fml_doc, fface_fml_read_memory, BASE_XML_MAX_BYTES)
 
 int fface_fml_check_library(fface_fml_doc *doc, const fface_library *lib, const char *fallback, fface_error *err)
 {

@@ -346,8 +346,7 @@ int fface_gaze_model_parse(const char *data, size_t len, const char *name, fface
     reader *r = calloc(1, sizeof *r);
     fface_gaze_model *m = calloc(1, sizeof *m);
     if (!r || !m) {
-        free(r);
-        free(m);
+        BASE_FREE(r, m);
         return fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
     }
     base_csv_init(&r->csv, data, len, name);
@@ -362,27 +361,10 @@ int fface_gaze_model_parse(const char *data, size_t len, const char *name, fface
     return FFACE_OK;
 }
 
-int fface_gaze_model_load(const char *path, fface_gaze_model **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *out = NULL;
-    int rc = base_csv_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface_gaze_model_parse(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_gaze_model_load, fface_gaze_model, fface_gaze_model_parse, BASE_CSV_FILE_MAX)
 
-int fface_gaze_model_load_bundled(fface_gaze_model **out, fface_error *err)
-{
-    char path[4096];
-    *out = NULL;
-    if (base_data_file("datasets/anim/gaze_bn.csv", path, sizeof path, err))
-        return FFACE_ERANGE;
-    return fface_gaze_model_load(path, out, err);
-}
+BASE_DEFINE_LOAD_BUNDLED(fface_gaze_model_load_bundled, fface_gaze_model, fface_gaze_model_load,
+                         "datasets/anim/gaze_bn.csv")
 
 void fface_gaze_model_free(fface_gaze_model *m)
 {
@@ -593,10 +575,8 @@ int fface_gaze_plan_compute(const fface_cf_list *list, const fface_gaze_model *m
 
 void fface_gaze_plan_free(fface_gaze_plan *plan)
 {
-    if (!plan)
-        return;
-    free(plan->iv);
-    free(plan);
+    if (plan)
+        BASE_FREE(plan->iv, plan);
 }
 
 long fface_gaze_plan_find(const fface_gaze_plan *plan, double t, size_t *cursor)

@@ -182,34 +182,15 @@ int fface_head_lexicon_parse(const char *data, size_t len, const char *name, ffa
     return FFACE_OK;
 }
 
-int fface_head_lexicon_load(const char *path, fface_head_lexicon **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    *out = NULL;
-    int rc = base_csv_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface_head_lexicon_parse(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_head_lexicon_load, fface_head_lexicon, fface_head_lexicon_parse, BASE_CSV_FILE_MAX)
 
-int fface_head_lexicon_load_bundled(fface_head_lexicon **out, fface_error *err)
-{
-    char path[4096];
-    *out = NULL;
-    if (base_data_file("datasets/anim/head_lexicon.csv", path, sizeof path, err))
-        return FFACE_ERANGE;
-    return fface_head_lexicon_load(path, out, err);
-}
+BASE_DEFINE_LOAD_BUNDLED(fface_head_lexicon_load_bundled, fface_head_lexicon, fface_head_lexicon_load,
+                         "datasets/anim/head_lexicon.csv")
 
 void fface_head_lexicon_free(fface_head_lexicon *lex)
 {
-    if (!lex)
-        return;
-    free(lex->entry);
-    free(lex);
+    if (lex)
+        BASE_FREE(lex->entry, lex);
 }
 
 size_t fface_head_lexicon_count(const fface_head_lexicon *lex)

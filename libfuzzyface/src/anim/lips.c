@@ -33,9 +33,8 @@ struct fface_lips {
 
 void fface_lips_free(fface_lips *lips)
 {
-    if (!lips) return;
-    free(lips->sym);
-    free(lips);
+    if (lips)
+        BASE_FREE(lips->sym, lips);
 }
 
 /* ==== Reading the table ==== */

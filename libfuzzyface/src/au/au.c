@@ -144,13 +144,9 @@ void fface_aulib_free(fface_aulib *lib)
 {
     if (!lib)
         return;
-    for (size_t i = 0; i < lib->n; i++) {
-        free(lib->au[i].name);
-        free(lib->au[i].label);
-    }
-    free(lib->au);
-    free(lib->name);
-    free(lib);
+    for (size_t i = 0; i < lib->n; i++)
+        BASE_FREE(lib->au[i].name, lib->au[i].label);
+    BASE_FREE(lib->au, lib->name, lib);
 }
 
 const char *fface_aulib_name(const fface_aulib *lib)

@@ -191,24 +191,6 @@ int fface__aulib_load_memory(const char *data, size_t len, const char *name, ffa
     return FFACE_OK;
 }
 
-int fface_aulib_load(const char *path, fface_aulib **lib, fface_error *err)
-{
-    *lib = NULL;
-    char *data;
-    size_t len;
-    int rc = base_xml_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface__aulib_load_memory(data, len, path, lib, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_aulib_load, fface_aulib, fface__aulib_load_memory, BASE_XML_MAX_BYTES)
 
-int fface_aulib_load_bundled(fface_aulib **lib, fface_error *err)
-{
-    char path[4096];
-    *lib = NULL;
-    if (base_data_file("datasets/aus.xml", path, sizeof path, err))
-        return FFACE_ERANGE;
-    return fface_aulib_load(path, lib, err);
-}
+BASE_DEFINE_LOAD_BUNDLED(fface_aulib_load_bundled, fface_aulib, fface_aulib_load, "datasets/aus.xml")

@@ -11,6 +11,7 @@
 #include "aucsv/csvrow.h"
 #include "base/text.h"
 #include "fuzzyface/number.h"
+#include "base/base.h"
 
 /* A line of 64 KiB holds at most this many cells (one byte and a comma each). */
 #define MAX_CELLS (BASE_LINE_MAX / 2 + 1)
@@ -73,13 +74,8 @@ void fface_aucsv_opts_default(fface_aucsv_opts *opts)
 
 void fface_au_series_free(fface_au_series *s)
 {
-    if (!s)
-        return;
-    free(s->frame);
-    free(s->time);
-    free(s->status);
-    free(s->intensity);
-    free(s);
+    if (s)
+        BASE_FREE(s->frame, s->time, s->status, s->intensity, s);
 }
 
 long fface_au_series_column(const fface_au_series *s, int au)
@@ -533,8 +529,7 @@ int fface_aucsv_read(FILE *fp, const char *label, const fface_aucsv_opts *opts, 
     r.cells = malloc(MAX_CELLS * sizeof *r.cells);
     int rc = r.s && r.cells ? read_all(&r) : fface_error_set(err, FFACE_ENOMEM, label, 0, 0, "out of memory");
     base_lr_free(&r.lr);
-    free(r.cells);
-    free(r.col);
+    BASE_FREE(r.cells, r.col);
     if (rc != FFACE_OK) {
         fface_au_series_free(r.s);
         return rc;

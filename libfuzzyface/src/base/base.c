@@ -33,6 +33,12 @@ int base_grow(void **arr, size_t *cap, size_t n, size_t el)
     return 0;
 }
 
+void base_free_all(void *const *p, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free(p[i]);
+}
+
 /* The buffer never holds more than max + 1 bytes: one byte past max is enough to refuse the file. */
 static int read_all(FILE *fp, const char *path, size_t max, char **data, size_t *len, fface_error *err)
 {

@@ -16,6 +16,12 @@ char *base_strdup(const char *s);
 int base_grow(void **arr, size_t *cap, size_t n, size_t el);
 #define BASE_GROW(p, cap, n) base_grow((void **)&(p), &(cap), (n), sizeof *(p))
 
+/* Free each of the n pointers of p (NULL ones too): the owned buffers of a destructor in one
+ * statement. BASE_FREE(a, b, ...) for a list of pointers to non-const objects. */
+void base_free_all(void *const *p, size_t n);
+#define BASE_FREE(...) \
+    base_free_all((void *const[]){__VA_ARGS__}, sizeof((void *const[]){__VA_ARGS__}) / sizeof(void *))
+
 /* Read the whole file path into a NUL-terminated buffer (caller frees), refusing one larger than
  * max bytes. FFACE_EIO ("cannot open: <reason>", "read error"), FFACE_ERANGE ("file larger than
  * <max> bytes"), FFACE_ENOMEM; err names the file. */
@@ -23,6 +29,35 @@ int base_slurp(const char *path, size_t max, char **data, size_t *len, fface_err
 
 /* The full path of a file of the data directory (fface_data_path), or FFACE_ERANGE. */
 int base_data_file(const char *relative, char *path, size_t n, fface_error *err);
+
+/* The file and bundled-file loaders every reader of a document in memory has, written once.
+ * BASE_DEFINE_LOAD defines `int fn(const char *path, type **out, fface_error *err)`: *out = NULL,
+ * read path whole (at most max bytes: base_slurp's errors), then
+ * parse(data, len, path, out, err) on it. BASE_DEFINE_LOAD_BUNDLED defines
+ * `int fn(type **out, fface_error *err)`: *out = NULL, then load(<data directory>/relative, out, err),
+ * or FFACE_ERANGE when that path does not fit. */
+#define BASE_DEFINE_LOAD(fn, type, parse, max) \
+    int fn(const char *path, type **out, fface_error *err) \
+    { \
+        char *data; \
+        size_t len; \
+        *out = NULL; \
+        int rc = base_slurp(path, (max), &data, &len, err); \
+        if (rc) \
+            return rc; \
+        rc = parse(data, len, path, out, err); \
+        free(data); \
+        return rc; \
+    }
+#define BASE_DEFINE_LOAD_BUNDLED(fn, type, load, relative) \
+    int fn(type **out, fface_error *err) \
+    { \
+        char path[4096]; \
+        *out = NULL; \
+        if (base_data_file((relative), path, sizeof path, err)) \
+            return FFACE_ERANGE; \
+        return load(path, out, err); \
+    }
 
 /* FFACE_EINVAL unless m is non-empty and every value finite. */
 int base_matrix_finite(const gsl_matrix *m, fface_error *err);

@@ -119,9 +119,7 @@ void fface_complex_free(fface_complex *ctx)
         fface_engine_free(ctx->engine[r]);
         free(ctx->path[r]);
     }
-    free(ctx->concludes[0]);
-    free(ctx->concludes[1]);
-    free(ctx->provenance);
+    BASE_FREE(ctx->concludes[0], ctx->concludes[1], ctx->provenance);
     fface_expr_free(&ctx->empty_neutral);
     free(ctx);
 }
@@ -582,8 +580,7 @@ void fface_complex_workspace_free(fface_complex_workspace *ws)
         return;
     for (int r = 0; r < NROLES; r++) {
         fface_engine_workspace_free(ws->ews[r]);
-        free(ws->in[r]);
-        free(ws->out[r]);
+        BASE_FREE(ws->in[r], ws->out[r]);
     }
     fface_sim_workspace_free(ws->sws);
     if (ws->rng)
@@ -596,8 +593,7 @@ fface_complex_result *fface_complex_result_alloc(void)
     fface_complex_result *res = calloc(1, sizeof *res);
     result_storage *st = calloc(1, sizeof *st);
     if (!res || !st) {
-        free(res);
-        free(st);
+        BASE_FREE(res, st);
         return NULL;
     }
     res->storage_ = st;
@@ -609,10 +605,8 @@ fface_complex_result *fface_complex_result_alloc(void)
 
 void fface_complex_result_free(fface_complex_result *res)
 {
-    if (!res)
-        return;
-    free(res->storage_);
-    free(res);
+    if (res)
+        BASE_FREE(res->storage_, res);
 }
 
 /* ---- profiles ---- */

@@ -21,11 +21,7 @@ void fface_expr_free(fface_expr *e)
 {
     if (!e)
         return;
-    free(e->name);
-    free(e->source);
-    free(e->notes);
-    free(e->v);
-    free(e->aus);
+    BASE_FREE(e->name, e->source, e->notes, e->v, e->aus);
     memset(e, 0, sizeof *e);
 }
 

@@ -295,8 +295,7 @@ static int combine(const importer *im, const char *file, const char *expr_name, 
     for (int k = FFACE_FAP_FIRST; rc == FFACE_OK && k <= FFACE_NFAPS; k++)
         if (value[k] != 0 && fface_expr_set_crisp(e, k, value[k]))
             rc = fface_error_set(im->err, FFACE_ENOMEM, file, 0, 0, "out of memory");
-    free(known);
-    free(from);
+    BASE_FREE(known, from);
     return rc;
 }
 

@@ -33,10 +33,7 @@ void fface_library_free(fface_library *lib)
         return;
     for (size_t i = 0; i < lib->n; i++)
         fface_expr_free(&lib->expr[i]);
-    free(lib->expr);
-    free(lib->name);
-    free(lib->path);
-    free(lib);
+    BASE_FREE(lib->expr, lib->name, lib->path, lib);
 }
 
 int fface_library_set_name(fface_library *lib, const char *name)

@@ -33,8 +33,7 @@ int fface__actlist_push(fface__actlist *l, const fface_au_act *a, long line)
 
 void fface__actlist_free(fface__actlist *l)
 {
-    free(l->a);
-    free(l->line);
+    BASE_FREE(l->a, l->line);
     memset(l, 0, sizeof *l);
 }
 

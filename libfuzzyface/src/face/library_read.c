@@ -820,8 +820,7 @@ static int finish_spreads(struct stream *st, fface_error *err)
 static void free_stream(struct stream *st)
 {
     fface_expr_free(&st->e);
-    free(st->text);
-    free(st->names.slot);
+    BASE_FREE(st->text, st->names.slot);
     clear_aus(st);
     free(st->vars);
     for (size_t i = 0; i < st->nspreads; i++)
@@ -906,11 +905,5 @@ int fface_library_load_with(const char *path, const fface_library_opts *opts, ff
     return rc;
 }
 
-int fface_library_load_bundled(fface_library **lib, fface_error *err)
-{
-    char path[4096];
-    *lib = NULL;
-    if (base_data_file("datasets/expressions.xml", path, sizeof path, err))
-        return FFACE_ERANGE;
-    return fface_library_load(path, lib, err);
-}
+BASE_DEFINE_LOAD_BUNDLED(fface_library_load_bundled, fface_library, fface_library_load,
+                         "datasets/expressions.xml")

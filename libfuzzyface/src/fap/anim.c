@@ -35,11 +35,8 @@ fface_fap_anim *fface_fap_anim_alloc(const char *name, double fps, long nframes)
 
 void fface_fap_anim_free(fface_fap_anim *anim)
 {
-    if (!anim)
-        return;
-    free(anim->header.name);
-    free(anim->frames);
-    free(anim);
+    if (anim)
+        BASE_FREE(anim->header.name, anim->frames, anim);
 }
 
 /* Append frames as they come: the header's count is not trusted for the allocation, since a

@@ -196,9 +196,7 @@ void fface_fap_reader_close(fface_fap_reader *reader)
     if (reader->own_fp)
         fclose(reader->fp);
     base_lr_free(&reader->lr);
-    free(reader->header.name);
-    free(reader->label);
-    free(reader);
+    BASE_FREE(reader->header.name, reader->label, reader);
 }
 
 /* ---- frames ---- */

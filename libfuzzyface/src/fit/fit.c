@@ -3,6 +3,7 @@
  * by leaving out one source or one pair. SPDX-License-Identifier: GPL-3.0-or-later */
 #include "fuzzyface/fit.h"
 #include "fit_internal.h"
+#include "base/base.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -94,16 +95,7 @@ typedef struct ctx {
 
 static void ctx_free(ctx *c)
 {
-    free(c->offset);
-    free(c->ea);
-    free(c->eb);
-    free(c->human);
-    free(c->model);
-    free(c->used);
-    free(c->w1);
-    free(c->w2);
-    free(c->w3);
-    free(c->w4);
+    BASE_FREE(c->offset, c->ea, c->eb, c->human, c->model, c->used, c->w1, c->w2, c->w3, c->w4);
     fface_sim_workspace_free(c->ws);
 }
 

@@ -30,11 +30,7 @@ void fface_judgments_init(fface_judgments *j)
 
 static void source_free(fface_jsource *s)
 {
-    free(s->name);
-    free(s->file);
-    free(s->citation);
-    free(s->labels);
-    free(s->pairs);
+    BASE_FREE(s->name, s->file, s->citation, s->labels, s->pairs);
     memset(s, 0, sizeof *s);
 }
 

@@ -15,6 +15,8 @@
 #include <gsl/gsl_roots.h>
 #include <gsl/gsl_sort.h>
 
+#include "base/base.h"
+
 /* Explicit weights must sum to 1 within this. */
 #define FFACE_OWA_SUM_TOL 1e-9
 
@@ -336,8 +338,7 @@ void fface_owa_workspace_free(fface_owa_workspace *ws)
         return;
     if (ws->solver)
         gsl_root_fsolver_free(ws->solver);
-    free(ws->values);
-    free(ws);
+    BASE_FREE(ws->values, ws);
 }
 
 /* The weights of owa for n values, computed once per (kind, param, n) and kept in the workspace.

@@ -21,8 +21,7 @@ void fface_plot_matrix_free(fface_plot_matrix *m)
         free(m->row_labels[i]);
     for (size_t j = 0; m->col_labels && j < m->ncol_labels; j++)
         free(m->col_labels[j]);
-    free(m->row_labels);
-    free(m->col_labels);
+    BASE_FREE(m->row_labels, m->col_labels);
     gsl_matrix_free(m->m);
     free(m);
 }
@@ -230,9 +229,7 @@ int fface_plot_matrix_read_csv(FILE *fp, const char *name, fface_plot_matrix **o
         for (size_t i = 0; i < m->nrow_labels; i++)
             for (size_t j = 0; j < m->ncol_labels; j++)
                 gsl_matrix_set(m->m, i, j, vals[i * m->ncol_labels + j]);
-    free(vals);
-    free(cs.line);
-    free(cs.fields);
+    BASE_FREE(vals, cs.line, cs.fields);
     if (rc != FFACE_OK) {
         fface_plot_matrix_free(m);
         return rc;

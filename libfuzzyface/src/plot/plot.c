@@ -463,8 +463,7 @@ static double put_tree_block(FILE *fp, const fface_cluster_merge *t, const gsl_p
 {
     double *y = malloc((2 * n) * sizeof *y), *hgt = malloc((2 * n) * sizeof *hgt), top = 0;
     if (!y || !hgt) {
-        free(y);
-        free(hgt);
+        BASE_FREE(y, hgt);
         return NAN;
     }
     for (size_t i = 0; i < n; i++) {
@@ -485,8 +484,7 @@ static double put_tree_block(FILE *fp, const fface_cluster_merge *t, const gsl_p
         }
         fputs("EOD\n", fp);
     }
-    free(y);
-    free(hgt);
+    BASE_FREE(y, hgt);
     return top;
 }
 

@@ -631,39 +631,17 @@ int fface_mesh_load_memory(const char *data, size_t len, const char *name, fface
     return FFACE_OK;
 }
 
-int fface_mesh_load(const char *path, fface_mesh **out, fface_error *err)
-{
-    char *data;
-    size_t len;
-    int rc = base_xml_slurp(path, &data, &len, err);
-    if (rc)
-        return rc;
-    rc = fface_mesh_load_memory(data, len, path, out, err);
-    free(data);
-    return rc;
-}
+BASE_DEFINE_LOAD(fface_mesh_load, fface_mesh, fface_mesh_load_memory, BASE_XML_MAX_BYTES)
 
-int fface_mesh_load_bundled(fface_mesh **out, fface_error *err)
-{
-    char path[4096];
-    if (base_data_file("datasets/face/face.xml", path, sizeof path, err))
-        return FFACE_ERANGE;
-    return fface_mesh_load(path, out, err);
-}
+BASE_DEFINE_LOAD_BUNDLED(fface_mesh_load_bundled, fface_mesh, fface_mesh_load, "datasets/face/face.xml")
 
 void fface_mesh_free(fface_mesh *face)
 {
     if (!face)
         return;
-    for (size_t i = 0; i < face->nshapes; i++) {
-        free(face->shapes[i].pts);
-        free(face->shapes[i].corner);
-    }
-    free(face->shapes);
-    free(face->pts);
-    free(face->terms);
-    free(face->above);
-    free(face);
+    for (size_t i = 0; i < face->nshapes; i++)
+        BASE_FREE(face->shapes[i].pts, face->shapes[i].corner);
+    BASE_FREE(face->shapes, face->pts, face->terms, face->above, face);
 }
 
 /* ---- queries ---- */

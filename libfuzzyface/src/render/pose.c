@@ -4,6 +4,7 @@
  * circles that mark a facial area.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "render/render_internal.h"
+#include "base/base.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -32,11 +33,8 @@ fface_mesh_pose *fface_mesh_pose_alloc(const fface_mesh *face)
 
 void fface_mesh_pose_free(fface_mesh_pose *pose)
 {
-    if (!pose)
-        return;
-    free(pose->xyz);
-    free(pose->xy);
-    free(pose);
+    if (pose)
+        BASE_FREE(pose->xyz, pose->xy, pose);
 }
 
 void fface_render_frame_from_expr(const fface_expr *e, fface_fap_frame *frame)

@@ -23,18 +23,8 @@ void fface_engine_workspace_free(fface_engine_workspace *ws)
     if (ws->act)
         for (size_t j = 0; j < ws->engine->noutputs; j++)
             free(ws->act[j]);
-    free(ws->act);
-    free(ws->nact);
-    free(ws->in);
-    free(ws->value);
-    free(ws->previous);
-    free(ws->rule_degree);
-    free(ws->rule_fired);
-    free(ws->stack);
-    free(ws->heap);
-    free(ws->mcache);
-    free(ws->scratch);
-    free(ws);
+    BASE_FREE(ws->act, ws->nact, ws->in, ws->value, ws->previous, ws->rule_degree, ws->rule_fired, ws->stack,
+              ws->heap, ws->mcache, ws->scratch, ws);
 }
 
 static void *alloc0(size_t n, size_t el)

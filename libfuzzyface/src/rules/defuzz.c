@@ -4,6 +4,7 @@
  * integrates the piecewise-linear aggregate analytically.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rules/rules_internal.h"
+#include "base/base.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -45,10 +46,7 @@ static double agg_at(const aggregate *g, double x)
 
 void rules_grid_free(rules_var *out)
 {
-    free(out->grid_x);
-    free(out->grid_mu);
-    free(out->grid_lo);
-    free(out->grid_hi);
+    BASE_FREE(out->grid_x, out->grid_mu, out->grid_lo, out->grid_hi);
     out->grid_x = out->grid_mu = NULL;
     out->grid_lo = out->grid_hi = NULL;
 }

@@ -157,12 +157,9 @@ bool fface_engine_rule_concludes(const fface_engine *e, size_t r, size_t output)
 static void free_var(rules_var *v)
 {
     rules_grid_free(v);
-    free(v->name);
-    free(v->description);
-    for (size_t t = 0; t < v->nterms; t++) {
-        free(v->terms[t].name);
-        free(v->terms[t].xy);
-    }
+    BASE_FREE(v->name, v->description);
+    for (size_t t = 0; t < v->nterms; t++)
+        BASE_FREE(v->terms[t].name, v->terms[t].xy);
     free(v->terms);
 }
 
@@ -175,25 +172,11 @@ void rules_engine_destroy(fface_engine *e)
     for (size_t i = 0; i < e->noutputs; i++)
         free_var(&e->outputs[i]);
     for (size_t b = 0; b < e->nblocks; b++) {
-        free(e->blocks[b].name);
-        free(e->blocks[b].description);
+        BASE_FREE(e->blocks[b].name, e->blocks[b].description);
         rules_flat_free(&e->blocks[b].flat);
     }
-    for (size_t r = 0; r < e->nrules; r++) {
-        free(e->rules[r].text);
-        free(e->rules[r].nodes);
-        free(e->rules[r].concl);
-        free(e->rules[r].chain);
-    }
-    free(e->slot_var);
-    free(e->slot_tp);
-    free(e->slot_term);
-    free(e->inputs);
-    free(e->outputs);
-    free(e->blocks);
-    free(e->rules);
-    free(e->name);
-    free(e->description);
-    free(e->file);
-    free(e);
+    for (size_t r = 0; r < e->nrules; r++)
+        BASE_FREE(e->rules[r].text, e->rules[r].nodes, e->rules[r].concl, e->rules[r].chain);
+    BASE_FREE(e->slot_var, e->slot_tp, e->slot_term, e->inputs, e->outputs, e->blocks, e->rules, e->name,
+              e->description, e->file, e);
 }

@@ -6,19 +6,14 @@
  * memberships are folded with the same norms in the same order, so the degrees are the same.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include "rules/rules_internal.h"
+#include "base/base.h"
 
 #include <math.h>
 #include <stdlib.h>
 
 void rules_flat_free(rules_flat *f)
 {
-    free(f->start);
-    free(f->slot);
-    free(f->step_op);
-    free(f->weight);
-    free(f->cstart);
-    free(f->cout);
-    free(f->cterm);
+    BASE_FREE(f->start, f->slot, f->step_op, f->weight, f->cstart, f->cout, f->cterm);
     *f = (rules_flat){0};
 }
 

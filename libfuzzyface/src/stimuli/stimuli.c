@@ -23,15 +23,8 @@ typedef struct reader {
 
 void fface_stimuli_free(fface_stimuli_spec *spec)
 {
-    if (!spec)
-        return;
-    free(spec->path);
-    free(spec->name);
-    free(spec->library);
-    free(spec->rules);
-    free(spec->area_map);
-    free(spec->items);
-    free(spec);
+    if (spec)
+        BASE_FREE(spec->path, spec->name, spec->library, spec->rules, spec->area_map, spec->items, spec);
 }
 
 /* Copy an attribute into a fixed buffer; FFACE_ERANGE when it does not fit. */

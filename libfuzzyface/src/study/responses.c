@@ -120,11 +120,8 @@ static const char *const col_names[NCOLS] = {"ff_study", "ff_participant", "ff_o
 
 void fface_study_responses_free(fface_study_responses *r)
 {
-    if (!r)
-        return;
-    free(r->path);
-    free(r->answers);
-    free(r);
+    if (r)
+        BASE_FREE(r->path, r->answers, r);
 }
 
 static int find_columns(csv *c, long col[NCOLS], long line)
@@ -353,11 +350,8 @@ fface_study_tally *fface_study_tally_alloc(const fface_study *s)
 
 void fface_study_tally_free(fface_study_tally *t)
 {
-    if (!t)
-        return;
-    free(t->targets);
-    free(t->target_of);
-    free(t);
+    if (t)
+        BASE_FREE(t->targets, t->target_of, t);
 }
 
 int fface_study_tally_add(fface_study_tally *t, const fface_study_responses *r, size_t max_failed)

@@ -42,19 +42,12 @@ void fface_study_free(fface_study *s)
 {
     if (!s)
         return;
-    free(s->path);
-    free(s->name);
-    free(s->title);
-    free(s->stimuli_path);
+    BASE_FREE(s->path, s->name, s->title, s->stimuli_path);
     fface_stimuli_free(s->stimuli);
     page_free(&s->consent);
     for (size_t i = 0; i < s->n_instructions; i++)
         page_free(&s->instructions[i]);
-    free(s->instructions);
-    free(s->blocks);
-    free(s->trials);
-    free(s->orders);
-    free(s);
+    BASE_FREE(s->instructions, s->blocks, s->trials, s->orders, s);
 }
 
 size_t fface_study_main_trials(const fface_study *s)
