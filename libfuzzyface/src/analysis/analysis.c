@@ -199,10 +199,5 @@ int fface_analysis_run(const fface_au_series *s, const fface_library *lib, const
     int rc = compare_all(a, s, opts_sim, opts, fn, user, err);
     if (rc == FFACE_OK)
         rc = find_episodes(a, s, opts, err);
-    if (rc != FFACE_OK) {
-        fface_analysis_free(a);
-        return rc;
-    }
-    *out = a;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, a, fface_analysis_free);
 }

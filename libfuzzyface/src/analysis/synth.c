@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/base.h"
+
 /* Per FAP over the episode's frames: least and largest value (0 where a frame lacks the FAP), the
  * apex value, and whether any frame carries it. */
 typedef struct fap_span {
@@ -106,10 +108,5 @@ int fface_analysis_animation(const fface_au_series *s, const char *name, fface_a
         }
     }
     fface_expr_free(&e);
-    if (rc != FFACE_OK) {
-        fface_fap_anim_free(anim);
-        return rc;
-    }
-    *out = anim;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, anim, fface_fap_anim_free);
 }

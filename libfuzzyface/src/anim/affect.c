@@ -103,12 +103,7 @@ int fface_affect_timing_parse(const char *data, size_t len, const char *name, ff
     base_csv_init(r, data, len, name);
     int rc = read_timing(r, t, err);
     free(r);
-    if (rc) {
-        fface_affect_timing_free(t);
-        return rc;
-    }
-    *out = t;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, t, fface_affect_timing_free);
 }
 
 BASE_DEFINE_LOAD(fface_affect_timing_load, fface_affect_timing, fface_affect_timing_parse, BASE_CSV_FILE_MAX)
@@ -434,12 +429,7 @@ int fface_affect_plan_compute(const fface_cf_list *list, const fface_library *li
     free(x);
     fface_complex_workspace_free(rs.ws);
     fface_complex_result_free(rs.res);
-    if (rc) {
-        fface_affect_plan_free(p);
-        return rc;
-    }
-    *out = p;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, p, fface_affect_plan_free);
 }
 
 void fface_affect_plan_free(fface_affect_plan *plan)

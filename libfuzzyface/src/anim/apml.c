@@ -425,12 +425,7 @@ int fface_apml_read_memory(const char *data, size_t len, const char *name, fface
     int rc = xml ? validate(xml, name, err) : err ? err->code : FFACE_EPARSE;
     if (!rc) rc = read_root(&r, xmlDocGetRootElement(xml));
     xmlFreeDoc(xml);
-    if (rc) {
-        fface_apml_free(r.doc);
-        return rc;
-    }
-    *out = r.doc;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, r.doc, fface_apml_free);
 }
 
 BASE_DEFINE_LOAD(fface_apml_load, fface_apml_doc, fface_apml_read_memory, BASE_XML_MAX_BYTES)

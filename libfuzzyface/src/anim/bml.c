@@ -614,12 +614,7 @@ int fface_bml_read_memory(const char *data, size_t len, const char *name, fface_
     xmlDocPtr xml = base_xml_parse(data, len, name, 0, NULL, err);
     int rc = xml ? read_block(&r, xml) : err ? err->code : FFACE_EPARSE;
     xmlFreeDoc(xml);
-    if (rc) {
-        fface_bml_free(d);
-        return rc;
-    }
-    *out = d;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, d, fface_bml_free);
 }
 
 BASE_DEFINE_LOAD(fface_bml_load, fface_bml_doc, fface_bml_read_memory, BASE_XML_MAX_BYTES)

@@ -198,12 +198,7 @@ int fface_bml_params_load_bundled(fface_bml_params **out, fface_error *err)
         free(data);
     }
     free(r);
-    if (rc) {
-        free(p);
-        return rc;
-    }
-    *out = p;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, p, free);
 }
 
 void fface_bml_params_free(fface_bml_params *p) { free(p); }
@@ -858,12 +853,7 @@ int fface_bml_realise(fface_bml_doc *doc, const fface_speech *sp, const fface_bm
         if (bd.r->nframes > FFACE_FAP_RESAMPLE_MAX)
             rc = fface_error_set(err, FFACE_ERANGE, doc->name, 0, 0, "the block lasts %g s: too long", bd.r->duration);
     }
-    if (rc) {
-        fface_bml_realised_free(bd.r);
-        return rc;
-    }
-    *out = bd.r;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, bd.r, fface_bml_realised_free);
 }
 
 static void set(fface_fap_frame *f, int fap, double v)

@@ -545,12 +545,7 @@ int fface_fml_read_memory(const char *data, size_t len, const char *name, fface_
     xmlDocPtr xml = base_xml_parse(data, len, name, 1, NULL, err);
     int rc = xml ? read_tree(&r, xml) : err ? err->code : FFACE_EPARSE;
     xmlFreeDoc(xml);
-    if (rc) {
-        fface_fml_free(r.doc);
-        return rc;
-    }
-    *out = r.doc;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, r.doc, fface_fml_free);
 }
 
 BASE_DEFINE_LOAD(fface_fml_load, fface_fml_doc, fface_fml_read_memory, BASE_XML_MAX_BYTES)

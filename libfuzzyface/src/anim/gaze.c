@@ -353,12 +353,7 @@ int fface_gaze_model_parse(const char *data, size_t len, const char *name, fface
     r->m = m;
     int rc = read_model(r, err);
     free(r);
-    if (rc) {
-        free(m);
-        return rc;
-    }
-    *out = m;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, m, free);
 }
 
 BASE_DEFINE_LOAD(fface_gaze_model_load, fface_gaze_model, fface_gaze_model_parse, BASE_CSV_FILE_MAX)

@@ -174,12 +174,7 @@ int fface_head_lexicon_parse(const char *data, size_t len, const char *name, ffa
     base_csv_init(r, data, len, name);
     int rc = read_lexicon(r, lex, err);
     free(r);
-    if (rc) {
-        fface_head_lexicon_free(lex);
-        return rc;
-    }
-    *out = lex;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, lex, fface_head_lexicon_free);
 }
 
 BASE_DEFINE_LOAD(fface_head_lexicon_load, fface_head_lexicon, fface_head_lexicon_parse, BASE_CSV_FILE_MAX)

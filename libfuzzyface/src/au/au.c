@@ -225,12 +225,7 @@ int fface_aulib_merge(const fface_aulib *own, const fface_aulib *fallback, fface
     for (size_t i = 0; rc == FFACE_OK && fallback && i < fallback->n; i++)
         if (fface_aulib_find(own, fallback->au[i].name) < 0)
             rc = copy_au(m, &fallback->au[i]);
-    if (rc) {
-        fface_aulib_free(m);
-        return rc;
-    }
-    *out = m;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, m, fface_aulib_free);
 }
 
 /* ---- Combination ---- */

@@ -183,12 +183,7 @@ int fface__aulib_load_memory(const char *data, size_t len, const char *name, ffa
         return err ? err->code : FFACE_EPARSE;
     int rc = read_root(&rd, xmlDocGetRootElement(doc));
     xmlFreeDoc(doc);
-    if (rc) {
-        fface_aulib_free(rd.lib);
-        return rc;
-    }
-    *lib = rd.lib;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, lib, rd.lib, fface_aulib_free);
 }
 
 BASE_DEFINE_LOAD(fface_aulib_load, fface_aulib, fface__aulib_load_memory, BASE_XML_MAX_BYTES)

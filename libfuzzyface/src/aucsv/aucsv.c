@@ -530,12 +530,7 @@ int fface_aucsv_read(FILE *fp, const char *label, const fface_aucsv_opts *opts, 
     int rc = r.s && r.cells ? read_all(&r) : fface_error_set(err, FFACE_ENOMEM, label, 0, 0, "out of memory");
     base_lr_free(&r.lr);
     BASE_FREE(r.cells, r.col);
-    if (rc != FFACE_OK) {
-        fface_au_series_free(r.s);
-        return rc;
-    }
-    *out = r.s;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, r.s, fface_au_series_free);
 }
 
 int fface_aucsv_load(const char *path, const fface_aucsv_opts *opts, fface_au_series **out, fface_error *err)

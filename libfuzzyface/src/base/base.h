@@ -30,6 +30,10 @@ int base_slurp(const char *path, size_t max, char **data, size_t *len, fface_err
 /* The full path of a file of the data directory (fface_data_path), or FFACE_ERANGE. */
 int base_data_file(const char *relative, char *path, size_t n, fface_error *err);
 
+/* The end of a constructor (a failed one cleans up after itself): status rc 0 hands obj over to
+ * *out, any other status destroys it with destroy(obj). Evaluates to rc. */
+#define BASE_HAND_OVER(rc, out, obj, destroy) ((rc) ? (destroy(obj), (rc)) : (*(out) = (obj), (rc)))
+
 /* The file and bundled-file loaders every reader of a document in memory has, written once.
  * BASE_DEFINE_LOAD defines `int fn(const char *path, type **out, fface_error *err)`: *out = NULL,
  * read path whole (at most max bytes: base_slurp's errors), then

@@ -494,10 +494,5 @@ int fface_greta_import(const fface_greta_sources *src, fface_library **lib, ffac
     fface_aulib_free(im.aus.lib);
     fface_aulib_free(im.fallback_aus.lib);
     fface_aulib_free(im.all);
-    if (rc) {
-        fface_library_free(out);
-        return rc;
-    }
-    *lib = out;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, lib, out, fface_library_free);
 }

@@ -860,12 +860,7 @@ static int load(const struct source *src, const char *name, const fface_library_
     free_stream(&st);
     if (rc == FFACE_OK && !(st.lib->path = base_strdup(name)))
         rc = fface_error_set(err, FFACE_ENOMEM, name, 0, 0, "out of memory");
-    if (rc) {
-        fface_library_free(st.lib);
-        return rc;
-    }
-    *lib = st.lib;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, lib, st.lib, fface_library_free);
 }
 
 int fface_library_load_memory(const char *data, size_t len, const char *name, fface_library **lib,

@@ -156,12 +156,7 @@ int fface_fap_reader_open_stream(FILE *fp, const char *name, fface_fap_reader **
     r->last_number = -1;
     base_lr_init(&r->lr, fp, r->label);
     int rc = parse_header(r, err);
-    if (rc != FFACE_OK) {
-        fface_fap_reader_close(r);
-        return rc;
-    }
-    *out = r;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, r, fface_fap_reader_close);
 }
 
 int fface_fap_reader_open(const char *path, fface_fap_reader **out, fface_error *err)

@@ -230,12 +230,7 @@ int fface_plot_matrix_read_csv(FILE *fp, const char *name, fface_plot_matrix **o
             for (size_t j = 0; j < m->ncol_labels; j++)
                 gsl_matrix_set(m->m, i, j, vals[i * m->ncol_labels + j]);
     BASE_FREE(vals, cs.line, cs.fields);
-    if (rc != FFACE_OK) {
-        fface_plot_matrix_free(m);
-        return rc;
-    }
-    *out = m;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, m, fface_plot_matrix_free);
 }
 
 int fface_plot_matrix_load(const char *path, fface_plot_matrix **out, fface_error *err)

@@ -623,12 +623,7 @@ int fface_mesh_load_memory(const char *data, size_t len, const char *name, fface
         rc = read_face(&r, doc);
     }
     xmlFreeDoc(doc);
-    if (rc) {
-        fface_mesh_free(f);
-        return rc;
-    }
-    *out = f;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, out, f, fface_mesh_free);
 }
 
 BASE_DEFINE_LOAD(fface_mesh_load, fface_mesh, fface_mesh_load_memory, BASE_XML_MAX_BYTES)

@@ -720,12 +720,7 @@ int fface_engine_parse(const char *text, size_t len, const char *name, fface_eng
     p->e = e;
     int rc = parse_text(p, text ? text : "", len);
     free(p);
-    if (rc) {
-        rules_engine_destroy(e);
-        return rc;
-    }
-    *engine = e;
-    return FFACE_OK;
+    return BASE_HAND_OVER(rc, engine, e, rules_engine_destroy);
 }
 
 /* ---- rules -------------------------------------------------------------------------------- */
