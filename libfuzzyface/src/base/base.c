@@ -12,10 +12,14 @@
 
 char *base_strdup(const char *s)
 {
-    size_t n = strlen(s) + 1;
-    char *copy = malloc(n);
+    return base_memdup(s, strlen(s) + 1);
+}
+
+void *base_memdup(const void *p, size_t n)
+{
+    void *copy = malloc(n);
     if (copy)
-        memcpy(copy, s, n);
+        memcpy(copy, p, n);
     return copy;
 }
 

@@ -9,6 +9,8 @@
 
 /* Duplicate a string; NULL on allocation failure (strdup is POSIX, not C11). */
 char *base_strdup(const char *s);
+/* A malloc'ed copy of the n bytes at p (n > 0); NULL on allocation failure. */
+void *base_memdup(const void *p, size_t n);
 
 /* Make room for element n of the array *arr of elements of size el and capacity *cap (used
  * n): the capacity doubles (8 at first) and new slots are zeroed. 0, or -1 when memory runs out

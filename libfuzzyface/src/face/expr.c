@@ -60,19 +60,10 @@ int fface_expr_copy(fface_expr *dst, const fface_expr *src)
         (src->source && !(dst->source = base_strdup(src->source))) ||
         (src->notes && !(dst->notes = base_strdup(src->notes))))
         goto nomem;
-    if (src->n) {
-        dst->v = malloc(src->n * sizeof *dst->v);
-        if (!dst->v)
-            goto nomem;
-        memcpy(dst->v, src->v, src->n * sizeof *dst->v);
-    }
+    if ((src->n && !(dst->v = base_memdup(src->v, src->n * sizeof *dst->v))) ||
+        (src->n_aus && !(dst->aus = base_memdup(src->aus, src->n_aus * sizeof *dst->aus))))
+        goto nomem;
     dst->n = src->n;
-    if (src->n_aus) {
-        dst->aus = malloc(src->n_aus * sizeof *dst->aus);
-        if (!dst->aus)
-            goto nomem;
-        memcpy(dst->aus, src->aus, src->n_aus * sizeof *dst->aus);
-    }
     dst->n_aus = src->n_aus;
     return FFACE_OK;
 nomem:

@@ -47,6 +47,26 @@ static int name_ok(const char *s)
     return 1;
 }
 
+/* <tag>value</tag> on a line of its own (indented once), unless value is NULL or empty. */
+static void put_element(FILE *fp, const char *tag, const char *value)
+{
+    if (value && *value) {
+        fprintf(fp, "  <%s>", tag);
+        put_escaped(fp, value);
+        fprintf(fp, "</%s>\n", tag);
+    }
+}
+
+/* name="value" after a space, unless value is NULL or empty. */
+static void put_attribute(FILE *fp, const char *name, const char *value)
+{
+    if (value && *value) {
+        fprintf(fp, " %s=\"", name);
+        put_escaped(fp, value);
+        fputc('"', fp);
+    }
+}
+
 int fface_fit_profile_write(FILE *fp, const fface_fit_profile *fp_info, fface_error *err)
 {
     const fface_fit_profile *f = fp_info;
@@ -67,22 +87,10 @@ int fface_fit_profile_write(FILE *fp, const fface_fit_profile *fp_info, fface_er
     fputs("<profile name=\"", fp);
     put_escaped(fp, f->name);
     fputs("\">\n", fp);
-    if (f->description && *f->description) {
-        fputs("  <description>", fp);
-        put_escaped(fp, f->description);
-        fputs("</description>\n", fp);
-    }
-    if (f->source && *f->source) {
-        fputs("  <source>", fp);
-        put_escaped(fp, f->source);
-        fputs("</source>\n", fp);
-    }
+    put_element(fp, "description", f->description);
+    put_element(fp, "source", f->source);
     fputs("  <similarity", fp);
-    if (f->measure && *f->measure) {
-        fputs(" measure=\"", fp);
-        put_escaped(fp, f->measure);
-        fputc('"', fp);
-    }
+    put_attribute(fp, "measure", f->measure);
     fputs(" owa=\"", fp);
     if (p->alpha == 1) {
         fputs("mean", fp);
@@ -91,11 +99,7 @@ int fface_fit_profile_write(FILE *fp, const fface_fit_profile *fp_info, fface_er
         put_number(fp, p->alpha);
     }
     fputs("\">\n    <fuzzification", fp);
-    if (f->ranges && *f->ranges) {
-        fputs(" ranges=\"", fp);
-        put_escaped(fp, f->ranges);
-        fputc('"', fp);
-    }
+    put_attribute(fp, "ranges", f->ranges);
     fputs(" divisor=\"", fp);
     put_number(fp, p->divisor);
     fputs("\"/>\n", fp);

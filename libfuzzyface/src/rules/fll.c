@@ -836,30 +836,28 @@ static int parse_primary(rule_parser *rp)
     return rc ? rc : emit(rp, &n);
 }
 
-static int parse_and(rule_parser *rp)
+/* One left-associative level of the antecedent grammar: operand (op operand)*, in postfix. "or"
+ * binds looser than "and", whose operands are the primaries. */
+static int parse_level(rule_parser *rp, bool is_or)
 {
-    int rc = parse_primary(rp);
-    while (!rc && peek(rp) && tok_is(peek(rp), "and")) {
+    const char *op = is_or ? "or" : "and";
+    int rc = is_or ? parse_level(rp, false) : parse_primary(rp);
+    while (!rc && peek(rp) && tok_is(peek(rp), op)) {
         rp->pos++;
-        rp->r->uses_and = true;
-        rc = parse_primary(rp);
+        if (is_or)
+            rp->r->uses_or = true;
+        else
+            rp->r->uses_and = true;
+        rc = is_or ? parse_level(rp, false) : parse_primary(rp);
         if (!rc)
-            rc = emit(rp, &(rules_node){.kind = NODE_AND});
+            rc = emit(rp, &(rules_node){.kind = is_or ? NODE_OR : NODE_AND});
     }
     return rc;
 }
 
 static int parse_or(rule_parser *rp)
 {
-    int rc = parse_and(rp);
-    while (!rc && peek(rp) && tok_is(peek(rp), "or")) {
-        rp->pos++;
-        rp->r->uses_or = true;
-        rc = parse_and(rp);
-        if (!rc)
-            rc = emit(rp, &(rules_node){.kind = NODE_OR});
-    }
-    return rc;
+    return parse_level(rp, true);
 }
 
 static int parse_conclusions(rule_parser *rp)

@@ -120,6 +120,15 @@ static inline double rules_triangle(const rules_term *t, double x)
     return rules_triangle_side(a, b, c, h, x); /* not within macheps of b: tested above */
 }
 
+/* A trapezoid past its plateau (x > c): on the falling side when before_d (x < d, tolerantly), 0
+ * beyond it; an infinite d keeps the plateau's height. */
+static inline double rules_trapezoid_fall(double c, double d, double h, double x, bool before_d)
+{
+    if (d == INFINITY)
+        return h * 1.0;
+    return before_d ? h * (d - x) / (d - c) : h * 0.0;
+}
+
 static inline double rules_trapezoid(const rules_term *t, double x)
 {
     double a = t->p[0], b = t->p[1], c = t->p[2], d = t->p[3], h = t->height;
@@ -133,14 +142,7 @@ static inline double rules_trapezoid(const rules_term *t, double x)
     }
     if (x < c || rules_x_eq(x, c))
         return h * 1.0;
-    if (!eq_d && x < d) {
-        if (d == INFINITY)
-            return h * 1.0;
-        return h * (d - x) / (d - c);
-    }
-    if (d == INFINITY)
-        return h * 1.0;
-    return h * 0.0;
+    return rules_trapezoid_fall(c, d, h, x, !eq_d && x < d);
 }
 
 /* The smallest double x for which x > v or |x - v| < macheps (fuzzylite's tolerant x >= v), for
@@ -203,14 +205,7 @@ static inline double rules_trapezoid_finite(const rules_term *t, double x)
     }
     if (x <= t->tol_le[2])
         return h * 1.0;
-    if (x < t->tol_ge[3]) {
-        if (d == INFINITY)
-            return h * 1.0;
-        return h * (d - x) / (d - c);
-    }
-    if (d == INFINITY)
-        return h * 1.0;
-    return h * 0.0;
+    return rules_trapezoid_fall(c, d, h, x, x < t->tol_ge[3]);
 }
 
 /* Gaussian and Bell, inline for the evaluation's loops of one class (terms.c uses them too). */
