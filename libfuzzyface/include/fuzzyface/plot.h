@@ -120,6 +120,11 @@ FFACE_API void fface_plot_matrix_free(fface_plot_matrix *m);   /* NULL is a no-o
  * or a line break are quoted as RFC 4180 says ("joy, broad", "" for a quote); a NULL name is
  * empty. Lines end in LF. What fface_plot_matrix_read_csv reads back: the same labels, and the
  * same values when decimals < 0. FFACE_OK, or FFACE_EIO when a write fails. */
+/* One CSV field as RFC 4180 writes it, the one writer of the library and the tools: s as it is,
+ * or, when it holds a comma, a quote, a CR or an LF, between double quotes with each quote
+ * doubled ("joy, broad" -> "\"joy, broad\"", a"b -> "\"a\"\"b\""). NULL writes nothing (an empty
+ * field). No separator, no line end. Write errors are left in ferror(fp) for the caller. */
+FFACE_API void fface_plot_csv_field(FILE *fp, const char *s);
 FFACE_API int fface_plot_matrix_write_header(FILE *fp, const char *const *cols, size_t n, fface_error *err);
 FFACE_API int fface_plot_matrix_write_row(FILE *fp, const char *name, const double *v, size_t n, int decimals,
                                           fface_error *err);

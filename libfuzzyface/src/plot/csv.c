@@ -246,11 +246,10 @@ int fface_plot_matrix_load(const char *path, fface_plot_matrix **out, fface_erro
 
 /* ---- Writing ---- */
 
-/* A field: quoted when it holds a comma, a quote or a line break (RFC 4180). */
-static void put_field(FILE *fp, const char *s)
+void fface_plot_csv_field(FILE *fp, const char *s)
 {
     if (!s)
-        s = "";
+        return;
     if (!strpbrk(s, ",\"\r\n")) {
         fputs(s, fp);
         return;
@@ -273,7 +272,7 @@ int fface_plot_matrix_write_header(FILE *fp, const char *const *cols, size_t n, 
 {
     for (size_t j = 0; j < n; j++) {
         fputc(',', fp);
-        put_field(fp, cols[j]);
+        fface_plot_csv_field(fp, cols[j]);
     }
     fputc('\n', fp);
     return write_status(fp, err);
@@ -290,7 +289,7 @@ int fface_plot_matrix_write_row(FILE *fp, const char *name, const double *v, siz
      * at a time through stdio cost as much as the formatting (a matrix row is thousands of values). */
     char buf[ROW_CHUNK];
     size_t len = 0;
-    put_field(fp, name);
+    fface_plot_csv_field(fp, name);
     for (size_t j = 0; j < n; j++) {
         if (len > sizeof buf - VALUE_ROOM) {
             fwrite(buf, 1, len, fp);

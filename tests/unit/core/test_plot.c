@@ -698,6 +698,22 @@ static void test_matrix_csv_write(void **state)
     fclose(full);
 }
 
+/* RFC 4180 fields: plain text as is; a comma, a quote, a CR or an LF quoted, quotes doubled; NULL
+ * and "" both an empty field. */
+static void test_csv_field(void **state)
+{
+    (void)state;
+    static const char *const in[] = {"joy", "joy, broad", "say \"hi\"", "two\nlines", "cr\r", "", NULL, "a;b c"};
+    struct script out;
+    script_open(&out);
+    for (size_t i = 0; i < sizeof in / sizeof *in; i++) {
+        fface_plot_csv_field(out.fp, in[i]);
+        fputc('|', out.fp);
+    }
+    assert_string_equal(script_close(&out), "joy|\"joy, broad\"|\"say \"\"hi\"\"\"|\"two\nlines\"|\"cr\r\"|||a;b c|");
+    free(out.text);
+}
+
 /* ---- rule bases ---- */
 
 static const char fll_fixture[] =
@@ -779,6 +795,7 @@ int main(void)
         cmocka_unit_test(test_rules),
         cmocka_unit_test(test_matrix_csv),
         cmocka_unit_test(test_matrix_csv_write),
+        cmocka_unit_test(test_csv_field),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
