@@ -351,8 +351,18 @@ typedef struct bundled {
     fface_areamap map;
 } bundled;
 
-static void bundled_setup(bundled *b)
+/* The fixture of the fitting tests: the bundled library with the paper's fuzzifier and the
+ * masking area map, and an empty set of judgments the test fills. */
+typedef struct fit_fixture {
+    bundled b;
+    fface_judgments j;
+} fit_fixture;
+
+static int fitting_setup(void **state)
 {
+    fit_fixture *f = calloc(1, sizeof *f);
+    assert_non_null(f);
+    bundled *b = &f->b;
     fface_error err;
     assert_int_equal(fface_library_load_bundled(&b->lib, &err), FFACE_OK);
     fface_ranges r;
@@ -362,6 +372,18 @@ static void bundled_setup(bundled *b)
     fface_simopts_default(&b->base);
     b->base.fuzzifier = &b->fz;
     assert_int_equal(fface_areamap_load_bundled("masking", &b->map, &err), FFACE_OK);
+    fface_judgments_init(&f->j);
+    *state = f;
+    return 0;
+}
+
+static int fitting_teardown(void **state)
+{
+    fit_fixture *f = *state;
+    fface_judgments_free(&f->j);
+    fface_library_free(f->b.lib);
+    free(f);
+    return 0;
 }
 
 /* Pair judgments of the 15 basic pairs whose values are the model's similarities under p (plus a
@@ -400,83 +422,77 @@ static void truth(fface_fitparams *p, const fface_areamap *m)
 
 static void test_fit_recovers_generating_parameters(void **state)
 {
-    (void)state;
-    bundled b;
-    bundled_setup(&b);
+    fit_fixture *f = *state;
+    const bundled *b = &f->b;
+    fface_judgments *j = &f->j;
     fface_fitparams t, start, best;
-    truth(&t, &b.map);
-    fface_fitparams_default(&start, &b.map);
-    char *text = synthetic(&b, &t, 0, 0);
-    fface_judgments j;
-    fface_judgments_init(&j);
+    truth(&t, &b->map);
+    fface_fitparams_default(&start, &b->map);
+    char *text = synthetic(b, &t, 0, 0);
     fface_error err;
-    assert_int_equal(parse(text, NULL, &j, &err), FFACE_OK);
+    assert_int_equal(parse(text, NULL, j, &err), FFACE_OK);
     fface_agreement before, after;
     double mean;
-    assert_int_equal(fface_fit_agreement(&j, b.lib, &b.base, &b.fz, &b.map, &start, &before, &mean, &err), FFACE_OK);
+    assert_int_equal(fface_fit_agreement(j, b->lib, &b->base, &b->fz, &b->map, &start, &before, &mean, &err), FFACE_OK);
     assert_close(mean, before.rho, 0);
     assert_int_equal(before.npairs, 15);
     fface_fitopts fo;
     fface_fitopts_default(&fo);
     fo.restarts = 4;
-    assert_int_equal(fface_fit(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, &best, &err), FFACE_OK);
-    assert_int_equal(fface_fit_agreement(&j, b.lib, &b.base, &b.fz, &b.map, &best, &after, NULL, &err), FFACE_OK);
+    assert_int_equal(fface_fit(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, &best, &err), FFACE_OK);
+    assert_int_equal(fface_fit_agreement(j, b->lib, &b->base, &b->fz, &b->map, &best, &after, NULL, &err), FFACE_OK);
     print_message("rank agreement with judgments made by the model itself: as is %.3f, fitted %.3f\n", before.rho,
                   after.rho);
     assert_true(after.rho > before.rho);
     assert_true(after.rho >= 0.95);
     /* The parameters are what the fit reports: predicting with them gives that agreement. */
     double pred[15], human[15], work[30];
-    assert_int_equal(fface_fit_predict(&j, b.lib, &b.base, &b.fz, &b.map, &best, pred, &err), FFACE_OK);
+    assert_int_equal(fface_fit_predict(j, b->lib, &b->base, &b->fz, &b->map, &best, pred, &err), FFACE_OK);
     for (int k = 0; k < 15; k++)
-        human[k] = j.sources[0].pairs[k].value;
+        human[k] = j->sources[0].pairs[k].value;
     assert_close(fface_rank_spearman(pred, human, 15, work), after.rho, 1e-15);
     /* Nothing free: the start comes back. */
     fo.fit_divisor = fo.fit_alpha = fo.fit_areas = 0;
-    assert_int_equal(fface_fit(&j, b.lib, &b.base, &b.fz, &b.map, &t, &fo, &best, &err), FFACE_OK);
+    assert_int_equal(fface_fit(j, b->lib, &b->base, &b->fz, &b->map, &t, &fo, &best, &err), FFACE_OK);
     assert_memory_equal(&best, &t, sizeof t);
     /* Deterministic: the same fit twice gives the same bits. */
     fface_fitparams again;
     fface_fitopts_default(&fo);
     fo.restarts = 2;
     fo.fit_areas = 0;
-    assert_int_equal(fface_fit(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, &best, &err), FFACE_OK);
-    assert_int_equal(fface_fit(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, &again, &err), FFACE_OK);
+    assert_int_equal(fface_fit(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, &best, &err), FFACE_OK);
+    assert_int_equal(fface_fit(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, &again, &err), FFACE_OK);
     assert_memory_equal(&best, &again, sizeof best);
     assert_close(best.area_weight[0], 1, 0);   /* areas fixed */
     /* Bad options. */
     fo.tau = 0;
-    assert_int_equal(fface_fit(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, &best, &err), FFACE_EINVAL);
-    fface_judgments_free(&j);
+    assert_int_equal(fface_fit(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, &best, &err), FFACE_EINVAL);
     free(text);
-    fface_library_free(b.lib);
 }
 
 static void test_cross_validation(void **state)
 {
-    (void)state;
-    bundled b;
-    bundled_setup(&b);
+    fit_fixture *f = *state;
+    const bundled *b = &f->b;
+    fface_judgments *j = &f->j;
     fface_fitparams t, start;
-    truth(&t, &b.map);
-    fface_fitparams_default(&start, &b.map);
+    truth(&t, &b->map);
+    fface_fitparams_default(&start, &b->map);
     /* Two sources made by the same parameters, each with its own small disturbance. */
-    char *one = synthetic(&b, &t, 0.002, 0), *two = synthetic(&b, &t, 0.002, 5);
-    fface_judgments j;
-    fface_judgments_init(&j);
+    char *one = synthetic(b, &t, 0.002, 0), *two = synthetic(b, &t, 0.002, 5);
     fface_error err;
-    assert_int_equal(parse(one, NULL, &j, &err), FFACE_OK);
+    assert_int_equal(parse(one, NULL, j, &err), FFACE_OK);
     fface_fitopts fo;
     fface_fitopts_default(&fo);
     fo.restarts = 2;
     fo.max_iter = 150;
     fface_agreement agree[2];
-    assert_int_equal(fface_fit_cv_sources(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, agree, &err),
+    assert_int_equal(fface_fit_cv_sources(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, agree, &err),
                      FFACE_EINVAL);
-    assert_int_equal(parse(two, NULL, &j, &err), FFACE_OK);
+    assert_int_equal(parse(two, NULL, j, &err), FFACE_OK);
     fface_agreement as_is[2];
-    assert_int_equal(fface_fit_agreement(&j, b.lib, &b.base, &b.fz, &b.map, &start, as_is, NULL, &err), FFACE_OK);
-    assert_int_equal(fface_fit_cv_sources(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, agree, &err), FFACE_OK);
+    assert_int_equal(fface_fit_agreement(j, b->lib, &b->base, &b->fz, &b->map, &start, as_is, NULL, &err), FFACE_OK);
+    assert_int_equal(fface_fit_cv_sources(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, agree, &err), FFACE_OK);
     print_message("leave one source out: %.3f %.3f (as is %.3f %.3f)\n", agree[0].rho, agree[1].rho, as_is[0].rho,
                   as_is[1].rho);
     for (int s = 0; s < 2; s++) {
@@ -486,7 +502,7 @@ static void test_cross_validation(void **state)
     }
     double held[30];
     fo.fit_areas = 0;   /* 30 fits: keep it quick */
-    assert_int_equal(fface_fit_cv_pairs(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, agree, held, &err), FFACE_OK);
+    assert_int_equal(fface_fit_cv_pairs(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, agree, held, &err), FFACE_OK);
     print_message("leave one pair out: %.3f %.3f\n", agree[0].rho, agree[1].rho);
     for (int s = 0; s < 2; s++) {
         assert_int_equal(agree[s].npairs, 15);
@@ -498,32 +514,26 @@ static void test_cross_validation(void **state)
     /* The held-out predictions are what the agreement was computed from. */
     double human[15], work[30];
     for (int k = 0; k < 15; k++)
-        human[k] = j.sources[1].pairs[k].value;
+        human[k] = j->sources[1].pairs[k].value;
     assert_close(fface_rank_spearman(held + 15, human, 15, work), agree[1].rho, 1e-15);
-    fface_judgments_free(&j);
     free(one);
     free(two);
-    fface_library_free(b.lib);
 }
 
 static void test_fit_rejects_unknown_names(void **state)
 {
-    (void)state;
-    bundled b;
-    bundled_setup(&b);
-    fface_judgments j;
-    fface_judgments_init(&j);
+    fit_fixture *f = *state;
+    const bundled *b = &f->b;
+    fface_judgments *j = &f->j;
     fface_error err;
-    assert_int_equal(parse("a,b,similarity\nanger,joy,1\nanger,glee,2\n", NULL, &j, &err), FFACE_OK);
+    assert_int_equal(parse("a,b,similarity\nanger,joy,1\nanger,glee,2\n", NULL, j, &err), FFACE_OK);
     fface_fitparams start, best;
-    fface_fitparams_default(&start, &b.map);
+    fface_fitparams_default(&start, &b->map);
     fface_fitopts fo;
     fface_fitopts_default(&fo);
-    assert_int_equal(fface_fit(&j, b.lib, &b.base, &b.fz, &b.map, &start, &fo, &best, &err), FFACE_ENOTFOUND);
+    assert_int_equal(fface_fit(j, b->lib, &b->base, &b->fz, &b->map, &start, &fo, &best, &err), FFACE_ENOTFOUND);
     assert_int_equal(err.line, 3);
     assert_non_null(strstr(err.message, "glee"));
-    fface_judgments_free(&j);
-    fface_library_free(b.lib);
 }
 
 /* ---- The profile ---- */
@@ -587,9 +597,9 @@ int main(void)
         cmocka_unit_test(test_params_weighted_similarity_by_hand),
     };
     const struct CMUnitTest fitting[] = {
-        cmocka_unit_test(test_fit_recovers_generating_parameters),
-        cmocka_unit_test(test_cross_validation),
-        cmocka_unit_test(test_fit_rejects_unknown_names),
+        cmocka_unit_test_setup_teardown(test_fit_recovers_generating_parameters, fitting_setup, fitting_teardown),
+        cmocka_unit_test_setup_teardown(test_cross_validation, fitting_setup, fitting_teardown),
+        cmocka_unit_test_setup_teardown(test_fit_rejects_unknown_names, fitting_setup, fitting_teardown),
         cmocka_unit_test(test_profile_write),
     };
     int failed = cmocka_run_group_tests_name("judgments", reading, NULL, NULL);
