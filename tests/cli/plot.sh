@@ -160,6 +160,23 @@ expect_status 1 env GNUPLOT="$WORK/lazygp" "$FF" plot fap "$D/plot-anim.fap" -o 
   expect_stderr "no image came out"
 expect_no_file "$WORK/lazy.png"
 
+# ---- the temporary script goes to $TMPDIR (else /tmp), and is removed after the run ----
+mkdir -p "$WORK/tmpdir"
+printf '#!/bin/sh\necho "$1" >"%s"\nexit 1\n' "$WORK/script-path" >"$WORK/wheregp"
+chmod +x "$WORK/wheregp"
+expect_status 1 env TMPDIR="$WORK/tmpdir/" GNUPLOT="$WORK/wheregp" "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/where.png"
+checks=$((checks + 1))
+grep -Eq "^$WORK/tmpdir/fuzzyface-plot-[A-Za-z0-9]{6}\$" "$WORK/script-path" ||
+  fail "the script was not made in \$TMPDIR: $(cat "$WORK/script-path")"
+checks=$((checks + 1))
+[ -z "$(ls -A "$WORK/tmpdir")" ] || fail "the temporary script was left in \$TMPDIR"
+expect_status 1 env TMPDIR= GNUPLOT="$WORK/wheregp" "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/where.png"
+checks=$((checks + 1))
+grep -Eq "^/tmp/fuzzyface-plot-[A-Za-z0-9]{6}\$" "$WORK/script-path" || fail "an empty TMPDIR is not /tmp"
+expect_status 1 env TMPDIR="$WORK/no-such-dir" GNUPLOT="$WORK/wheregp" "$FF" plot fap "$D/plot-anim.fap" -o "$WORK/where.png" &&
+  expect_stderr "cannot create a temporary script"
+expect_no_file "$WORK/where.png"
+
 # ---- real gnuplot runs: every kind gives an image of the asked size ----
 png_size() {   # print "W H" from the IHDR chunk (bytes 16..23, big-endian)
   od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8 }'

@@ -141,8 +141,27 @@ static void report_missing_gnuplot(void)
               set ? "GNUPLOT=" : "looked on PATH", set ? env : "");
 }
 
+/* The mkstemp template of the temporary script in script[0..n): fuzzyface-plot-XXXXXX in $TMPDIR
+ * when it is set and not empty (as POSIX says programs should), else in /tmp. CLI_OK, or CLI_FAIL
+ * (message printed) when that path does not fit. */
+static int script_template(char *script, size_t n)
+{
+    const char *dir = getenv("TMPDIR");
+    if (!dir || !*dir)
+        dir = "/tmp";
+    size_t len = strlen(dir);
+    while (len > 1 && dir[len - 1] == '/')
+        len--;
+    int w = snprintf(script, n, "%.*s/fuzzyface-plot-XXXXXX", (int)len, dir);
+    if (w < 0 || (size_t)w >= n) {
+        cli_error("TMPDIR is too long for a temporary script: %s", dir);
+        return CLI_FAIL;
+    }
+    return CLI_OK;
+}
+
 /* Write the script that draws into image to a fresh temporary file; its name goes to script
- * (a "/tmp/fuzzyface-plot-XXXXXX" buffer). CLI_OK or CLI_FAIL (message printed, nothing left). */
+ * (a template from script_template). CLI_OK or CLI_FAIL (message printed, nothing left). */
 static int temp_script(cli_gnuplot_writer write, const void *data, const char *image, char *script)
 {
     int fd = cli_temp_mkstemp(script);
@@ -193,8 +212,8 @@ int cli_gnuplot_image(cli_gnuplot_writer write, const void *data, const char *im
         return CLI_FAIL;
     }
     cli_out out;
-    char script[] = "/tmp/fuzzyface-plot-XXXXXX";
-    if (cli_out_reserve(&out, image) != CLI_OK)
+    char script[4096];
+    if (script_template(script, sizeof script) != CLI_OK || cli_out_reserve(&out, image) != CLI_OK)
         return CLI_FAIL;
     int status = temp_script(write, data, out.tmp, script);
     if (status == CLI_OK) {
