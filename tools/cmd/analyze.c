@@ -221,21 +221,20 @@ static void args_default(an_args *a)
     a->precision = 4;
 }
 
+static int take_option(void *ctx, int c, const char *arg)
+{
+    if (c == '?')
+        return cli_usage_error(cmd, "unknown option or missing argument: '%s'", arg);
+    int status = take_model_option(c, arg, ctx);
+    return status < 0 ? take_output_option(c, arg, ctx) : status;
+}
+
 static int parse_args(int argc, char **argv, an_args *a)
 {
     args_default(a);
-    optind = 1;
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, "l:m:w:f:p:o:j:qh", long_options, NULL)) != -1) {
-        if (c == '?' || c == ':')
-            return cli_usage_error(cmd, "unknown option or missing argument: '%s'", argv[optind - 1]);
-        int status = take_model_option(c, optarg, a);
-        if (status < 0)
-            status = take_output_option(c, optarg, a);
-        if (status != CLI_OK)
-            return status;
-    }
+    int status = cli_options(argc, argv, "l:m:w:f:p:o:j:qh", long_options, NULL, take_option, a);
+    if (status != CLI_OK)
+        return status;
     if (optind != argc - 1)
         return cli_usage_error(cmd, "give one action-unit CSV file");
     a->input = argv[optind];

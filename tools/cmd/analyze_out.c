@@ -10,6 +10,7 @@
 
 #include "common/cli.h"
 #include "common/number.h"
+#include "fuzzyface/plot.h"
 #include "fuzzyface/similarity.h"
 
 static const char *status_name(unsigned char st)
@@ -50,7 +51,7 @@ static void frames_header(FILE *fp, const an_report *r)
     fputs("frame,time,status,rank,expression,similarity", fp);
     for (size_t k = 0; k < r->a->n_areas; k++) {
         fputc(',', fp);
-        cli_csv_field(fp, r->a->areas->area_name[k]);
+        fface_plot_csv_field(fp, r->a->areas->area_name[k]);
     }
     fputc('\n', fp);
 }
@@ -74,7 +75,7 @@ static void frame_rows(FILE *fp, const an_report *r, size_t t)
         fprintf(fp, "%ld,", r->s->frame[t]);
         put_short(fp, r->s->time[t]);
         fprintf(fp, ",ok,%zu,", i + 1);
-        cli_csv_field(fp, expr_name(r, e));
+        fface_plot_csv_field(fp, expr_name(r, e));
         fputc(',', fp);
         put_fixed(fp, a->sim[t * a->n_expr + e], r->precision);
         for (size_t k = 0; k < a->n_areas; k++) {
@@ -108,7 +109,7 @@ int an_write_episodes_csv(FILE *fp, const an_report *r)
     for (size_t i = 0; i < r->a->n_episodes; i++) {
         const fface_episode *e = &r->a->episode[i];
         fprintf(fp, "%zu,", i + 1);
-        cli_csv_field(fp, expr_name(r, e->expr));
+        fface_plot_csv_field(fp, expr_name(r, e->expr));
         size_t at[3] = {e->onset, e->apex, e->offset};
         for (int k = 0; k < 3; k++) {
             fprintf(fp, ",%ld,", s->frame[at[k]]);
@@ -119,7 +120,7 @@ int an_write_episodes_csv(FILE *fp, const an_report *r)
         fputc(',', fp);
         put_fixed(fp, e->mean, r->precision);
         fputc(',', fp);
-        cli_csv_field(fp, basic_name(r, e));
+        fface_plot_csv_field(fp, basic_name(r, e));
         fputc(',', fp);
         if (e->clues.valid)
             put_fixed(fp, e->clues.basic_similarity, r->precision);
@@ -128,7 +129,7 @@ int an_write_episodes_csv(FILE *fp, const an_report *r)
             put_fixed(fp, e->clues.reliable_min, r->precision);
         fputc(',', fp);
         char line[1024];
-        cli_csv_field(fp, fface_analysis_describe(r->a, s, r->ctx, e, line, sizeof line));
+        fface_plot_csv_field(fp, fface_analysis_describe(r->a, s, r->ctx, e, line, sizeof line));
         fputc('\n', fp);
     }
     return ferror(fp) ? FFACE_EIO : FFACE_OK;

@@ -78,10 +78,13 @@ typedef struct args {
     cx_setup setup;   /* --profile, --set (through cx_parse_common) */
 } args;
 
-static int parse_option(int c, const char *arg, args *a)
+static int parse_option(void *ctx, int c, const char *arg)
 {
+    args *a = ctx;
     fface_error err;
     switch (c) {
+    case ':':
+    case '?': return cli_bad_option("animate", c, arg);
     case 'o': a->output = arg; break;
     case OPT_WAV: a->wav = arg; break;
     case OPT_TIMELINE: a->timeline = arg; break;
@@ -146,14 +149,8 @@ static int parse_args(int argc, char **argv, args *a)
     a->wpm = 175;
     a->expr = fface_expressivity_neutral();
     a->coarticulation = a->head = a->gaze = a->face = a->lips = 1;
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        if (c == ':' || c == '?') return cli_bad_option("animate", c, argv);
-        int rc = parse_option(c, optarg, a);
-        if (rc) return rc;
-    }
+    int rc = cli_options(argc, argv, ":o:h", longopts, NULL, parse_option, a);
+    if (rc) return rc;
     if (a->voices) return optind < argc ? cli_usage_error("animate", "--voices takes no input") : CLI_OK;
     if (optind >= argc) return cli_usage_error("animate", "missing the input (APML, FML-APML or BML)");
     if (optind + 1 < argc) return cli_usage_error("animate", "unexpected argument '%s'", argv[optind + 1]);

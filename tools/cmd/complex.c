@@ -51,7 +51,8 @@ enum { OPT_FELT = 256, OPT_FAKE, OPT_WITH, OPT_FACTOR, OPT_FORMAT, OPT_EXPLAIN }
 typedef struct args {
     const char *felt, *fake, *with, *positional, *output, *format;
     double factor;
-    int have_factor, explain;
+    int have_factor;
+    bool explain;
     cx_setup setup;
 } args;
 
@@ -63,6 +64,19 @@ static int parse_number(const char *opt, const char *s, double *v)
 }
 
 /* Options shared with `fuzzyface stimuli` are parsed by cx_parse_common. */
+static int take_option(void *ctx, int c, const char *arg)
+{
+    args *a = ctx;
+    switch (c) {
+    case OPT_FACTOR: a->have_factor = 1; return parse_number("--factor", arg, &a->factor);
+    case ':':
+    case '?': return cli_bad_option("complex", c, arg);
+    default: return cx_parse_common("complex", c, arg, &a->setup);
+    }
+    return CLI_OK;
+}
+
+
 static int parse_args(int argc, char **argv, args *a)
 {
     static const struct option longopts[] = {
@@ -75,26 +89,12 @@ static int parse_args(int argc, char **argv, args *a)
     cx_setup_init(&a->setup);
     a->format = "text";
     a->factor = 1;
-    int c;
-    opterr = 0;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        int rc = CLI_OK;
-        switch (c) {
-        case OPT_FELT: a->felt = optarg; break;
-        case OPT_FAKE: a->fake = optarg; break;
-        case OPT_WITH: a->with = optarg; break;
-        case OPT_FACTOR: rc = parse_number("--factor", optarg, &a->factor); a->have_factor = 1; break;
-        case OPT_FORMAT: a->format = optarg; break;
-        case OPT_EXPLAIN: a->explain = 1; break;
-        case 'o': a->output = optarg; break;
-        case ':':
-        case '?': return cli_bad_option("complex", c, argv);
-        default: rc = cx_parse_common("complex", c, optarg, &a->setup); break;
-        }
-        if (rc != CLI_OK)
-            return rc;
-    }
+    const cli_plain plain[] = {CLI_VALUE(OPT_FELT, &a->felt), CLI_VALUE(OPT_FAKE, &a->fake), CLI_VALUE(OPT_WITH, &a->with),
+                                CLI_VALUE(OPT_FORMAT, &a->format), CLI_FLAG(OPT_EXPLAIN, &a->explain),
+                                CLI_VALUE('o', &a->output), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    if (rc != CLI_OK)
+        return rc;
     if (optind >= argc)
         return cli_usage_error("complex", "missing the type (masked, fake, inhibited, qualified, modulated)");
     if (optind + 2 < argc)

@@ -112,6 +112,12 @@ static json_t *info_json(const char *path, const fface_fap_anim *a)
     return root;
 }
 
+/* The options of an action that are not plain: -h, or a usage error of the action ctx names. */
+static int take_other_option(void *ctx, int c, const char *arg)
+{
+    return c == 'h' ? CLI_HELP : cli_bad_option(ctx, c, arg);
+}
+
 static int cmd_info(int argc, char **argv)
 {
     static const struct option opts[] = {{"format", required_argument, NULL, 'f'},
@@ -119,16 +125,10 @@ static int cmd_info(int argc, char **argv)
                                          {"help", no_argument, NULL, 'h'},
                                          {NULL, 0, NULL, 0}};
     const char *format = "text", *output = NULL;
-    int c;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
-        switch (c) {
-        case 'f': format = optarg; break;
-        case 'o': output = optarg; break;
-        case 'h': return usage();
-        default: return cli_usage_error("fap info", "unknown option");
-        }
-    }
+    const cli_plain plain[] = {CLI_VALUE('f', &format), CLI_VALUE('o', &output), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, plain, take_other_option, (void *)"fap info");
+    if (rc != CLI_OK)
+        return rc == CLI_HELP ? usage() : rc;
     if (strcmp(format, "text") != 0 && strcmp(format, "json") != 0)
         return cli_usage_error("fap info", "--format must be text or json, not '%s'", format);
     if (optind + 1 != argc)
@@ -194,13 +194,9 @@ static int validate_one(const char *path)
 static int cmd_validate(int argc, char **argv)
 {
     static const struct option opts[] = {{"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
-    int c;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "h", opts, NULL)) != -1) {
-        if (c == 'h')
-            return usage();
-        return cli_usage_error("fap validate", "unknown option");
-    }
+    int rc = cli_options(argc, argv, ":h", opts, NULL, take_other_option, (void *)"fap validate");
+    if (rc != CLI_OK)
+        return rc == CLI_HELP ? usage() : rc;
     if (optind >= argc)
         return cli_usage_error("fap validate", "expected at least one FILE");
     int status = CLI_OK;
@@ -335,6 +331,24 @@ static int positive_option(const char *text, const char *opt, double *out)
     return CLI_OK;
 }
 
+static int take_convert_option(void *ctx, int c, const char *arg)
+{
+    struct convert_opts *o = ctx;
+    switch (c) {
+    case 'r': if (positive_option(arg, "--fps", &o->fps)) return CLI_USAGE; break;
+    case 'c': if (positive_option(arg, "--csv-fps", &o->csv_fps)) return CLI_USAGE; break;
+    case 'F':
+    case 'T':
+        if (format_named(arg) == FMT_UNKNOWN)
+            return cli_usage_error("fap convert", "unknown format '%s' (fap or csv)", arg);
+        *(c == 'F' ? &o->from : &o->to) = format_named(arg);
+        break;
+    case 'h': return CLI_HELP;
+    default: return cli_bad_option("fap convert", c, arg);
+    }
+    return CLI_OK;
+}
+
 static int cmd_convert(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -343,24 +357,10 @@ static int cmd_convert(int argc, char **argv)
         {"from", required_argument, NULL, 'F'},   {"to", required_argument, NULL, 'T'},
         {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
     struct convert_opts o = {NULL, NULL, NULL, FMT_UNKNOWN, FMT_UNKNOWN, 0, 25};
-    int c;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
-        switch (c) {
-        case 'o': o.out = optarg; break;
-        case 'n': o.name = optarg; break;
-        case 'r': if (positive_option(optarg, "--fps", &o.fps)) return CLI_USAGE; break;
-        case 'c': if (positive_option(optarg, "--csv-fps", &o.csv_fps)) return CLI_USAGE; break;
-        case 'F':
-        case 'T':
-            if (format_named(optarg) == FMT_UNKNOWN)
-                return cli_usage_error("fap convert", "unknown format '%s' (fap or csv)", optarg);
-            *(c == 'F' ? &o.from : &o.to) = format_named(optarg);
-            break;
-        case 'h': return usage();
-        default: return cli_usage_error("fap convert", "unknown option");
-        }
-    }
+    const cli_plain plain[] = {CLI_VALUE('o', &o.out), CLI_VALUE('n', &o.name), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, plain, take_convert_option, &o);
+    if (rc != CLI_OK)
+        return rc == CLI_HELP ? usage() : rc;
     if (optind + 1 != argc)
         return cli_usage_error("fap convert", "expected one input file");
     if (!o.out)

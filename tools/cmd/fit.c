@@ -69,7 +69,8 @@ typedef struct fit_args {
     char *keep_buf;
     const char *keep[MAX_KEEP];
     size_t nkeep;
-    int shepard, evaluate, json, quiet;
+    int shepard, json;
+    bool evaluate, quiet;
     int cv_pairs, cv_sources;
     fface_fitopts fo;
 } fit_args;
@@ -141,8 +142,9 @@ static int take_number(const char *arg, const char *what, double lo, double *v)
                ? CLI_OK : cli_usage_error("fit", "%s wants a number >= %g, not '%s'", what, lo, arg);
 }
 
-static int take_option(int c, const char *arg, fit_args *a)
+static int take_option(void *ctx, int c, const char *arg)
 {
+    fit_args *a = ctx;
     long v;
     int status;
     switch (c) {
@@ -164,10 +166,6 @@ static int take_option(int c, const char *arg, fit_args *a)
             return cli_usage_error("fit", "--symmetrise takes mean or shepard, not '%s'", arg);
         a->shepard = strcmp(arg, "shepard") == 0;
         return CLI_OK;
-    case 'm': a->measure = arg; return CLI_OK;
-    case OPT_RANGES: a->ranges = arg; return CLI_OK;
-    case OPT_AREA_MAP: a->area_map = arg; return CLI_OK;
-    case OPT_AREAS: a->areas_file = arg; return CLI_OK;
     case OPT_FIX: return take_fix(a, arg);
     case OPT_RESTARTS:
         status = positive_long(arg, "--restarts", &v);
@@ -182,17 +180,12 @@ static int take_option(int c, const char *arg, fit_args *a)
         return status;
     case OPT_RIDGE: return take_number(arg, "--ridge", 0, &a->fo.ridge);
     case OPT_CV: return take_cv(a, arg);
-    case OPT_EVALUATE: a->evaluate = 1; return CLI_OK;
-    case 'o': a->output = arg; return CLI_OK;
-    case OPT_NAME: a->name = arg; return CLI_OK;
-    case OPT_PREDICTIONS: a->predictions = arg; return CLI_OK;
     case OPT_FORMAT:
         if (strcmp(arg, "text") != 0 && strcmp(arg, "json") != 0)
             return cli_usage_error("fit", "--format takes text or json, not '%s'", arg);
         a->json = strcmp(arg, "json") == 0;
         return CLI_OK;
-    case OPT_PROFILE: a->profile = arg; return CLI_OK;
-    case 'q': a->quiet = 1; return CLI_OK;
+    case '?': return cli_usage_error("fit", "unknown option or missing argument: '%s'", arg);
     default: return cli_usage_error("fit", "unknown option");
     }
 }
@@ -205,16 +198,13 @@ static int parse_args(int argc, char **argv, fit_args *a)
     a->area_map = "masking";
     a->name = "fitted";
     a->cv_pairs = a->cv_sources = 1;
-    optind = 1;
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, "m:o:qh", long_options, NULL)) != -1) {
-        if (c == '?' || c == ':')
-            return cli_usage_error("fit", "unknown option or missing argument: '%s'", argv[optind - 1]);
-        int status = take_option(c, optarg, a);
-        if (status != CLI_OK)
-            return status;
-    }
+    const cli_plain plain[] = {CLI_VALUE('m', &a->measure), CLI_VALUE(OPT_RANGES, &a->ranges), CLI_VALUE(OPT_AREA_MAP, &a->area_map),
+                                CLI_VALUE(OPT_AREAS, &a->areas_file), CLI_FLAG(OPT_EVALUATE, &a->evaluate),
+                                CLI_VALUE('o', &a->output), CLI_VALUE(OPT_NAME, &a->name), CLI_VALUE(OPT_PREDICTIONS, &a->predictions),
+                                CLI_VALUE(OPT_PROFILE, &a->profile), CLI_FLAG('q', &a->quiet), CLI_PLAIN_END};
+    int status = cli_options(argc, argv, "m:o:qh", long_options, plain, take_option, a);
+    if (status != CLI_OK)
+        return status;
     int positional = 0;
     for (; optind < argc; optind++, positional++) {
         if (positional == 0 && a->nfiles < MAX_FILES) {

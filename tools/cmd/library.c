@@ -14,6 +14,7 @@
 #include "fuzzyface/au.h"
 #include "fuzzyface/face.h"
 #include "fuzzyface/number.h"
+#include "fuzzyface/plot.h"
 
 const char fface_usage_library[] =
     "Usage: fuzzyface library COMMAND [OPTIONS] [ARGS]\n"
@@ -55,7 +56,7 @@ typedef struct lib_args {
     fface_greta_sources greta;
     enum format format;
     double divisor;
-    int quiet;
+    bool quiet;
     int nargs;
     char **args;
 } lib_args;
@@ -76,23 +77,16 @@ static int parse_format(const char *s, enum format *f)
     return CLI_OK;
 }
 
-static int parse_option(int c, const char *arg, lib_args *a)
+static int parse_option(void *ctx, int c, const char *arg)
 {
+    lib_args *a = ctx;
     switch (c) {
     case 'f': return parse_format(arg, &a->format);
-    case 'o': a->out = arg; return CLI_OK;
-    case 'q': a->quiet = 1; return CLI_OK;
-    case OPT_FACES: a->greta.faces = arg; return CLI_OK;
-    case OPT_AUS: a->greta.aus = arg; return CLI_OK;
-    case OPT_FB_FACES: a->greta.fallback_faces = arg; return CLI_OK;
-    case OPT_FB_AUS: a->greta.fallback_aus = arg; return CLI_OK;
-    case OPT_NAME: a->greta.name = arg; return CLI_OK;
-    case OPT_AREA_MAP: a->area_map = arg; return CLI_OK;
-    case OPT_RANGES: a->ranges = arg; return CLI_OK;
     case OPT_DIVISOR:
         if (!cli_parse_double(arg, &a->divisor) || a->divisor <= 0)
             return usage("--divisor wants a number > 0, not '%s'", arg);
         return CLI_OK;
+    case '?': return usage("bad option '%s'", arg);
     default: return usage("%s", "unknown option");
     }
 }
@@ -115,14 +109,11 @@ static int parse_args(int argc, char **argv, lib_args *a)
     a->verb = argv[1];
     if (a->verb[0] == '-')
         return usage("the command comes first, not '%s'", a->verb);
-    optind = 1;
-    opterr = 0;
-    int c, status = CLI_OK;
-    while (status == CLI_OK && (c = getopt_long(argc - 1, argv + 1, "f:o:q", longopts, NULL)) != -1) {
-        if (c == '?' || c == ':')
-            return usage("bad option '%s'", argv[optind] ? argv[optind] : "?");
-        status = parse_option(c, optarg, a);
-    }
+    const cli_plain plain[] = {CLI_VALUE('o', &a->out), CLI_FLAG('q', &a->quiet), CLI_VALUE(OPT_FACES, &a->greta.faces),
+                                CLI_VALUE(OPT_AUS, &a->greta.aus), CLI_VALUE(OPT_FB_FACES, &a->greta.fallback_faces),
+                                CLI_VALUE(OPT_FB_AUS, &a->greta.fallback_aus), CLI_VALUE(OPT_NAME, &a->greta.name),
+                                CLI_VALUE(OPT_AREA_MAP, &a->area_map), CLI_VALUE(OPT_RANGES, &a->ranges), CLI_PLAIN_END};
+    int status = cli_options(argc - 1, argv + 1, "f:o:q", longopts, plain, parse_option, a);
     a->nargs = argc - 1 - optind;
     a->args = argv + 1 + optind;
     return status;
@@ -215,9 +206,9 @@ static int write_list(const fface_library *lib, enum format format, FILE *fp)
     for (size_t i = 0; i < lib->n; i++) {
         const fface_expr *e = &lib->expr[i];
         if (format == FMT_CSV) {
-            cli_csv_field(fp, e->name);
+            fface_plot_csv_field(fp, e->name);
             fprintf(fp, ",%zu,", e->n);
-            cli_csv_field(fp, e->source);
+            fface_plot_csv_field(fp, e->source);
             fputc('\n', fp);
         } else {
             fprintf(fp, "%-24s %3zu FAPs  %.60s%s\n", e->name, e->n, e->source ? e->source : "",
@@ -441,9 +432,9 @@ static void put_au(const fface_aulib *aus, size_t i, enum format format, FILE *f
     size_t n = fface_aulib_faps(aus, i, faps, values, FFACE_NFAPS + 1);
     const char *label = fface_aulib_au_label(aus, i);
     if (format == FMT_CSV) {
-        cli_csv_field(fp, fface_aulib_au_name(aus, i));
+        fface_plot_csv_field(fp, fface_aulib_au_name(aus, i));
         fputc(',', fp);
-        cli_csv_field(fp, label);
+        fface_plot_csv_field(fp, label);
         fputc(',', fp);
     } else {
         fprintf(fp, "%-6s %-28s", fface_aulib_au_name(aus, i), label ? label : "-");

@@ -55,6 +55,31 @@ static void set_operator(struct request *r, const char *prefix, const char *arg)
     r->arg = arg;
 }
 
+static int take_option(void *ctx, int c, const char *arg)
+{
+    struct request *r = ctx;
+    switch (c) {
+    case OPT_MEAN: set_operator(r, "mean", ""); break;
+    case OPT_MAX: set_operator(r, "max", ""); break;
+    case OPT_MIN: set_operator(r, "min", ""); break;
+    case OPT_QUANTIFIER: set_operator(r, "quantifier:", arg); break;
+    case OPT_ORNESS: set_operator(r, "orness:", arg); break;
+    case OPT_WEIGHTS: set_operator(r, "weights:", arg); break;
+    case OPT_SPEC: set_operator(r, "", arg); break;
+    case OPT_FORMAT:
+        if (strcmp(arg, "json") != 0 && strcmp(arg, "text") != 0)
+            return cli_usage_error("owa", "--format must be text or json, not '%s'", arg);
+        r->json = strcmp(arg, "json") == 0;
+        break;
+    case 'p':
+        if (!number_parse_precision(arg, &r->precision))
+            return cli_usage_error("owa", "--precision needs an integer from 1 to 17, not '%s'", arg);
+        break;
+    default: return cli_usage_error("owa", "unknown option or missing argument '%s'", arg);
+    }
+    return CLI_OK;
+}
+
 static int parse_args(int argc, char **argv, struct request *r)
 {
     static const struct option opts[] = {
@@ -68,32 +93,10 @@ static int parse_args(int argc, char **argv, struct request *r)
     memset(r, 0, sizeof *r);
     r->prefix = "mean";
     r->arg = "";
-    optind = 1;
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, "p:o:h", opts, NULL)) != -1) {
-        switch (c) {
-        case OPT_MEAN: set_operator(r, "mean", ""); break;
-        case OPT_MAX: set_operator(r, "max", ""); break;
-        case OPT_MIN: set_operator(r, "min", ""); break;
-        case OPT_QUANTIFIER: set_operator(r, "quantifier:", optarg); break;
-        case OPT_ORNESS: set_operator(r, "orness:", optarg); break;
-        case OPT_WEIGHTS: set_operator(r, "weights:", optarg); break;
-        case OPT_SPEC: set_operator(r, "", optarg); break;
-        case OPT_IMPORTANCE: r->importance = optarg; break;
-        case OPT_FORMAT:
-            if (strcmp(optarg, "json") != 0 && strcmp(optarg, "text") != 0)
-                return cli_usage_error("owa", "--format must be text or json, not '%s'", optarg);
-            r->json = strcmp(optarg, "json") == 0;
-            break;
-        case 'p':
-            if (!number_parse_precision(optarg, &r->precision))
-                return cli_usage_error("owa", "--precision needs an integer from 1 to 17, not '%s'", optarg);
-            break;
-        case 'o': r->output = optarg; break;
-        default: return cli_usage_error("owa", "unknown option or missing argument '%s'", argv[optind - 1]);
-        }
-    }
+    const cli_plain plain[] = {CLI_VALUE(OPT_IMPORTANCE, &r->importance), CLI_VALUE('o', &r->output), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, "p:o:h", opts, plain, take_option, r);
+    if (rc != CLI_OK)
+        return rc;
     if (r->noperators > 1)
         return cli_usage_error("owa", "choose one operator (--mean, --max, --min, --quantifier, --orness, "
                                       "--weights or --spec)");

@@ -121,73 +121,85 @@ static int option_allowed(const char *kind, int opt)
     }
 }
 
+static const struct option longopts[] = {
+    {"output", required_argument, NULL, 'o'}, {"script-only", no_argument, NULL, OPT_SCRIPT_ONLY},
+    {"terminal", required_argument, NULL, OPT_TERMINAL}, {"size", required_argument, NULL, OPT_SIZE},
+    {"title", required_argument, NULL, OPT_TITLE}, {"faps", required_argument, NULL, OPT_FAPS},
+    {"ranges", required_argument, NULL, OPT_RANGES}, {"divisor", required_argument, NULL, OPT_DIVISOR},
+    {"measure", required_argument, NULL, OPT_MEASURE}, {"owa", required_argument, NULL, OPT_OWA},
+    {"range", required_argument, NULL, OPT_RANGE}, {"no-cluster", no_argument, NULL, OPT_NO_CLUSTER},
+    {"samples", required_argument, NULL, OPT_SAMPLES}, {"top", required_argument, NULL, OPT_TOP},
+    {"help", no_argument, NULL, 'h'},
+    {NULL, 0, NULL, 0}};
+
+/* The long name of option c, for messages. */
+static const char *option_name(int c)
+{
+    for (const struct option *o = longopts; o->name; o++)
+        if (o->val == c)
+            return o->name;
+    return "?";
+}
+
+static int take_option(void *ctx, int c, const char *arg)
+{
+    plot_args *pa = ctx;
+    const char *kind = pa->kind;
+    if (c == '?' || c == ':')
+        return cli_usage_error("plot", "%s: unknown option or missing argument '%s'", kind, arg);
+    if (!option_allowed(kind, c))
+        return cli_usage_error("plot", "%s: option '--%s' does not apply to this kind", kind, option_name(c));
+    switch (c) {
+    case OPT_TERMINAL:
+        if (!parse_terminal(arg, &pa->terminal))
+            return cli_usage_error("plot", "--terminal: '%s' is not png, svg, pdf or none", arg);
+        pa->terminal_given = 1;
+        break;
+    case OPT_SIZE:
+        if (!parse_size(arg, &pa->width, &pa->height))
+            return cli_usage_error("plot", "--size: '%s' is not W,H (50..20000 pixels each)", arg);
+        break;
+    case OPT_FAPS:
+        if (!plot_parse_faps(arg, pa->faps, &pa->nfaps))
+            return cli_usage_error("plot", "--faps: '%s' is not a list of FAP numbers 1..68 (\"31,32,48-50\")", arg);
+        break;
+    case OPT_DIVISOR:
+        if (!cli_parse_double(arg, &pa->divisor) || !(pa->divisor > 0))
+            return cli_usage_error("plot", "--divisor: '%s' is not a number > 0", arg);
+        break;
+    case OPT_RANGE:
+        if (!parse_range(arg, &pa->lo, &pa->hi))
+            return cli_usage_error("plot", "--range: '%s' is not LO,HI with LO < HI", arg);
+        break;
+    case OPT_SAMPLES: {
+        long n;
+        if (!cli_parse_long(arg, &n) || n < 2 || n > 100000)
+            return cli_usage_error("plot", "--samples: '%s' is not a count in 2..100000", arg);
+        pa->samples = (size_t)n;
+        break;
+    }
+    case OPT_TOP: {
+        long n;
+        if (!cli_parse_long(arg, &n) || n < 1 || n > 8)
+            return cli_usage_error("plot", "--top: '%s' is not a count in 1..8", arg);
+        pa->top = (size_t)n;
+        break;
+    }
+    case 'h': return CLI_HELP;
+    }
+    return CLI_OK;
+}
+
 static int parse_options(int argc, char **argv, plot_args *pa)
 {
-    static const struct option longopts[] = {
-        {"output", required_argument, NULL, 'o'}, {"script-only", no_argument, NULL, OPT_SCRIPT_ONLY},
-        {"terminal", required_argument, NULL, OPT_TERMINAL}, {"size", required_argument, NULL, OPT_SIZE},
-        {"title", required_argument, NULL, OPT_TITLE}, {"faps", required_argument, NULL, OPT_FAPS},
-        {"ranges", required_argument, NULL, OPT_RANGES}, {"divisor", required_argument, NULL, OPT_DIVISOR},
-        {"measure", required_argument, NULL, OPT_MEASURE}, {"owa", required_argument, NULL, OPT_OWA},
-        {"range", required_argument, NULL, OPT_RANGE}, {"no-cluster", no_argument, NULL, OPT_NO_CLUSTER},
-        {"samples", required_argument, NULL, OPT_SAMPLES}, {"top", required_argument, NULL, OPT_TOP},
-        {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
-    const char *kind = argv[0];
-    int c;
-    optind = 1;
-    opterr = 0;
-    while ((c = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
-        if (c == '?' || c == ':')
-            return cli_usage_error("plot", "%s: unknown option or missing argument '%s'", kind, argv[optind - 1]);
-        if (!option_allowed(kind, c))
-            return cli_usage_error("plot", "%s: option '%s' does not apply to this kind", kind, argv[optind - 1]);
-        switch (c) {
-        case 'o': pa->output = optarg; break;
-        case OPT_SCRIPT_ONLY: pa->script_only = 1; break;
-        case OPT_TERMINAL:
-            if (!parse_terminal(optarg, &pa->terminal))
-                return cli_usage_error("plot", "--terminal: '%s' is not png, svg, pdf or none", optarg);
-            pa->terminal_given = 1;
-            break;
-        case OPT_SIZE:
-            if (!parse_size(optarg, &pa->width, &pa->height))
-                return cli_usage_error("plot", "--size: '%s' is not W,H (50..20000 pixels each)", optarg);
-            break;
-        case OPT_TITLE: pa->title = optarg; break;
-        case OPT_FAPS:
-            if (!plot_parse_faps(optarg, pa->faps, &pa->nfaps))
-                return cli_usage_error("plot", "--faps: '%s' is not a list of FAP numbers 1..68 (\"31,32,48-50\")", optarg);
-            break;
-        case OPT_RANGES: pa->ranges = optarg; break;
-        case OPT_DIVISOR:
-            if (!cli_parse_double(optarg, &pa->divisor) || !(pa->divisor > 0))
-                return cli_usage_error("plot", "--divisor: '%s' is not a number > 0", optarg);
-            break;
-        case OPT_MEASURE: pa->measure = optarg; break;
-        case OPT_OWA: pa->owa = optarg; break;
-        case OPT_RANGE:
-            if (!parse_range(optarg, &pa->lo, &pa->hi))
-                return cli_usage_error("plot", "--range: '%s' is not LO,HI with LO < HI", optarg);
-            break;
-        case OPT_NO_CLUSTER: pa->no_cluster = 1; break;
-        case OPT_SAMPLES: {
-            long n;
-            if (!cli_parse_long(optarg, &n) || n < 2 || n > 100000)
-                return cli_usage_error("plot", "--samples: '%s' is not a count in 2..100000", optarg);
-            pa->samples = (size_t)n;
-            break;
-        }
-        case OPT_TOP: {
-            long n;
-            if (!cli_parse_long(optarg, &n) || n < 1 || n > 8)
-                return cli_usage_error("plot", "--top: '%s' is not a count in 1..8", optarg);
-            pa->top = (size_t)n;
-            break;
-        }
-        case 'h': fputs(fface_usage_plot, stdout); return -1;
-        }
-    }
+    const char *kind = pa->kind;
+    const cli_plain plain[] = {CLI_VALUE('o', &pa->output), CLI_FLAG(OPT_SCRIPT_ONLY, &pa->script_only),
+                                CLI_VALUE(OPT_TITLE, &pa->title), CLI_VALUE(OPT_RANGES, &pa->ranges),
+                                CLI_VALUE(OPT_MEASURE, &pa->measure), CLI_VALUE(OPT_OWA, &pa->owa),
+                                CLI_FLAG(OPT_NO_CLUSTER, &pa->no_cluster), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, "o:h", longopts, plain, take_option, pa);
+    if (rc != CLI_OK)
+        return rc;
     pa->args = argv + optind;
     pa->nargs = argc - optind;
     if (pa->terminal_given && !pa->script_only)
@@ -270,8 +282,10 @@ int fface_cmd_plot(int argc, char **argv)
     if (!plot_kind_known(pa.kind))
         return cli_usage_error("plot", "unknown kind '%s' (membership, heatmap, rules, fap, areas or analysis)", pa.kind);
     int rc = parse_options(argc - 1, argv + 1, &pa);
+    if (rc == CLI_HELP)
+        fputs(fface_usage_plot, stdout);
     if (rc != CLI_OK)
-        return rc < 0 ? CLI_OK : rc;
+        return rc == CLI_HELP ? CLI_OK : rc;
     plot_input in;
     if ((rc = plot_input_load(&pa, &in)) != CLI_OK)
         return rc;

@@ -53,6 +53,22 @@ typedef struct args {
     long frame;
 } args;
 
+static int take_option(void *ctx, int c, const char *arg)
+{
+    args *a = ctx;
+    switch (c) {
+    case OPT_FRAME:
+        if (!cli_parse_long(arg, &a->frame) || a->frame < 0)
+            return cli_usage_error("render", "--frame: '%s' is not a frame number", arg);
+        a->has_frame = true;
+        break;
+    case ':':
+    case '?': return cli_bad_option("render", c, arg);
+    default: return rc_parse_common("render", c, arg, &a->setup);
+    }
+    return CLI_OK;
+}
+
 static int parse_args(int argc, char **argv, args *a)
 {
     static const struct option longopts[] = {
@@ -63,28 +79,10 @@ static int parse_args(int argc, char **argv, args *a)
     memset(a, 0, sizeof *a);
     rc_setup_init(&a->setup);
     a->area_map = "masking";
-    opterr = 0;
-    optind = 1;
-    int c, rc = CLI_OK;
-    while (rc == CLI_OK && (c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'o': a->output = optarg; break;
-        case OPT_FORCE: a->force = true; break;
-        case OPT_WAV: a->wav = optarg; break;
-        case OPT_HTML: a->html = optarg; break;
-        case OPT_AREAS: a->areas = true; break;
-        case OPT_AREAMAP: a->area_map = optarg; break;
-        case OPT_QUIET: a->setup.quiet = true; break;
-        case OPT_FRAME:
-            if (!cli_parse_long(optarg, &a->frame) || a->frame < 0)
-                return cli_usage_error("render", "--frame: '%s' is not a frame number", optarg);
-            a->has_frame = true;
-            break;
-        case ':':
-        case '?': return cli_bad_option("render", c, argv);
-        default: rc = rc_parse_common("render", c, optarg, &a->setup); break;
-        }
-    }
+    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_FLAG(OPT_FORCE, &a->force), CLI_VALUE(OPT_WAV, &a->wav),
+                                CLI_VALUE(OPT_HTML, &a->html), CLI_FLAG(OPT_AREAS, &a->areas),
+                                CLI_VALUE(OPT_AREAMAP, &a->area_map), CLI_FLAG(OPT_QUIET, &a->setup.quiet), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
     if (rc != CLI_OK)
         return rc;
     for (int i = optind; i < argc; i++) {

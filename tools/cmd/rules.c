@@ -68,6 +68,30 @@ typedef struct options {
 
 enum { OPT_FORMAT = 256, OPT_DECIMALS, OPT_PRECISION, OPT_STRICT };
 
+/* -h asks for the help: CLI_HELP. */
+static int take_option(void *ctx, int c, const char *arg)
+{
+    options *o = ctx;
+    long v;
+    switch (c) {
+    case 'i':
+        if (o->nassign == MAX_INPUTS)
+            return cli_usage_error(o->cmd, "more than %d --input options", MAX_INPUTS);
+        o->assign[o->nassign++] = arg;
+        break;
+    case OPT_DECIMALS:
+    case OPT_PRECISION:
+        if (!cli_parse_long(arg, &v) || v < (c == OPT_DECIMALS ? 0 : 1) || v > 40)
+            return cli_usage_error(o->cmd, "--%s expects a number of digits, not '%s'",
+                                   c == OPT_DECIMALS ? "decimals" : "precision", arg);
+        *(c == OPT_DECIMALS ? &o->decimals : &o->precision) = (int)v;
+        break;
+    case 'h': return CLI_HELP;
+    default: return cli_bad_option(o->cmd, c, arg);
+    }
+    return CLI_OK;
+}
+
 static int parse_options(int argc, char **argv, options *o)
 {
     static const struct option opts[] = {{"input", required_argument, NULL, 'i'},
@@ -79,32 +103,9 @@ static int parse_options(int argc, char **argv, options *o)
                                          {"output", required_argument, NULL, 'o'},
                                          {"help", no_argument, NULL, 'h'},
                                          {NULL, 0, NULL, 0}};
-    int c;
-    long v;
-    optind = 1;
-    while ((c = getopt_long(argc, argv, "i:d:o:h", opts, NULL)) != -1) {
-        switch (c) {
-        case 'i':
-            if (o->nassign == MAX_INPUTS)
-                return cli_usage_error(o->cmd, "more than %d --input options", MAX_INPUTS);
-            o->assign[o->nassign++] = optarg;
-            break;
-        case 'd': o->data = optarg; break;
-        case 'o': o->output = optarg; break;
-        case OPT_FORMAT: o->format = optarg; break;
-        case OPT_STRICT: o->strict = true; break;
-        case OPT_DECIMALS:
-        case OPT_PRECISION:
-            if (!cli_parse_long(optarg, &v) || v < (c == OPT_DECIMALS ? 0 : 1) || v > 40)
-                return cli_usage_error(o->cmd, "--%s expects a number of digits, not '%s'",
-                                       c == OPT_DECIMALS ? "decimals" : "precision", optarg);
-            *(c == OPT_DECIMALS ? &o->decimals : &o->precision) = (int)v;
-            break;
-        case 'h': return -1;
-        default: return cli_usage_error(o->cmd, "unknown option");
-        }
-    }
-    return CLI_OK;
+    const cli_plain plain[] = {CLI_VALUE('d', &o->data), CLI_VALUE('o', &o->output), CLI_VALUE(OPT_FORMAT, &o->format),
+                                CLI_FLAG(OPT_STRICT, &o->strict), CLI_PLAIN_END};
+    return cli_options(argc, argv, ":i:d:o:h", opts, plain, take_option, o);
 }
 
 static int load(const char *path, fface_engine **e)
@@ -490,7 +491,7 @@ int fface_cmd_rules(int argc, char **argv)
         snprintf(cmd, sizeof cmd, "rules %s", action);
         options o = {.cmd = cmd, .decimals = -1, .precision = 6};
         int rc = parse_options(argc - 1, argv + 1, &o);
-        if (rc < 0)
+        if (rc == CLI_HELP)
             return usage();
         if (rc != CLI_OK)
             return rc;

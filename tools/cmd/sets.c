@@ -36,11 +36,30 @@ const char fface_usage_sets[] =
     "Exit status: 0 success, 1 bad set or value, 2 usage error.\n";
 
 struct options {
+    const char *cmd;   /* "sets compare", ... for messages */
     const char *measure;
     const char *output;
     int precision;
     int json;
 };
+
+static int take_option(void *ctx, int c, const char *arg)
+{
+    struct options *o = ctx;
+    switch (c) {
+    case 'p':
+        if (!number_parse_precision(arg, &o->precision))
+            return cli_usage_error(o->cmd, "--precision needs an integer from 1 to 17, not '%s'", arg);
+        break;
+    case 'f':
+        if (strcmp(arg, "json") != 0 && strcmp(arg, "text") != 0)
+            return cli_usage_error(o->cmd, "--format must be text or json, not '%s'", arg);
+        o->json = strcmp(arg, "json") == 0;
+        break;
+    default: return cli_bad_option(o->cmd, '?', arg);
+    }
+    return CLI_OK;
+}
 
 /* Parse the options of an action; leaves the operands at argv[optind..]. */
 static int parse_options(const char *cmd, int argc, char **argv, struct options *o)
@@ -52,27 +71,10 @@ static int parse_options(const char *cmd, int argc, char **argv, struct options 
                                          {"help", no_argument, NULL, 'h'},
                                          {NULL, 0, NULL, 0}};
     memset(o, 0, sizeof *o);
-    optind = 1;
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, "m:p:o:h", opts, NULL)) != -1) {
-        switch (c) {
-        case 'm': o->measure = optarg; break;
-        case 'o': o->output = optarg; break;
-        case 'p':
-            if (!number_parse_precision(optarg, &o->precision))
-                return cli_usage_error(cmd, "--precision needs an integer from 1 to 17, not '%s'", optarg);
-            break;
-        case 'f':
-            if (strcmp(optarg, "json") != 0 && strcmp(optarg, "text") != 0)
-                return cli_usage_error(cmd, "--format must be text or json, not '%s'", optarg);
-            o->json = strcmp(optarg, "json") == 0;
-            break;
-        default:
-            return cli_usage_error(cmd, "unknown option '%s'", argv[optind - 1]);
-        }
-    }
-    return CLI_OK;
+    o->cmd = cmd;
+    /* No ':' first: a missing value is an unknown option too. */
+    const cli_plain plain[] = {CLI_VALUE('m', &o->measure), CLI_VALUE('o', &o->output), CLI_PLAIN_END};
+    return cli_options(argc, argv, "m:p:o:h", opts, plain, take_option, o);
 }
 
 /* Parse operand `which` (1-based, for messages). */

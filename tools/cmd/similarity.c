@@ -25,7 +25,7 @@ typedef struct sim_args {
     enum format format;
     const char *area_map, *areas_file, *rows, *columns, *out;
     long precision, nearest, threads;
-    int areas, quiet;
+    bool areas, quiet;
     cli_profile profile;     /* --profile and the options that override its fields */
 } sim_args;
 
@@ -123,23 +123,18 @@ static const struct option long_options[] = {
     {NULL, 0, NULL, 0}};
 
 /* One option into a; CLI_OK or a usage error. */
-static int take_option(int c, const char *arg, sim_args *a)
+static int take_option(void *ctx, int c, const char *arg)
 {
     const char *cmd = "similarity";
+    sim_args *a = ctx;
     switch (c) {
     case 'f': return parse_format(arg, &a->format) ? CLI_OK : cli_usage_error(cmd, "unknown format '%s'", arg);
-    case 'o': a->out = arg; return CLI_OK;
     case 'p':
         return parse_long_in(arg, 0, 17, &a->precision) ? CLI_OK
                                                          : cli_usage_error(cmd, "--precision wants 0..17, not '%s'", arg);
-    case OPT_AREAS: a->areas = 1; return CLI_OK;
-    case OPT_AREA_MAP: a->area_map = arg; return CLI_OK;
-    case OPT_AREAS_FILE: a->areas_file = arg; return CLI_OK;
     case OPT_NEAREST:
         return parse_long_in(arg, 1, 1000000000L, &a->nearest)
                    ? CLI_OK : cli_usage_error(cmd, "--nearest wants a positive count, not '%s'", arg);
-    case OPT_ROWS: a->rows = arg; return CLI_OK;
-    case OPT_COLUMNS: a->columns = arg; return CLI_OK;
     case 'm': return cli_profile_field(cmd, &a->profile, "measure", arg);
     case 'w': return cli_profile_field(cmd, &a->profile, "owa", arg);
     case OPT_RANGES: return cli_profile_override(cmd, &a->profile, "ranges", arg);
@@ -156,13 +151,12 @@ static int take_option(int c, const char *arg, sim_args *a)
     case OPT_KEEP_NEUTRAL: return cli_profile_override(cmd, &a->profile, "skip-neutral", "false");
     case OPT_KEEP_UNUSED: return cli_profile_override(cmd, &a->profile, "skip-unused", "false");
     case OPT_UNUSED: return cli_profile_override(cmd, &a->profile, "unused-file", arg);
-    case OPT_PROFILE: a->profile.spec = arg; return CLI_OK;
     case OPT_SET: return cli_profile_set_option(cmd, &a->profile, arg);
     case OPT_FILL: return cli_profile_field(cmd, &a->profile, "fill", arg);
     case 'j':
         return parse_long_in(arg, 1, 1024, &a->threads) ? CLI_OK
                                                          : cli_usage_error(cmd, "--threads wants 1..1024, not '%s'", arg);
-    case 'q': a->quiet = 1; return CLI_OK;
+    case '?': return cli_usage_error(cmd, "unknown option or missing argument: '%s'", arg);
     default: return cli_usage_error(cmd, "unknown option");
     }
 }
@@ -172,16 +166,13 @@ static int parse_args(int argc, char **argv, sim_args *a)
     memset(a, 0, sizeof *a);
     a->precision = 4;
     a->area_map = "masking";
-    optind = 1;
-    opterr = 0;
-    int c;
-    while ((c = getopt_long(argc, argv, "f:o:p:m:w:j:qh", long_options, NULL)) != -1) {
-        if (c == '?' || c == ':')
-            return cli_usage_error("similarity", "unknown option or missing argument: '%s'", argv[optind - 1]);
-        int status = take_option(c, optarg, a);
-        if (status != CLI_OK)
-            return status;
-    }
+    const cli_plain plain[] = {CLI_VALUE('o', &a->out), CLI_FLAG(OPT_AREAS, &a->areas), CLI_VALUE(OPT_AREA_MAP, &a->area_map),
+                                CLI_VALUE(OPT_AREAS_FILE, &a->areas_file), CLI_VALUE(OPT_ROWS, &a->rows),
+                                CLI_VALUE(OPT_COLUMNS, &a->columns), CLI_VALUE(OPT_PROFILE, &a->profile.spec),
+                                CLI_FLAG('q', &a->quiet), CLI_PLAIN_END};
+    int status = cli_options(argc, argv, "f:o:p:m:w:j:qh", long_options, plain, take_option, a);
+    if (status != CLI_OK)
+        return status;
     for (; optind < argc; optind++) {
         if (a->nlibs == 2)
             return cli_usage_error("similarity", "at most two libraries, got '%s' too", argv[optind]);

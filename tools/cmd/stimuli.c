@@ -16,6 +16,7 @@
 #include "common/cli.h"
 #include "common/complex_cli.h"
 #include "common/render_cli.h"
+#include "fuzzyface/plot.h"
 #include "fuzzyface/stimuli.h"
 
 const char fface_usage_stimuli[] =
@@ -49,7 +50,7 @@ enum { OPT_FORCE = 256, OPT_LIB, OPT_RULES, OPT_THREADS, OPT_QUIET, OPT_RENDER, 
 
 typedef struct args {
     const char *spec, *output, *library, *rules;
-    int force, quiet;
+    bool force, quiet;
     long threads;
     int png, mp4;          /* --render */
     rc_setup render;
@@ -73,6 +74,32 @@ static int parse_render(const char *arg, args *a)
     return CLI_OK;
 }
 
+static int take_option(void *ctx, int c, const char *arg)
+{
+    args *a = ctx;
+    switch (c) {
+    case OPT_SET:
+        if (cli_profile_set_option("stimuli", &a->profile, arg) != CLI_OK)
+            return CLI_USAGE;
+        break;
+    case OPT_THREADS:
+        if (!cli_parse_long(arg, &a->threads) || a->threads < 1 || a->threads > 1024)
+            return cli_usage_error("stimuli", "--threads: '%s' is not a number in 1..1024", arg);
+        break;
+    case OPT_RENDER:
+        if (parse_render(arg, a) != CLI_OK)
+            return CLI_USAGE;
+        break;
+    case ':':
+    case '?': return cli_bad_option("stimuli", c, arg);
+    default:
+        if (rc_parse_common("stimuli", c, arg, &a->render) != CLI_OK)
+            return CLI_USAGE;
+        break;
+    }
+    return CLI_OK;
+}
+
 static int parse_args(int argc, char **argv, args *a)
 {
     static const struct option longopts[] = {
@@ -84,38 +111,11 @@ static int parse_args(int argc, char **argv, args *a)
         {"help", no_argument, NULL, 'h'},             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     rc_setup_init(&a->render);
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'o': a->output = optarg; break;
-        case OPT_FORCE: a->force = 1; break;
-        case OPT_LIB: a->library = optarg; break;
-        case OPT_RULES: a->rules = optarg; break;
-        case OPT_QUIET: a->quiet = 1; break;
-        case OPT_PROFILE: a->profile.spec = optarg; break;
-        case OPT_SET:
-            if (cli_profile_set_option("stimuli", &a->profile, optarg) != CLI_OK)
-                return CLI_USAGE;
-            break;
-        case OPT_THREADS:
-            if (!cli_parse_long(optarg, &a->threads) || a->threads < 1 || a->threads > 1024)
-                return cli_usage_error("stimuli", "--threads: '%s' is not a number in 1..1024", optarg);
-            break;
-        case OPT_RENDER:
-            if (parse_render(optarg, a) != CLI_OK)
-                return CLI_USAGE;
-            break;
-        case ':':
-        case '?': return cli_bad_option("stimuli", c, argv);
-        default:
-            if (rc_parse_common("stimuli", c, optarg, &a->render) != CLI_OK)
-                return CLI_USAGE;
-            break;
-        }
-    }
-    return cli_one_input_to_dir("stimuli", argc, argv, "the spec file", a->output, &a->spec);
+    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_FLAG(OPT_FORCE, &a->force), CLI_VALUE(OPT_LIB, &a->library),
+                                CLI_VALUE(OPT_RULES, &a->rules), CLI_FLAG(OPT_QUIET, &a->quiet),
+                                CLI_VALUE(OPT_PROFILE, &a->profile.spec), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    return rc ? rc : cli_one_input_to_dir("stimuli", argc, argv, "the spec file", a->output, &a->spec);
 }
 
 /* Every name a stimulus uses must be in the library: checked before anything is written. */
@@ -247,7 +247,7 @@ static int one(const fface_stimuli_spec *spec, size_t i, cx_session *s, fface_co
 /* A CSV field, then the separator (a line end after the last field). */
 static void csv_field(FILE *fp, const char *s, int last)
 {
-    cli_csv_field(fp, s);
+    fface_plot_csv_field(fp, s);
     fputc(last ? '\n' : ',', fp);
 }
 

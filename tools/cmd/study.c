@@ -53,6 +53,19 @@ typedef struct args {
 
 enum { OPT_FORCE = 256, OPT_GAIN, OPT_SIZE, OPT_JSPSYCH, OPT_QUIET };
 
+/* --gain and --size keep optarg itself: they are passed on to `fuzzyface stimuli` as the writable
+ * strings of a command line. */
+static int take_option(void *ctx, int c, const char *arg)
+{
+    args *a = ctx;
+    switch (c) {
+    case OPT_GAIN: a->gain = optarg; break;
+    case OPT_SIZE: a->size = optarg; break;
+    default: return cli_bad_option("study", c, arg);
+    }
+    return CLI_OK;
+}
+
 static int parse_args(int argc, char **argv, args *a)
 {
     static const struct option longopts[] = {
@@ -61,21 +74,11 @@ static int parse_args(int argc, char **argv, args *a)
         {"jspsych", required_argument, NULL, OPT_JSPSYCH}, {"quiet", no_argument, NULL, OPT_QUIET},
         {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'o': a->output = optarg; break;
-        case OPT_FORCE: a->force = true; break;
-        case OPT_GAIN: a->gain = optarg; break;
-        case OPT_SIZE: a->size = optarg; break;
-        case OPT_JSPSYCH: a->jspsych = optarg; break;
-        case OPT_QUIET: a->quiet = true; break;
-        default: return cli_bad_option("study", c, argv);
-        }
-    }
-    return cli_one_input_to_dir("study", argc, argv, "the spec file", a->output, &a->spec);
+    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_FLAG(OPT_FORCE, &a->force),
+                                CLI_VALUE(OPT_JSPSYCH, &a->jspsych),
+                                CLI_FLAG(OPT_QUIET, &a->quiet), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    return rc ? rc : cli_one_input_to_dir("study", argc, argv, "the spec file", a->output, &a->spec);
 }
 
 /* ---- jsPsych ---- */
@@ -466,15 +469,15 @@ int fface_cmd_study(int argc, char **argv)
         return cli_report(&err);
     char *modules = node_modules(&a);
     rc = modules ? check_jspsych(modules) : CLI_FAIL;
-    sf_tree out = {0};
+    cli_dir out = {0};
     if (rc == CLI_OK)
         rc = sf_tree_open(&out, a.output, a.force, "study-data.js", "data");
     if (rc == CLI_OK)
         rc = fill(s, &a, modules, out.tmp);
     if (rc == CLI_OK)
-        rc = sf_tree_commit(&out);
+        rc = cli_dir_commit(&out);
     else
-        sf_tree_abort(&out);
+        cli_dir_abort(&out);
     if (rc == CLI_OK && !a.quiet)
         fprintf(stderr, "study '%s' (%zu trials, %zu orders, fingerprint %s) written to %s\n", s->name, s->n_trials,
                 s->n_orders, s->fingerprint, a.output);

@@ -37,65 +37,23 @@ static bool holds_files(const char *dir, const char *name)
     return any;
 }
 
-int sf_tree_open(sf_tree *t, const char *path, bool force, const char *marker, const char *protect)
+int sf_tree_open(cli_dir *t, const char *path, bool force, const char *marker, const char *protect)
 {
-    memset(t, 0, sizeof *t);
-    t->force = force;
-    size_t n = strlen(path);
-    while (n > 1 && path[n - 1] == '/')
-        n--;
-    if (!(t->path = malloc(n + 1)) || !(t->tmp = malloc(n + 16))) {
-        cli_error("out of memory");
-        sf_tree_abort(t);
+    if (cli_dir_open(t, path, force) != CLI_OK)
         return CLI_FAIL;
-    }
-    snprintf(t->path, n + 1, "%.*s", (int)n, path);
+    t->tree = true;
     struct stat st;
-    int fail = 0;
-    if (stat(t->path, &st) == 0) {
-        if (!force)
-            cli_error("%s exists (use --force to replace it)", t->path), fail = 1;
-        else if (!S_ISDIR(st.st_mode) || !exists(t->path, marker))
-            cli_error("%s: not replaced: it is not a folder this command made (no %s in it)", t->path, marker), fail = 1;
-        else if (protect && holds_files(t->path, protect))
-            cli_error("%s: not replaced: %s/%s holds files (collected data are never deleted; move them first)", t->path,
-                      t->path, protect), fail = 1;
-    }
-    snprintf(t->tmp, n + 16, "%s.tmpXXXXXX", t->path);
-    if (!fail && !cli_temp_mkdtemp(t->tmp)) {
-        cli_error("%s: cannot create a temporary folder beside it: %s", t->path, strerror(errno));
-        fail = 1;
-    }
-    if (fail) {
-        free(t->tmp);
-        t->tmp = NULL;
-        sf_tree_abort(t);
-        return CLI_FAIL;
-    }
-    return CLI_OK;
-}
-
-int sf_tree_commit(sf_tree *t)
-{
-    int rc = CLI_OK;
-    if ((t->force ? cli_temp_replace_dir(t->tmp, t->path) : cli_temp_rename(t->tmp, t->path)) != 0) {
-        cli_error("%s: cannot rename the finished folder into place: %s", t->path, strerror(errno));
-        rc = CLI_FAIL;
-    } else {
-        free(t->tmp);
-        t->tmp = NULL;
-    }
-    sf_tree_abort(t);
-    return rc;
-}
-
-void sf_tree_abort(sf_tree *t)
-{
-    if (t->tmp)
-        cli_temp_remove(t->tmp);
-    free(t->tmp);
-    free(t->path);
-    memset(t, 0, sizeof *t);
+    if (!force || stat(t->path, &st) != 0)
+        return CLI_OK;
+    if (!S_ISDIR(st.st_mode) || !exists(t->path, marker))
+        cli_error("%s: not replaced: it is not a folder this command made (no %s in it)", t->path, marker);
+    else if (protect && holds_files(t->path, protect))
+        cli_error("%s: not replaced: %s/%s holds files (collected data are never deleted; move them first)", t->path,
+                  t->path, protect);
+    else
+        return CLI_OK;
+    cli_dir_abort(t);
+    return CLI_FAIL;
 }
 
 int sf_copy(const char *from, const char *to)

@@ -6,18 +6,14 @@
 
 #include <stdbool.h>
 
-/* A folder tree that appears only when complete: made as path.tmpXXXXXX, renamed by
- * sf_tree_commit; sf_tree_abort removes the temporary tree. An existing path is replaced (with
+#include "common/cli.h"
+
+/* A folder tree that appears only when complete: a cli_dir whose existing path is replaced (with
  * force) only when it holds the file marker (a generated study or results folder) and, when
  * protect is not NULL, its subfolder protect holds no file (collected data are never deleted).
- * CLI_OK or CLI_FAIL (message printed). */
-typedef struct sf_tree {
-    char *path, *tmp;
-    bool force;
-} sf_tree;
-int sf_tree_open(sf_tree *t, const char *path, bool force, const char *marker, const char *protect);
-int sf_tree_commit(sf_tree *t);
-void sf_tree_abort(sf_tree *t);
+ * cli_dir_commit renames it into place, cli_dir_abort removes it. CLI_OK or CLI_FAIL (message
+ * printed). */
+int sf_tree_open(cli_dir *t, const char *path, bool force, const char *marker, const char *protect);
 
 /* Copy file from to to (created); CLI_OK or CLI_FAIL (message printed). */
 int sf_copy(const char *from, const char *to);

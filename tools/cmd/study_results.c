@@ -50,6 +50,23 @@ typedef struct args {
 
 enum { OPT_STUDY = 256, OPT_MAXFAILED, OPT_LEVEL, OPT_FORCE };
 
+static int take_option(void *ctx, int c, const char *arg)
+{
+    args *a = ctx;
+    switch (c) {
+    case OPT_MAXFAILED:
+        if (!cli_parse_long(arg, &a->max_failed) || a->max_failed < 0)
+            return cli_usage_error("study results", "--max-failed: '%s' is not a count", arg);
+        break;
+    case OPT_LEVEL:
+        if (!cli_parse_double(arg, &a->level) || !(a->level > 0 && a->level < 1))
+            return cli_usage_error("study results", "--level: '%s' is not in (0, 1)", arg);
+        break;
+    default: return cli_bad_option("study results", c, arg);
+    }
+    return CLI_OK;
+}
+
 static int parse_args(int argc, char **argv, args *a)
 {
     static const struct option longopts[] = {
@@ -58,25 +75,10 @@ static int parse_args(int argc, char **argv, args *a)
         {"force", no_argument, NULL, OPT_FORCE}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     a->level = 0.95;
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":o:h", longopts, NULL)) != -1) {
-        switch (c) {
-        case 'o': a->output = optarg; break;
-        case OPT_STUDY: a->study = optarg; break;
-        case OPT_FORCE: a->force = true; break;
-        case OPT_MAXFAILED:
-            if (!cli_parse_long(optarg, &a->max_failed) || a->max_failed < 0)
-                return cli_usage_error("study results", "--max-failed: '%s' is not a count", optarg);
-            break;
-        case OPT_LEVEL:
-            if (!cli_parse_double(optarg, &a->level) || !(a->level > 0 && a->level < 1))
-                return cli_usage_error("study results", "--level: '%s' is not in (0, 1)", optarg);
-            break;
-        default: return cli_bad_option("study results", c, argv);
-        }
-    }
+    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_VALUE(OPT_STUDY, &a->study), CLI_FLAG(OPT_FORCE, &a->force), CLI_PLAIN_END};
+    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    if (rc != CLI_OK)
+        return rc;
     if (optind >= argc)
         return cli_usage_error("study results", "missing the participants' CSV files");
     if (!a->output || !*a->output || strcmp(a->output, "-") == 0)
@@ -452,15 +454,15 @@ int fface_cmd_study_results(int argc, char **argv)
         cli_error("no participant left: all %zu failed more than %ld attention checks", ty->dropped, a.max_failed);
         rc = CLI_FAIL;
     }
-    sf_tree out = {0};
+    cli_dir out = {0};
     if (rc == CLI_OK)
         rc = sf_tree_open(&out, a.output, a.force, "participants.csv", NULL);
     if (rc == CLI_OK)
         rc = write_all(out.tmp, sdir, s, &a, r, ty);
     if (rc == CLI_OK)
-        rc = sf_tree_commit(&out);
+        rc = cli_dir_commit(&out);
     else
-        sf_tree_abort(&out);
+        cli_dir_abort(&out);
     if (rc == CLI_OK)
         fprintf(stderr, "%zu participants counted, %zu dropped (failed attention checks); results in %s\n", ty->participants,
                 ty->dropped, a.output);

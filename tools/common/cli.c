@@ -327,7 +327,7 @@ int cli_dir_commit(cli_dir *dir)
 {
     struct stat st;
     int rc = CLI_OK;
-    if (dir->force && lstat(dir->path, &st) == 0 && !flat_dir(dir->path)) {
+    if (dir->force && !dir->tree && lstat(dir->path, &st) == 0 && !flat_dir(dir->path)) {
         cli_error("%s: cannot replace it (not a folder of files only?)", dir->path);
         rc = CLI_FAIL;
     } else if ((dir->force ? cli_temp_replace_dir(dir->tmp, dir->path) : cli_temp_rename(dir->tmp, dir->path)) != 0) {
@@ -376,11 +376,40 @@ bool cli_parse_long(const char *s, long *value)
     return true;
 }
 
-int cli_bad_option(const char *cmd, int c, char **argv)
+/* Store option c when plain lists it; false when it does not. */
+static bool store_plain(const cli_plain *plain, int c, const char *arg)
+{
+    for (; plain && plain->c; plain++) {
+        if (plain->c != c)
+            continue;
+        if (plain->value)
+            *plain->value = arg;
+        if (plain->flag)
+            *plain->flag = true;
+        return true;
+    }
+    return false;
+}
+
+int cli_options(int argc, char **argv, const char *shortopts, const struct option *longopts, const cli_plain *plain,
+                cli_option_fn take, void *ctx)
+{
+    opterr = 0;
+    optind = 1;
+    int c, rc = CLI_OK;
+    while (rc == CLI_OK && (c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1)
+        if (c == '?' || c == ':')
+            rc = take(ctx, c, argv[optind - 1]);
+        else if (!store_plain(plain, c, optarg))
+            rc = take(ctx, c, optarg);
+    return rc;
+}
+
+int cli_bad_option(const char *cmd, int c, const char *word)
 {
     if (c == ':')
-        return cli_usage_error(cmd, "option '%s' needs a value", argv[optind - 1]);
-    return cli_usage_error(cmd, "unknown option '%s'", argv[optind - 1]);
+        return cli_usage_error(cmd, "option '%s' needs a value", word);
+    return cli_usage_error(cmd, "unknown option '%s'", word);
 }
 
 int cli_one_input_to_dir(const char *cmd, int argc, char **argv, const char *what, const char *output,
@@ -423,21 +452,4 @@ void cli_progress(bool quiet, const char *label, size_t done, size_t total)
 char *const *cli_exec_argv(const char *const *argv)
 {
     return (char *const *)(uintptr_t)argv;
-}
-
-void cli_csv_field(FILE *fp, const char *s)
-{
-    if (!s)
-        return;
-    if (!strpbrk(s, ",\"\r\n")) {
-        fputs(s, fp);
-        return;
-    }
-    fputc('"', fp);
-    for (; *s; s++) {
-        if (*s == '"')
-            fputc('"', fp);
-        fputc(*s, fp);
-    }
-    fputc('"', fp);
 }

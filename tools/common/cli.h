@@ -7,8 +7,10 @@
 #include <stdbool.h>
 #include "fuzzyface/error.h"
 
-/* Exit statuses, documented in the README and in every --help. */
-enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2 };
+/* Exit statuses, documented in the README and in every --help. CLI_HELP is no exit status: what an
+ * option parser returns for -h met among the options, for its command to print the help (and exit
+ * CLI_OK). */
+enum { CLI_OK = 0, CLI_FAIL = 1, CLI_USAGE = 2, CLI_HELP = -1 };
 
 /* Print "fuzzyface: <message>" to stderr. */
 void cli_error(const char *fmt, ...)
@@ -70,6 +72,7 @@ typedef struct cli_dir {
     char *path;   /* final path, without trailing slashes */
     char *tmp;    /* the temporary folder being filled */
     bool force;
+    bool tree;    /* set after cli_dir_open: force may replace a tree (the caller checked that it may) */
 } cli_dir;
 
 int cli_dir_open(cli_dir *dir, const char *path, bool force);
@@ -83,9 +86,34 @@ char *cli_path_join(const char *dir, const char *name);
 bool cli_parse_double(const char *s, double *value);
 bool cli_parse_long(const char *s, long *value);
 
-/* After getopt_long (optstring starting with ':') returned c for argv[optind - 1]: the usage error
- * "option '-x' needs a value" for ':', "unknown option '-x'" otherwise. Returns CLI_USAGE. */
-int cli_bad_option(const char *cmd, int c, char **argv);
+/* What a command does with each option: c is what getopt_long returned for it (its short name or
+ * val), arg its value (NULL when it has none). For an unknown option c is '?', for a missing value
+ * ':' (when the short options start with ':', else '?' too), and arg is the word of argv at fault.
+ * CLI_OK to go on; any other status stops the parsing. */
+typedef int (*cli_option_fn)(void *ctx, int c, const char *arg);
+
+/* An option whose whole work is to be stored: its argument goes to *value (an option with a
+ * value), or true to *flag (an option without). A list of them ends with c == 0. */
+typedef struct cli_plain {
+    int c;               /* the option, as getopt_long returns it */
+    const char **value;
+    bool *flag;
+} cli_plain;
+#define CLI_VALUE(c, value) {(c), (value), NULL}   /* a string option stored in *value */
+#define CLI_FLAG(c, flag) {(c), NULL, (flag)}      /* an option without a value: *flag = true */
+#define CLI_PLAIN_END {0, NULL, NULL}
+
+/* The option loop of every command, once: getopt_long(argc, argv, shortopts, longopts) from
+ * argv[1] on (optind reset, getopt's own messages off); an option of the list plain (NULL: none)
+ * is stored, any other is handed to take(ctx, ...). CLI_OK with optind at the first operand, or
+ * take's first status that is not CLI_OK. */
+struct option;
+int cli_options(int argc, char **argv, const char *shortopts, const struct option *longopts, const cli_plain *plain,
+                cli_option_fn take, void *ctx);
+
+/* For take's '?' and ':': the usage error "option 'WORD' needs a value" for ':', "unknown option
+ * 'WORD'" otherwise. Returns CLI_USAGE. */
+int cli_bad_option(const char *cmd, int c, const char *word);
 
 /* The one positional argument left after the options (what names it: "the spec file") into *arg,
  * and -o DIR given as a folder (not empty, not stdout); CLI_OK or CLI_USAGE (message printed). */
@@ -101,9 +129,5 @@ void cli_progress(bool quiet, const char *label, size_t done, size_t total);
 /* exec*() and posix_spawn() take `char *const argv[]` for historical reasons and never write the
  * strings: this is the one place that drops the const of an argument vector. */
 char *const *cli_exec_argv(const char *const *argv);
-
-/* A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a line
- * break; nothing for NULL. */
-void cli_csv_field(FILE *fp, const char *s);
 
 #endif

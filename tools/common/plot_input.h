@@ -4,6 +4,7 @@
 #ifndef FFACE_TOOLS_PLOT_INPUT_H
 #define FFACE_TOOLS_PLOT_INPUT_H
 
+#include <stdbool.h>
 #include <stdio.h>
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_permutation.h>
@@ -18,7 +19,7 @@
 typedef struct plot_args {
     const char *kind;            /* membership, heatmap, rules, fap, areas */
     const char *output;          /* -o */
-    int script_only;
+    bool script_only;
     fface_plot_terminal terminal;
     int terminal_given;
     int width, height;           /* 0 = the plot kind's default */
@@ -29,7 +30,7 @@ typedef struct plot_args {
     double divisor;
     const char *measure, *owa;
     double lo, hi;
-    int no_cluster;
+    bool no_cluster;
     size_t samples;
     size_t top;                  /* analysis: expressions drawn; 0 = 4 */
     char **args;                 /* positional arguments after the kind */
