@@ -88,23 +88,23 @@ enum { OPT_INPUT_FORMAT = 256, OPT_MIN_CONF, OPT_FPS, OPT_FACE_ID, OPT_SMOOTH, O
        OPT_RULES, OPT_AREA_MAP, OPT_RANGES, OPT_DIVISOR, OPT_PROFILE, OPT_SET, OPT_NEAREST, OPT_THRESHOLD,
        OPT_MIN_DURATION, OPT_EPISODES, OPT_FAP, OPT_EXPRESSION, OPT_EPISODE };
 
-static const struct option long_options[] = {
-    {"input-format", required_argument, NULL, OPT_INPUT_FORMAT}, {"min-confidence", required_argument, NULL, OPT_MIN_CONF},
-    {"fps", required_argument, NULL, OPT_FPS},             {"face-id", required_argument, NULL, OPT_FACE_ID},
-    {"smooth", required_argument, NULL, OPT_SMOOTH},       {"window", required_argument, NULL, OPT_WINDOW},
-    {"baseline", required_argument, NULL, OPT_BASELINE},   {"library", required_argument, NULL, 'l'},
-    {"aus", required_argument, NULL, OPT_AUS},             {"rules", required_argument, NULL, OPT_RULES},
-    {"area-map", required_argument, NULL, OPT_AREA_MAP},   {"profile", required_argument, NULL, OPT_PROFILE},
-    {"set", required_argument, NULL, OPT_SET},             {"measure", required_argument, NULL, 'm'},
-    {"owa", required_argument, NULL, 'w'},                 {"ranges", required_argument, NULL, OPT_RANGES},
-    {"divisor", required_argument, NULL, OPT_DIVISOR},     {"nearest", required_argument, NULL, OPT_NEAREST},
-    {"threshold", required_argument, NULL, OPT_THRESHOLD}, {"min-duration", required_argument, NULL, OPT_MIN_DURATION},
-    {"format", required_argument, NULL, 'f'},              {"episodes", no_argument, NULL, OPT_EPISODES},
-    {"precision", required_argument, NULL, 'p'},           {"output", required_argument, NULL, 'o'},
-    {"fap", required_argument, NULL, OPT_FAP},             {"expression", required_argument, NULL, OPT_EXPRESSION},
-    {"episode", required_argument, NULL, OPT_EPISODE},     {"threads", required_argument, NULL, 'j'},
-    {"quiet", no_argument, NULL, 'q'},                     {"help", no_argument, NULL, 'h'},
-    {NULL, 0, NULL, 0}};
+static const cli_opt opts[] = {
+    CLI_OPT("input-format", required_argument, OPT_INPUT_FORMAT),
+    CLI_OPT("min-confidence", required_argument, OPT_MIN_CONF), CLI_OPT("fps", required_argument, OPT_FPS),
+    CLI_OPT("face-id", required_argument, OPT_FACE_ID), CLI_OPT("smooth", required_argument, OPT_SMOOTH),
+    CLI_OPT("window", required_argument, OPT_WINDOW), CLI_OPT("baseline", required_argument, OPT_BASELINE),
+    CLI_OPT("library", required_argument, 'l'), CLI_OPT("aus", required_argument, OPT_AUS),
+    CLI_OPT("rules", required_argument, OPT_RULES), CLI_OPT("area-map", required_argument, OPT_AREA_MAP),
+    CLI_OPT("profile", required_argument, OPT_PROFILE), CLI_OPT("set", required_argument, OPT_SET),
+    CLI_OPT("measure", required_argument, 'm'), CLI_OPT("owa", required_argument, 'w'),
+    CLI_OPT("ranges", required_argument, OPT_RANGES), CLI_OPT("divisor", required_argument, OPT_DIVISOR),
+    CLI_OPT("nearest", required_argument, OPT_NEAREST), CLI_OPT("threshold", required_argument, OPT_THRESHOLD),
+    CLI_OPT("min-duration", required_argument, OPT_MIN_DURATION), CLI_OPT("format", required_argument, 'f'),
+    CLI_OPT("episodes", no_argument, OPT_EPISODES), CLI_OPT("precision", required_argument, 'p'),
+    CLI_OPT("output", required_argument, 'o'), CLI_OPT("fap", required_argument, OPT_FAP),
+    CLI_OPT("expression", required_argument, OPT_EXPRESSION), CLI_OPT("episode", required_argument, OPT_EPISODE),
+    CLI_OPT("threads", required_argument, 'j'), CLI_OPT("quiet", no_argument, 'q'),
+    CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
 
 static const char cmd[] = "analyze";
 
@@ -232,7 +232,7 @@ static int take_option(void *ctx, int c, const char *arg)
 static int parse_args(int argc, char **argv, an_args *a)
 {
     args_default(a);
-    int status = cli_options(argc, argv, "l:m:w:f:p:o:j:qh", long_options, NULL, take_option, a);
+    int status = cli_options(argc, argv, "l:m:w:f:p:o:j:qh", opts, take_option, a);
     if (status != CLI_OK)
         return status;
     if (optind != argc - 1)
@@ -512,19 +512,13 @@ int fface_cmd_analyze(int argc, char **argv)
     int rc = parse_args(argc, argv, &a);
     if (rc != CLI_OK)
         return rc;
+    /* The run, step by step; each step needs the ones before it. */
+    static int (*const step[])(const an_args *, an_run *) = {setup_profile, load_inputs, setup_model,
+                                                             prepare_series, analyse, write_outputs};
     an_run r;
     memset(&r, 0, sizeof r);
-    rc = setup_profile(&a, &r);
-    if (rc == CLI_OK)
-        rc = load_inputs(&a, &r);
-    if (rc == CLI_OK)
-        rc = setup_model(&a, &r);
-    if (rc == CLI_OK)
-        rc = prepare_series(&a, &r);
-    if (rc == CLI_OK)
-        rc = analyse(&a, &r);
-    if (rc == CLI_OK)
-        rc = write_outputs(&a, &r);
+    for (size_t i = 0; rc == CLI_OK && i < sizeof step / sizeof *step; i++)
+        rc = step[i](&a, &r);
     run_free(&r);
     return rc;
 }

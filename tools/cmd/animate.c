@@ -129,19 +129,19 @@ static int parse_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const struct option longopts[] = {
-        {"output", required_argument, NULL, 'o'},       {"wav", required_argument, NULL, OPT_WAV},
-        {"timeline", required_argument, NULL, OPT_TIMELINE}, {"fps", required_argument, NULL, OPT_FPS},
-        {"seed", required_argument, NULL, OPT_SEED},     {"voice", required_argument, NULL, OPT_VOICE},
-        {"wpm", required_argument, NULL, OPT_WPM},       {"expressivity", required_argument, NULL, OPT_EXPR},
-        {"no-coarticulation", no_argument, NULL, OPT_NOCOART}, {"no-head", no_argument, NULL, OPT_NOHEAD},
-        {"no-gaze", no_argument, NULL, OPT_NOGAZE},      {"no-face", no_argument, NULL, OPT_NOFACE},
-        {"no-lips", no_argument, NULL, OPT_NOLIPS},      {"library", required_argument, NULL, OPT_LIB},
-        {"rules", required_argument, NULL, OPT_RULES},   {"voices", no_argument, NULL, OPT_VOICES},
-        {"input-format", required_argument, NULL, OPT_FORMAT}, {"fallback", required_argument, NULL, OPT_FALLBACK},
-        {"bml", required_argument, NULL, OPT_BML},       {"aus", required_argument, NULL, OPT_AUS},
-        {"profile", required_argument, NULL, CX_OPT_PROFILE}, {"set", required_argument, NULL, CX_OPT_SET},
-        {"help", no_argument, NULL, 'h'},                {NULL, 0, NULL, 0}};
+    static const cli_opt opts[] = {
+        CLI_OPT("output", required_argument, 'o'), CLI_OPT("wav", required_argument, OPT_WAV),
+        CLI_OPT("timeline", required_argument, OPT_TIMELINE), CLI_OPT("fps", required_argument, OPT_FPS),
+        CLI_OPT("seed", required_argument, OPT_SEED), CLI_OPT("voice", required_argument, OPT_VOICE),
+        CLI_OPT("wpm", required_argument, OPT_WPM), CLI_OPT("expressivity", required_argument, OPT_EXPR),
+        CLI_OPT("no-coarticulation", no_argument, OPT_NOCOART), CLI_OPT("no-head", no_argument, OPT_NOHEAD),
+        CLI_OPT("no-gaze", no_argument, OPT_NOGAZE), CLI_OPT("no-face", no_argument, OPT_NOFACE),
+        CLI_OPT("no-lips", no_argument, OPT_NOLIPS), CLI_OPT("library", required_argument, OPT_LIB),
+        CLI_OPT("rules", required_argument, OPT_RULES), CLI_OPT("voices", no_argument, OPT_VOICES),
+        CLI_OPT("input-format", required_argument, OPT_FORMAT),
+        CLI_OPT("fallback", required_argument, OPT_FALLBACK), CLI_OPT("bml", required_argument, OPT_BML),
+        CLI_OPT("aus", required_argument, OPT_AUS), CLI_OPT("profile", required_argument, CX_OPT_PROFILE),
+        CLI_OPT("set", required_argument, CX_OPT_SET), CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
     memset(a, 0, sizeof *a);
     cx_setup_init(&a->setup);
     a->fps = 25;
@@ -149,7 +149,7 @@ static int parse_args(int argc, char **argv, args *a)
     a->wpm = 175;
     a->expr = fface_expressivity_neutral();
     a->coarticulation = a->head = a->gaze = a->face = a->lips = 1;
-    int rc = cli_options(argc, argv, ":o:h", longopts, NULL, parse_option, a);
+    int rc = cli_options(argc, argv, ":o:h", opts, parse_option, a);
     if (rc) return rc;
     if (a->voices) return optind < argc ? cli_usage_error("animate", "--voices takes no input") : CLI_OK;
     if (optind >= argc) return cli_usage_error("animate", "missing the input (APML, FML-APML or BML)");

@@ -79,20 +79,16 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const struct option longopts[] = {
-        {"felt", required_argument, NULL, OPT_FELT},     {"fake", required_argument, NULL, OPT_FAKE},
-        {"with", required_argument, NULL, OPT_WITH},     {"factor", required_argument, NULL, OPT_FACTOR},
-        {"format", required_argument, NULL, OPT_FORMAT}, {"explain", no_argument, NULL, OPT_EXPLAIN},
-        {"output", required_argument, NULL, 'o'},        {"help", no_argument, NULL, 'h'},
-        CX_LONGOPTS,                                     {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     cx_setup_init(&a->setup);
     a->format = "text";
     a->factor = 1;
-    const cli_plain plain[] = {CLI_VALUE(OPT_FELT, &a->felt), CLI_VALUE(OPT_FAKE, &a->fake), CLI_VALUE(OPT_WITH, &a->with),
-                                CLI_VALUE(OPT_FORMAT, &a->format), CLI_FLAG(OPT_EXPLAIN, &a->explain),
-                                CLI_VALUE('o', &a->output), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_VALUE("felt", OPT_FELT, &a->felt), CLI_VALUE("fake", OPT_FAKE, &a->fake),
+        CLI_VALUE("with", OPT_WITH, &a->with), CLI_OPT("factor", required_argument, OPT_FACTOR),
+        CLI_VALUE("format", OPT_FORMAT, &a->format), CLI_FLAG("explain", OPT_EXPLAIN, &a->explain),
+        CLI_VALUE("output", 'o', &a->output), CLI_OPT("help", no_argument, 'h'), CX_LONGOPTS, CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_option, a);
     if (rc != CLI_OK)
         return rc;
     if (optind >= argc)

@@ -120,13 +120,10 @@ static int take_other_option(void *ctx, int c, const char *arg)
 
 static int cmd_info(int argc, char **argv)
 {
-    static const struct option opts[] = {{"format", required_argument, NULL, 'f'},
-                                         {"output", required_argument, NULL, 'o'},
-                                         {"help", no_argument, NULL, 'h'},
-                                         {NULL, 0, NULL, 0}};
     const char *format = "text", *output = NULL;
-    const cli_plain plain[] = {CLI_VALUE('f', &format), CLI_VALUE('o', &output), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", opts, plain, take_other_option, (void *)"fap info");
+    const cli_opt opts[] = {CLI_VALUE("format", 'f', &format), CLI_VALUE("output", 'o', &output),
+                            CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_other_option, (void *)"fap info");
     if (rc != CLI_OK)
         return rc == CLI_HELP ? usage() : rc;
     if (strcmp(format, "text") != 0 && strcmp(format, "json") != 0)
@@ -193,8 +190,8 @@ static int validate_one(const char *path)
 
 static int cmd_validate(int argc, char **argv)
 {
-    static const struct option opts[] = {{"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
-    int rc = cli_options(argc, argv, ":h", opts, NULL, take_other_option, (void *)"fap validate");
+    static const cli_opt opts[] = {CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":h", opts, take_other_option, (void *)"fap validate");
     if (rc != CLI_OK)
         return rc == CLI_HELP ? usage() : rc;
     if (optind >= argc)
@@ -351,14 +348,13 @@ static int take_convert_option(void *ctx, int c, const char *arg)
 
 static int cmd_convert(int argc, char **argv)
 {
-    static const struct option opts[] = {
-        {"output", required_argument, NULL, 'o'}, {"fps", required_argument, NULL, 'r'},
-        {"csv-fps", required_argument, NULL, 'c'}, {"name", required_argument, NULL, 'n'},
-        {"from", required_argument, NULL, 'F'},   {"to", required_argument, NULL, 'T'},
-        {"help", no_argument, NULL, 'h'},         {NULL, 0, NULL, 0}};
     struct convert_opts o = {NULL, NULL, NULL, FMT_UNKNOWN, FMT_UNKNOWN, 0, 25};
-    const cli_plain plain[] = {CLI_VALUE('o', &o.out), CLI_VALUE('n', &o.name), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", opts, plain, take_convert_option, &o);
+    const cli_opt opts[] = {
+        CLI_VALUE("output", 'o', &o.out), CLI_OPT("fps", required_argument, 'r'),
+        CLI_OPT("csv-fps", required_argument, 'c'), CLI_VALUE("name", 'n', &o.name),
+        CLI_OPT("from", required_argument, 'F'), CLI_OPT("to", required_argument, 'T'),
+        CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_convert_option, &o);
     if (rc != CLI_OK)
         return rc == CLI_HELP ? usage() : rc;
     if (optind + 1 != argc)
@@ -382,11 +378,12 @@ int fface_cmd_fap(int argc, char **argv)
     const char *action = argv[1];
     if (strcmp(action, "-h") == 0 || strcmp(action, "--help") == 0 || strcmp(action, "help") == 0)
         return usage();
-    if (strcmp(action, "info") == 0)
-        return cmd_info(argc - 1, argv + 1);
-    if (strcmp(action, "validate") == 0)
-        return cmd_validate(argc - 1, argv + 1);
-    if (strcmp(action, "convert") == 0)
-        return cmd_convert(argc - 1, argv + 1);
+    static const struct {
+        const char *name;
+        int (*run)(int, char **);
+    } actions[] = {{"info", cmd_info}, {"validate", cmd_validate}, {"convert", cmd_convert}};
+    for (size_t i = 0; i < sizeof actions / sizeof *actions; i++)
+        if (strcmp(action, actions[i].name) == 0)
+            return actions[i].run(argc - 1, argv + 1);
     return cli_usage_error("fap", "unknown action '%s' (info, validate or convert)", action);
 }

@@ -79,18 +79,6 @@ enum { OPT_JUDGMENTS = 256, OPT_RENAME, OPT_EXPRESSIONS, OPT_SYMMETRISE, OPT_RAN
        OPT_FIX, OPT_RESTARTS, OPT_MAX_ITER, OPT_TAU, OPT_RIDGE, OPT_CV, OPT_EVALUATE, OPT_NAME, OPT_PREDICTIONS,
        OPT_FORMAT, OPT_PROFILE };
 
-static const struct option long_options[] = {
-    {"judgments", required_argument, NULL, OPT_JUDGMENTS}, {"rename", required_argument, NULL, OPT_RENAME},
-    {"expressions", required_argument, NULL, OPT_EXPRESSIONS},
-    {"symmetrise", required_argument, NULL, OPT_SYMMETRISE}, {"measure", required_argument, NULL, 'm'},
-    {"ranges", required_argument, NULL, OPT_RANGES}, {"area-map", required_argument, NULL, OPT_AREA_MAP},
-    {"areas", required_argument, NULL, OPT_AREAS}, {"fix", required_argument, NULL, OPT_FIX},
-    {"restarts", required_argument, NULL, OPT_RESTARTS}, {"max-iter", required_argument, NULL, OPT_MAX_ITER},
-    {"tau", required_argument, NULL, OPT_TAU}, {"ridge", required_argument, NULL, OPT_RIDGE},
-    {"cv", required_argument, NULL, OPT_CV}, {"evaluate", no_argument, NULL, OPT_EVALUATE},
-    {"output", required_argument, NULL, 'o'}, {"name", required_argument, NULL, OPT_NAME},
-    {"predictions", required_argument, NULL, OPT_PREDICTIONS}, {"format", required_argument, NULL, OPT_FORMAT},
-    {"profile", required_argument, NULL, OPT_PROFILE}, {"quiet", no_argument, NULL, 'q'}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
 
 static int positive_long(const char *arg, const char *what, long *v)
 {
@@ -198,11 +186,20 @@ static int parse_args(int argc, char **argv, fit_args *a)
     a->area_map = "masking";
     a->name = "fitted";
     a->cv_pairs = a->cv_sources = 1;
-    const cli_plain plain[] = {CLI_VALUE('m', &a->measure), CLI_VALUE(OPT_RANGES, &a->ranges), CLI_VALUE(OPT_AREA_MAP, &a->area_map),
-                                CLI_VALUE(OPT_AREAS, &a->areas_file), CLI_FLAG(OPT_EVALUATE, &a->evaluate),
-                                CLI_VALUE('o', &a->output), CLI_VALUE(OPT_NAME, &a->name), CLI_VALUE(OPT_PREDICTIONS, &a->predictions),
-                                CLI_VALUE(OPT_PROFILE, &a->profile), CLI_FLAG('q', &a->quiet), CLI_PLAIN_END};
-    int status = cli_options(argc, argv, "m:o:qh", long_options, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_OPT("judgments", required_argument, OPT_JUDGMENTS), CLI_OPT("rename", required_argument, OPT_RENAME),
+        CLI_OPT("expressions", required_argument, OPT_EXPRESSIONS),
+        CLI_OPT("symmetrise", required_argument, OPT_SYMMETRISE), CLI_VALUE("measure", 'm', &a->measure),
+        CLI_VALUE("ranges", OPT_RANGES, &a->ranges), CLI_VALUE("area-map", OPT_AREA_MAP, &a->area_map),
+        CLI_VALUE("areas", OPT_AREAS, &a->areas_file), CLI_OPT("fix", required_argument, OPT_FIX),
+        CLI_OPT("restarts", required_argument, OPT_RESTARTS),
+        CLI_OPT("max-iter", required_argument, OPT_MAX_ITER), CLI_OPT("tau", required_argument, OPT_TAU),
+        CLI_OPT("ridge", required_argument, OPT_RIDGE), CLI_OPT("cv", required_argument, OPT_CV),
+        CLI_FLAG("evaluate", OPT_EVALUATE, &a->evaluate), CLI_VALUE("output", 'o', &a->output),
+        CLI_VALUE("name", OPT_NAME, &a->name), CLI_VALUE("predictions", OPT_PREDICTIONS, &a->predictions),
+        CLI_OPT("format", required_argument, OPT_FORMAT), CLI_VALUE("profile", OPT_PROFILE, &a->profile),
+        CLI_FLAG("quiet", 'q', &a->quiet), CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int status = cli_options(argc, argv, "m:o:qh", opts, take_option, a);
     if (status != CLI_OK)
         return status;
     int positional = 0;
@@ -539,7 +536,7 @@ static int write_profile(const fit_args *a, const fit_run *r, FILE *fp)
 }
 
 /* Every output through a temporary file; all renamed into place only when all are complete. */
-static int write_outputs(const fit_args *a, const fit_run *r)
+static int write_outputs(const fit_args *a, fit_run *r)
 {
     cli_out prof = {0}, pred = {0};
     int status = CLI_OK;
@@ -573,14 +570,10 @@ int fface_cmd_fit(int argc, char **argv)
     fit_run r;
     memset(&r, 0, sizeof r);
     fface_judgments_init(&r.j);
-    if (status == CLI_OK)
-        status = setup_model(&a, &r);
-    if (status == CLI_OK)
-        status = read_judgments(&a, &r);
-    if (status == CLI_OK)
-        status = compute(&a, &r);
-    if (status == CLI_OK)
-        status = write_outputs(&a, &r);
+    /* The run, step by step; each step needs the ones before it. */
+    static int (*const step[])(const fit_args *, fit_run *) = {setup_model, read_judgments, compute, write_outputs};
+    for (size_t i = 0; status == CLI_OK && i < sizeof step / sizeof *step; i++)
+        status = step[i](&a, &r);
     run_free(&r);
     free(a.keep_buf);
     return status;

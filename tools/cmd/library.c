@@ -93,13 +93,6 @@ static int parse_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, lib_args *a)
 {
-    static const struct option longopts[] = {
-        {"format", required_argument, NULL, 'f'},         {"output", required_argument, NULL, 'o'},
-        {"quiet", no_argument, NULL, 'q'},                {"faces", required_argument, NULL, OPT_FACES},
-        {"aus", required_argument, NULL, OPT_AUS},        {"fallback-faces", required_argument, NULL, OPT_FB_FACES},
-        {"fallback-aus", required_argument, NULL, OPT_FB_AUS}, {"name", required_argument, NULL, OPT_NAME},
-        {"area-map", required_argument, NULL, OPT_AREA_MAP}, {"ranges", required_argument, NULL, OPT_RANGES},
-        {"divisor", required_argument, NULL, OPT_DIVISOR}, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     a->area_map = "masking";
     a->ranges = NULL;   /* the default profile's */
@@ -109,11 +102,16 @@ static int parse_args(int argc, char **argv, lib_args *a)
     a->verb = argv[1];
     if (a->verb[0] == '-')
         return usage("the command comes first, not '%s'", a->verb);
-    const cli_plain plain[] = {CLI_VALUE('o', &a->out), CLI_FLAG('q', &a->quiet), CLI_VALUE(OPT_FACES, &a->greta.faces),
-                                CLI_VALUE(OPT_AUS, &a->greta.aus), CLI_VALUE(OPT_FB_FACES, &a->greta.fallback_faces),
-                                CLI_VALUE(OPT_FB_AUS, &a->greta.fallback_aus), CLI_VALUE(OPT_NAME, &a->greta.name),
-                                CLI_VALUE(OPT_AREA_MAP, &a->area_map), CLI_VALUE(OPT_RANGES, &a->ranges), CLI_PLAIN_END};
-    int status = cli_options(argc - 1, argv + 1, "f:o:q", longopts, plain, parse_option, a);
+    const cli_opt opts[] = {
+        CLI_OPT("format", required_argument, 'f'), CLI_VALUE("output", 'o', &a->out),
+        CLI_FLAG("quiet", 'q', &a->quiet), CLI_VALUE("faces", OPT_FACES, &a->greta.faces),
+        CLI_VALUE("aus", OPT_AUS, &a->greta.aus),
+        CLI_VALUE("fallback-faces", OPT_FB_FACES, &a->greta.fallback_faces),
+        CLI_VALUE("fallback-aus", OPT_FB_AUS, &a->greta.fallback_aus),
+        CLI_VALUE("name", OPT_NAME, &a->greta.name), CLI_VALUE("area-map", OPT_AREA_MAP, &a->area_map),
+        CLI_VALUE("ranges", OPT_RANGES, &a->ranges), CLI_OPT("divisor", required_argument, OPT_DIVISOR),
+        CLI_OPTS_END};
+    int status = cli_options(argc - 1, argv + 1, "f:o:q", opts, parse_option, a);
     a->nargs = argc - 1 - optind;
     a->args = argv + 1 + optind;
     return status;
@@ -389,10 +387,12 @@ static int save_writer(const lib_args *a, const void *lib, FILE *fp)
     return fface_library_save(lib, fp, &err) ? cli_report(&err) : CLI_OK;
 }
 
+/* format, and expand: the library reader expands AUs as it reads, and the writer writes the FAP
+ * form, so expand is format, named for what it does to a library written as AUs. */
 static int cmd_format(const lib_args *a)
 {
     if (a->nargs != 1)
-        return usage("%s", "format wants one LIB");
+        return usage("%s wants one LIB", a->verb);
     fface_library *lib;
     if (load(a, a->args[0], &lib))
         return CLI_FAIL;
@@ -401,21 +401,7 @@ static int cmd_format(const lib_args *a)
     return status;
 }
 
-/* ---- expand / aus ---- */
-
-/* The library reader expands AUs as it reads, and the writer writes the FAP form: expand is format,
- * named for what it does to a library written as AUs. */
-static int cmd_expand(const lib_args *a)
-{
-    if (a->nargs != 1)
-        return usage("%s", "expand wants one LIB");
-    fface_library *lib;
-    if (load(a, a->args[0], &lib))
-        return CLI_FAIL;
-    int status = with_output(a, save_writer, lib);
-    fface_library_free(lib);
-    return status;
-}
+/* ---- aus ---- */
 
 static void put_value(FILE *fp, double x)
 {
@@ -533,19 +519,13 @@ int fface_cmd_library(int argc, char **argv)
     int status = parse_args(argc, argv, &a);
     if (status != CLI_OK)
         return status;
-    if (strcmp(a.verb, "check") == 0)
-        return cmd_check(&a);
-    if (strcmp(a.verb, "list") == 0)
-        return cmd_list(&a);
-    if (strcmp(a.verb, "show") == 0)
-        return cmd_show(&a);
-    if (strcmp(a.verb, "format") == 0)
-        return cmd_format(&a);
-    if (strcmp(a.verb, "import-greta") == 0)
-        return cmd_import_greta(&a);
-    if (strcmp(a.verb, "expand") == 0)
-        return cmd_expand(&a);
-    if (strcmp(a.verb, "aus") == 0)
-        return cmd_aus(&a);
+    static const struct {
+        const char *verb;
+        int (*run)(const lib_args *);
+    } verbs[] = {{"check", cmd_check},   {"list", cmd_list},     {"show", cmd_show}, {"format", cmd_format},
+                 {"import-greta", cmd_import_greta}, {"expand", cmd_format}, {"aus", cmd_aus}};
+    for (size_t i = 0; i < sizeof verbs / sizeof *verbs; i++)
+        if (strcmp(a.verb, verbs[i].verb) == 0)
+            return verbs[i].run(&a);
     return usage("unknown command '%s' (check, list, show, format, expand, aus, import-greta)", a.verb);
 }

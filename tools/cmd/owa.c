@@ -82,19 +82,17 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, struct request *r)
 {
-    static const struct option opts[] = {
-        {"mean", no_argument, NULL, OPT_MEAN},           {"max", no_argument, NULL, OPT_MAX},
-        {"min", no_argument, NULL, OPT_MIN},             {"quantifier", required_argument, NULL, OPT_QUANTIFIER},
-        {"orness", required_argument, NULL, OPT_ORNESS}, {"weights", required_argument, NULL, OPT_WEIGHTS},
-        {"spec", required_argument, NULL, OPT_SPEC},     {"importance", required_argument, NULL, OPT_IMPORTANCE},
-        {"precision", required_argument, NULL, 'p'},     {"format", required_argument, NULL, OPT_FORMAT},
-        {"output", required_argument, NULL, 'o'},        {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
     memset(r, 0, sizeof *r);
     r->prefix = "mean";
     r->arg = "";
-    const cli_plain plain[] = {CLI_VALUE(OPT_IMPORTANCE, &r->importance), CLI_VALUE('o', &r->output), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, "p:o:h", opts, plain, take_option, r);
+    const cli_opt opts[] = {
+        CLI_OPT("mean", no_argument, OPT_MEAN), CLI_OPT("max", no_argument, OPT_MAX),
+        CLI_OPT("min", no_argument, OPT_MIN), CLI_OPT("quantifier", required_argument, OPT_QUANTIFIER),
+        CLI_OPT("orness", required_argument, OPT_ORNESS), CLI_OPT("weights", required_argument, OPT_WEIGHTS),
+        CLI_OPT("spec", required_argument, OPT_SPEC), CLI_VALUE("importance", OPT_IMPORTANCE, &r->importance),
+        CLI_OPT("precision", required_argument, 'p'), CLI_OPT("format", required_argument, OPT_FORMAT),
+        CLI_VALUE("output", 'o', &r->output), CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, "p:o:h", opts, take_option, r);
     if (rc != CLI_OK)
         return rc;
     if (r->noperators > 1)

@@ -121,24 +121,34 @@ static int option_allowed(const char *kind, int opt)
     }
 }
 
-static const struct option longopts[] = {
-    {"output", required_argument, NULL, 'o'}, {"script-only", no_argument, NULL, OPT_SCRIPT_ONLY},
-    {"terminal", required_argument, NULL, OPT_TERMINAL}, {"size", required_argument, NULL, OPT_SIZE},
-    {"title", required_argument, NULL, OPT_TITLE}, {"faps", required_argument, NULL, OPT_FAPS},
-    {"ranges", required_argument, NULL, OPT_RANGES}, {"divisor", required_argument, NULL, OPT_DIVISOR},
-    {"measure", required_argument, NULL, OPT_MEASURE}, {"owa", required_argument, NULL, OPT_OWA},
-    {"range", required_argument, NULL, OPT_RANGE}, {"no-cluster", no_argument, NULL, OPT_NO_CLUSTER},
-    {"samples", required_argument, NULL, OPT_SAMPLES}, {"top", required_argument, NULL, OPT_TOP},
-    {"help", no_argument, NULL, 'h'},
-    {NULL, 0, NULL, 0}};
+/* Every option goes through take_option, which first checks that it applies to the kind of plot. */
+static const cli_opt longopts[] = {
+    CLI_OPT("output", required_argument, 'o'), CLI_OPT("script-only", no_argument, OPT_SCRIPT_ONLY),
+    CLI_OPT("terminal", required_argument, OPT_TERMINAL), CLI_OPT("size", required_argument, OPT_SIZE),
+    CLI_OPT("title", required_argument, OPT_TITLE), CLI_OPT("faps", required_argument, OPT_FAPS),
+    CLI_OPT("ranges", required_argument, OPT_RANGES), CLI_OPT("divisor", required_argument, OPT_DIVISOR),
+    CLI_OPT("measure", required_argument, OPT_MEASURE), CLI_OPT("owa", required_argument, OPT_OWA),
+    CLI_OPT("range", required_argument, OPT_RANGE), CLI_OPT("no-cluster", no_argument, OPT_NO_CLUSTER),
+    CLI_OPT("samples", required_argument, OPT_SAMPLES), CLI_OPT("top", required_argument, OPT_TOP),
+    CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
 
 /* The long name of option c, for messages. */
 static const char *option_name(int c)
 {
-    for (const struct option *o = longopts; o->name; o++)
-        if (o->val == c)
+    for (const cli_opt *o = longopts; o->name; o++)
+        if (o->c == c)
             return o->name;
     return "?";
+}
+
+/* A count option: a whole number in lo..hi into *n, else the usage error naming the option. */
+static int take_count(const char *opt, const char *arg, long lo, long hi, size_t *n)
+{
+    long v;
+    if (!cli_parse_long(arg, &v) || v < lo || v > hi)
+        return cli_usage_error("plot", "%s: '%s' is not a count in %ld..%ld", opt, arg, lo, hi);
+    *n = (size_t)v;
+    return CLI_OK;
 }
 
 static int take_option(void *ctx, int c, const char *arg)
@@ -150,6 +160,13 @@ static int take_option(void *ctx, int c, const char *arg)
     if (!option_allowed(kind, c))
         return cli_usage_error("plot", "%s: option '--%s' does not apply to this kind", kind, option_name(c));
     switch (c) {
+    case 'o': pa->output = arg; break;
+    case OPT_SCRIPT_ONLY: pa->script_only = true; break;
+    case OPT_TITLE: pa->title = arg; break;
+    case OPT_RANGES: pa->ranges = arg; break;
+    case OPT_MEASURE: pa->measure = arg; break;
+    case OPT_OWA: pa->owa = arg; break;
+    case OPT_NO_CLUSTER: pa->no_cluster = true; break;
     case OPT_TERMINAL:
         if (!parse_terminal(arg, &pa->terminal))
             return cli_usage_error("plot", "--terminal: '%s' is not png, svg, pdf or none", arg);
@@ -171,20 +188,8 @@ static int take_option(void *ctx, int c, const char *arg)
         if (!parse_range(arg, &pa->lo, &pa->hi))
             return cli_usage_error("plot", "--range: '%s' is not LO,HI with LO < HI", arg);
         break;
-    case OPT_SAMPLES: {
-        long n;
-        if (!cli_parse_long(arg, &n) || n < 2 || n > 100000)
-            return cli_usage_error("plot", "--samples: '%s' is not a count in 2..100000", arg);
-        pa->samples = (size_t)n;
-        break;
-    }
-    case OPT_TOP: {
-        long n;
-        if (!cli_parse_long(arg, &n) || n < 1 || n > 8)
-            return cli_usage_error("plot", "--top: '%s' is not a count in 1..8", arg);
-        pa->top = (size_t)n;
-        break;
-    }
+    case OPT_SAMPLES: return take_count("--samples", arg, 2, 100000, &pa->samples);
+    case OPT_TOP: return take_count("--top", arg, 1, 8, &pa->top);
     case 'h': return CLI_HELP;
     }
     return CLI_OK;
@@ -193,11 +198,7 @@ static int take_option(void *ctx, int c, const char *arg)
 static int parse_options(int argc, char **argv, plot_args *pa)
 {
     const char *kind = pa->kind;
-    const cli_plain plain[] = {CLI_VALUE('o', &pa->output), CLI_FLAG(OPT_SCRIPT_ONLY, &pa->script_only),
-                                CLI_VALUE(OPT_TITLE, &pa->title), CLI_VALUE(OPT_RANGES, &pa->ranges),
-                                CLI_VALUE(OPT_MEASURE, &pa->measure), CLI_VALUE(OPT_OWA, &pa->owa),
-                                CLI_FLAG(OPT_NO_CLUSTER, &pa->no_cluster), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, "o:h", longopts, plain, take_option, pa);
+    int rc = cli_options(argc, argv, "o:h", longopts, take_option, pa);
     if (rc != CLI_OK)
         return rc;
     pa->args = argv + optind;

@@ -71,18 +71,16 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const struct option longopts[] = {
-        {"output", required_argument, NULL, 'o'}, {"force", no_argument, NULL, OPT_FORCE},
-        {"frame", required_argument, NULL, OPT_FRAME}, {"wav", required_argument, NULL, OPT_WAV},
-        {"areas", no_argument, NULL, OPT_AREAS}, {"area-map", required_argument, NULL, OPT_AREAMAP},
-        {"quiet", no_argument, NULL, OPT_QUIET}, {"html", required_argument, NULL, OPT_HTML}, {"help", no_argument, NULL, 'h'}, RC_LONGOPTS, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     rc_setup_init(&a->setup);
     a->area_map = "masking";
-    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_FLAG(OPT_FORCE, &a->force), CLI_VALUE(OPT_WAV, &a->wav),
-                                CLI_VALUE(OPT_HTML, &a->html), CLI_FLAG(OPT_AREAS, &a->areas),
-                                CLI_VALUE(OPT_AREAMAP, &a->area_map), CLI_FLAG(OPT_QUIET, &a->setup.quiet), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_VALUE("output", 'o', &a->output), CLI_FLAG("force", OPT_FORCE, &a->force),
+        CLI_OPT("frame", required_argument, OPT_FRAME), CLI_VALUE("wav", OPT_WAV, &a->wav),
+        CLI_FLAG("areas", OPT_AREAS, &a->areas), CLI_VALUE("area-map", OPT_AREAMAP, &a->area_map),
+        CLI_FLAG("quiet", OPT_QUIET, &a->setup.quiet), CLI_VALUE("html", OPT_HTML, &a->html),
+        CLI_OPT("help", no_argument, 'h'), RC_LONGOPTS, CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_option, a);
     if (rc != CLI_OK)
         return rc;
     for (int i = optind; i < argc; i++) {

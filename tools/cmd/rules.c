@@ -94,18 +94,12 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_options(int argc, char **argv, options *o)
 {
-    static const struct option opts[] = {{"input", required_argument, NULL, 'i'},
-                                         {"data", required_argument, NULL, 'd'},
-                                         {"format", required_argument, NULL, OPT_FORMAT},
-                                         {"decimals", required_argument, NULL, OPT_DECIMALS},
-                                         {"precision", required_argument, NULL, OPT_PRECISION},
-                                         {"strict", no_argument, NULL, OPT_STRICT},
-                                         {"output", required_argument, NULL, 'o'},
-                                         {"help", no_argument, NULL, 'h'},
-                                         {NULL, 0, NULL, 0}};
-    const cli_plain plain[] = {CLI_VALUE('d', &o->data), CLI_VALUE('o', &o->output), CLI_VALUE(OPT_FORMAT, &o->format),
-                                CLI_FLAG(OPT_STRICT, &o->strict), CLI_PLAIN_END};
-    return cli_options(argc, argv, ":i:d:o:h", opts, plain, take_option, o);
+    const cli_opt opts[] = {
+        CLI_OPT("input", required_argument, 'i'), CLI_VALUE("data", 'd', &o->data),
+        CLI_VALUE("format", OPT_FORMAT, &o->format), CLI_OPT("decimals", required_argument, OPT_DECIMALS),
+        CLI_OPT("precision", required_argument, OPT_PRECISION), CLI_FLAG("strict", OPT_STRICT, &o->strict),
+        CLI_VALUE("output", 'o', &o->output), CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    return cli_options(argc, argv, ":i:d:o:h", opts, take_option, o);
 }
 
 static int load(const char *path, fface_engine **e)

@@ -61,20 +61,17 @@ static int take_option(void *ctx, int c, const char *arg)
     return CLI_OK;
 }
 
-/* Parse the options of an action; leaves the operands at argv[optind..]. */
+/* Parse the options of action cmd; leaves the operands at argv[optind..]. */
 static int parse_options(const char *cmd, int argc, char **argv, struct options *o)
 {
-    static const struct option opts[] = {{"measure", required_argument, NULL, 'm'},
-                                         {"precision", required_argument, NULL, 'p'},
-                                         {"format", required_argument, NULL, 'f'},
-                                         {"output", required_argument, NULL, 'o'},
-                                         {"help", no_argument, NULL, 'h'},
-                                         {NULL, 0, NULL, 0}};
     memset(o, 0, sizeof *o);
     o->cmd = cmd;
     /* No ':' first: a missing value is an unknown option too. */
-    const cli_plain plain[] = {CLI_VALUE('m', &o->measure), CLI_VALUE('o', &o->output), CLI_PLAIN_END};
-    return cli_options(argc, argv, "m:p:o:h", opts, plain, take_option, o);
+    const cli_opt opts[] = {
+        CLI_VALUE("measure", 'm', &o->measure), CLI_OPT("precision", required_argument, 'p'),
+        CLI_OPT("format", required_argument, 'f'), CLI_VALUE("output", 'o', &o->output),
+        CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    return cli_options(argc, argv, "m:p:o:h", opts, take_option, o);
 }
 
 /* Parse operand `which` (1-based, for messages). */
@@ -121,56 +118,47 @@ static json_t *set_json(const fface_set *s)
 
 /* ---- compare ---- */
 
-static int cmd_compare(int argc, char **argv)
+static int cmd_compare(const struct options *o, int n, char **operand)
 {
-    struct options o;
-    int status = parse_options("sets compare", argc, argv, &o);
-    if (status != CLI_OK)
-        return status;
-    if (argc - optind != 2)
-        return cli_usage_error("sets compare", "expected two sets, got %d", argc - optind);
+    if (n != 2)
+        return cli_usage_error("sets compare", "expected two sets, got %d", n);
     const fface_measure *only = NULL;
-    if (o.measure && !(only = fface_measure_lookup(o.measure)))
-        return cli_usage_error("sets compare", "unknown measure '%s' (see 'fuzzyface sets measures')", o.measure);
+    if (o->measure && !(only = fface_measure_lookup(o->measure)))
+        return cli_usage_error("sets compare", "unknown measure '%s' (see 'fuzzyface sets measures')", o->measure);
     fface_set a, b;
-    if (read_set(argv[optind], 1, &a) != CLI_OK || read_set(argv[optind + 1], 2, &b) != CLI_OK)
+    if (read_set(operand[0], 1, &a) != CLI_OK || read_set(operand[1], 2, &b) != CLI_OK)
         return CLI_FAIL;
-    if (o.json) {
+    if (o->json) {
         json_t *m = json_object();
         for (size_t i = 0; i < fface_measure_count(); i++) {
             const fface_measure *x = fface_measure_at(i);
             if (!only || x == only)
                 json_object_set_new(m, x->name, json_real(x->fn(&a, &b)));
         }
-        return emit_json(json_pack("{s:o, s:o, s:o}", "a", set_json(&a), "b", set_json(&b), "measures", m), &o);
+        return emit_json(json_pack("{s:o, s:o, s:o}", "a", set_json(&a), "b", set_json(&b), "measures", m), o);
     }
     cli_out out;
-    if (cli_out_open(&out, o.output) != CLI_OK)
+    if (cli_out_open(&out, o->output) != CLI_OK)
         return CLI_FAIL;
     for (size_t i = 0; i < fface_measure_count(); i++) {
         const fface_measure *x = fface_measure_at(i);
         if (!only || x == only)
-            put_value(out.fp, x->name, x->fn(&a, &b), o.precision);
+            put_value(out.fp, x->name, x->fn(&a, &b), o->precision);
     }
     return cli_out_commit(&out);
 }
 
 /* ---- area ---- */
 
-static int cmd_area(int argc, char **argv)
+static int cmd_area(const struct options *o, int n, char **operand)
 {
-    struct options o;
-    int status = parse_options("sets area", argc, argv, &o);
-    if (status != CLI_OK)
-        return status;
-    int n = argc - optind;
     if (n != 1 && n != 2)
         return cli_usage_error("sets area", "expected one or two sets, got %d", n);
-    if (o.measure)
+    if (o->measure)
         return cli_usage_error("sets area", "--measure belongs to 'sets compare'");
     fface_set s[2];
     for (int i = 0; i < n; i++)
-        if (read_set(argv[optind + i], i + 1, &s[i]) != CLI_OK)
+        if (read_set(operand[i], i + 1, &s[i]) != CLI_OK)
             return CLI_FAIL;
     const char *names[] = {"area_a", "area_b", "area_min", "area_max"};
     double v[4] = {fface_set_area(&s[0])};
@@ -179,113 +167,102 @@ static int cmd_area(int argc, char **argv)
         fface_set_areas(&s[0], &s[1], &v[2], &v[3]);
     }
     int count = n == 2 ? 4 : 1;
-    if (o.json) {
+    if (o->json) {
         json_t *doc = json_object();
         for (int i = 0; i < count; i++)
             json_object_set_new(doc, names[i], json_real(v[i]));
-        return emit_json(doc, &o);
+        return emit_json(doc, o);
     }
     cli_out out;
-    if (cli_out_open(&out, o.output) != CLI_OK)
+    if (cli_out_open(&out, o->output) != CLI_OK)
         return CLI_FAIL;
     for (int i = 0; i < count; i++)
-        put_value(out.fp, names[i], v[i], o.precision);
+        put_value(out.fp, names[i], v[i], o->precision);
     return cli_out_commit(&out);
 }
 
 /* ---- info ---- */
 
-static int cmd_info(int argc, char **argv)
+static int cmd_info(const struct options *o, int n, char **operand)
 {
-    struct options o;
-    int status = parse_options("sets info", argc, argv, &o);
-    if (status != CLI_OK)
-        return status;
-    if (argc - optind != 1)
-        return cli_usage_error("sets info", "expected one set, got %d", argc - optind);
+    if (n != 1)
+        return cli_usage_error("sets info", "expected one set, got %d", n);
     fface_set s;
-    if (read_set(argv[optind], 1, &s) != CLI_OK)
+    if (read_set(operand[0], 1, &s) != CLI_OK)
         return CLI_FAIL;
     double slo, shi, clo, chi;
     fface_set_support(&s, &slo, &shi);
     fface_set_core(&s, &clo, &chi);
-    if (o.json) {
+    if (o->json) {
         json_t *pts = json_array();
         for (unsigned i = 0; i < s.n; i++)
             json_array_append_new(pts, json_pack("[f, f]", s.p[i].x, s.p[i].mu));
         return emit_json(json_pack("{s:o, s:o, s:f, s:f, s:[f, f], s:[f, f]}", "set", set_json(&s), "points", pts,
                                    "area", fface_set_area(&s), "height", fface_set_height(&s), "support", slo,
                                    shi, "core", clo, chi),
-                         &o);
+                         o);
     }
     cli_out out;
-    if (cli_out_open(&out, o.output) != CLI_OK)
+    if (cli_out_open(&out, o->output) != CLI_OK)
         return CLI_FAIL;
     char text[1024], x[40], y[40];
     fface_set_format(&s, text, sizeof text);
     fprintf(out.fp, "set\t%s\npoints\t", text);
     for (unsigned i = 0; i < s.n; i++)
-        fprintf(out.fp, "%s(%s, %s)", i ? " " : "", number_format(s.p[i].x, o.precision, x, sizeof x),
-                number_format(s.p[i].mu, o.precision, y, sizeof y));
+        fprintf(out.fp, "%s(%s, %s)", i ? " " : "", number_format(s.p[i].x, o->precision, x, sizeof x),
+                number_format(s.p[i].mu, o->precision, y, sizeof y));
     fputc('\n', out.fp);
-    put_value(out.fp, "area", fface_set_area(&s), o.precision);
-    put_value(out.fp, "height", fface_set_height(&s), o.precision);
-    fprintf(out.fp, "support\t%s %s\n", number_format(slo, o.precision, x, sizeof x),
-            number_format(shi, o.precision, y, sizeof y));
-    fprintf(out.fp, "core\t%s %s\n", number_format(clo, o.precision, x, sizeof x),
-            number_format(chi, o.precision, y, sizeof y));
+    put_value(out.fp, "area", fface_set_area(&s), o->precision);
+    put_value(out.fp, "height", fface_set_height(&s), o->precision);
+    fprintf(out.fp, "support\t%s %s\n", number_format(slo, o->precision, x, sizeof x),
+            number_format(shi, o->precision, y, sizeof y));
+    fprintf(out.fp, "core\t%s %s\n", number_format(clo, o->precision, x, sizeof x),
+            number_format(chi, o->precision, y, sizeof y));
     return cli_out_commit(&out);
 }
 
 /* ---- membership ---- */
 
-static int cmd_membership(int argc, char **argv)
+static int cmd_membership(const struct options *o, int n, char **operand)
 {
-    struct options o;
-    int status = parse_options("sets membership", argc, argv, &o);
-    if (status != CLI_OK)
-        return status;
-    if (argc - optind < 2)
+    if (n < 2)
         return cli_usage_error("sets membership", "expected a set and at least one X");
     fface_set s;
-    if (read_set(argv[optind], 1, &s) != CLI_OK)
+    if (read_set(operand[0], 1, &s) != CLI_OK)
         return CLI_FAIL;
-    int n = argc - optind - 1;
+    int nx = n - 1;
     double xs[256];
-    if (n > 256)
+    if (nx > 256)
         return cli_usage_error("sets membership", "at most 256 values of X");
-    for (int i = 0; i < n; i++)
-        if (!cli_parse_double(argv[optind + 1 + i], &xs[i])) {
-            cli_error("sets membership: X %d ('%s') is not a finite number", i + 1, argv[optind + 1 + i]);
+    for (int i = 0; i < nx; i++)
+        if (!cli_parse_double(operand[1 + i], &xs[i])) {
+            cli_error("sets membership: X %d ('%s') is not a finite number", i + 1, operand[1 + i]);
             return CLI_FAIL;
         }
-    if (o.json) {
+    if (o->json) {
         json_t *rows = json_array();
-        for (int i = 0; i < n; i++)
+        for (int i = 0; i < nx; i++)
             json_array_append_new(rows, json_pack("{s:f, s:f}", "x", xs[i], "mu", fface_set_membership(&s, xs[i])));
-        return emit_json(rows, &o);
+        return emit_json(rows, o);
     }
     cli_out out;
-    if (cli_out_open(&out, o.output) != CLI_OK)
+    if (cli_out_open(&out, o->output) != CLI_OK)
         return CLI_FAIL;
     char x[40];
-    for (int i = 0; i < n; i++)
-        put_value(out.fp, number_format(xs[i], 0, x, sizeof x), fface_set_membership(&s, xs[i]), o.precision);
+    for (int i = 0; i < nx; i++)
+        put_value(out.fp, number_format(xs[i], 0, x, sizeof x), fface_set_membership(&s, xs[i]), o->precision);
     return cli_out_commit(&out);
 }
 
 /* ---- measures ---- */
 
-static int cmd_measures(int argc, char **argv)
+static int cmd_measures(const struct options *o, int n, char **operand)
 {
-    struct options o;
-    int status = parse_options("sets measures", argc, argv, &o);
-    if (status != CLI_OK)
-        return status;
-    if (argc != optind)
+    (void)operand;
+    if (n != 0)
         return cli_usage_error("sets measures", "takes no operands");
     cli_out out;
-    if (cli_out_open(&out, o.output) != CLI_OK)
+    if (cli_out_open(&out, o->output) != CLI_OK)
         return CLI_FAIL;
     for (size_t i = 0; i < fface_measure_count(); i++) {
         const fface_measure *m = fface_measure_at(i);
@@ -298,15 +275,21 @@ int fface_cmd_sets(int argc, char **argv)
 {
     static const struct {
         const char *name;
-        int (*run)(int, char **);
+        int (*run)(const struct options *, int, char **);
     } actions[] = {{"compare", cmd_compare}, {"area", cmd_area}, {"info", cmd_info},
                    {"membership", cmd_membership}, {"measures", cmd_measures}};
     if (argc < 2) {
         fputs(fface_usage_sets, stderr);
         return CLI_USAGE;
     }
-    for (size_t i = 0; i < sizeof actions / sizeof actions[0]; i++)
-        if (strcmp(argv[1], actions[i].name) == 0)
-            return actions[i].run(argc - 1, argv + 1);
+    for (size_t i = 0; i < sizeof actions / sizeof actions[0]; i++) {
+        if (strcmp(argv[1], actions[i].name) != 0)
+            continue;
+        char cmd[32];
+        snprintf(cmd, sizeof cmd, "sets %s", actions[i].name);
+        struct options o;
+        int status = parse_options(cmd, argc - 1, argv + 1, &o);
+        return status ? status : actions[i].run(&o, argc - 1 - optind, argv + 1 + optind);
+    }
     return cli_usage_error("sets", "unknown action '%s' (compare, area, info, membership or measures)", argv[1]);
 }

@@ -105,22 +105,6 @@ static int parse_long_in(const char *s, long lo, long hi, long *v)
 enum { OPT_AREAS = 256, OPT_AREA_MAP, OPT_AREAS_FILE, OPT_NEAREST, OPT_ROWS, OPT_COLUMNS, OPT_RANGES,
        OPT_DIVISOR, OPT_TRUNCATE, OPT_KEEP_NEUTRAL, OPT_KEEP_UNUSED, OPT_UNUSED, OPT_PROFILE, OPT_SET, OPT_FILL };
 
-static const struct option long_options[] = {
-    {"format", required_argument, NULL, 'f'},      {"output", required_argument, NULL, 'o'},
-    {"precision", required_argument, NULL, 'p'},   {"areas", no_argument, NULL, OPT_AREAS},
-    {"area-map", required_argument, NULL, OPT_AREA_MAP},
-    {"areas-file", required_argument, NULL, OPT_AREAS_FILE},
-    {"nearest", required_argument, NULL, OPT_NEAREST}, {"rows", required_argument, NULL, OPT_ROWS},
-    {"columns", required_argument, NULL, OPT_COLUMNS}, {"measure", required_argument, NULL, 'm'},
-    {"owa", required_argument, NULL, 'w'},         {"ranges", required_argument, NULL, OPT_RANGES},
-    {"divisor", required_argument, NULL, OPT_DIVISOR}, {"truncate", required_argument, NULL, OPT_TRUNCATE},
-    {"keep-neutral", no_argument, NULL, OPT_KEEP_NEUTRAL},
-    {"keep-unused", no_argument, NULL, OPT_KEEP_UNUSED},
-    {"unused-faps", required_argument, NULL, OPT_UNUSED}, {"threads", required_argument, NULL, 'j'},
-    {"profile", required_argument, NULL, OPT_PROFILE}, {"set", required_argument, NULL, OPT_SET},
-    {"fill", required_argument, NULL, OPT_FILL},
-    {"quiet", no_argument, NULL, 'q'},             {"help", no_argument, NULL, 'h'},
-    {NULL, 0, NULL, 0}};
 
 /* One option into a; CLI_OK or a usage error. */
 static int take_option(void *ctx, int c, const char *arg)
@@ -166,11 +150,22 @@ static int parse_args(int argc, char **argv, sim_args *a)
     memset(a, 0, sizeof *a);
     a->precision = 4;
     a->area_map = "masking";
-    const cli_plain plain[] = {CLI_VALUE('o', &a->out), CLI_FLAG(OPT_AREAS, &a->areas), CLI_VALUE(OPT_AREA_MAP, &a->area_map),
-                                CLI_VALUE(OPT_AREAS_FILE, &a->areas_file), CLI_VALUE(OPT_ROWS, &a->rows),
-                                CLI_VALUE(OPT_COLUMNS, &a->columns), CLI_VALUE(OPT_PROFILE, &a->profile.spec),
-                                CLI_FLAG('q', &a->quiet), CLI_PLAIN_END};
-    int status = cli_options(argc, argv, "f:o:p:m:w:j:qh", long_options, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_OPT("format", required_argument, 'f'), CLI_VALUE("output", 'o', &a->out),
+        CLI_OPT("precision", required_argument, 'p'), CLI_FLAG("areas", OPT_AREAS, &a->areas),
+        CLI_VALUE("area-map", OPT_AREA_MAP, &a->area_map),
+        CLI_VALUE("areas-file", OPT_AREAS_FILE, &a->areas_file),
+        CLI_OPT("nearest", required_argument, OPT_NEAREST), CLI_VALUE("rows", OPT_ROWS, &a->rows),
+        CLI_VALUE("columns", OPT_COLUMNS, &a->columns), CLI_OPT("measure", required_argument, 'm'),
+        CLI_OPT("owa", required_argument, 'w'), CLI_OPT("ranges", required_argument, OPT_RANGES),
+        CLI_OPT("divisor", required_argument, OPT_DIVISOR), CLI_OPT("truncate", required_argument, OPT_TRUNCATE),
+        CLI_OPT("keep-neutral", no_argument, OPT_KEEP_NEUTRAL),
+        CLI_OPT("keep-unused", no_argument, OPT_KEEP_UNUSED),
+        CLI_OPT("unused-faps", required_argument, OPT_UNUSED), CLI_OPT("threads", required_argument, 'j'),
+        CLI_VALUE("profile", OPT_PROFILE, &a->profile.spec), CLI_OPT("set", required_argument, OPT_SET),
+        CLI_OPT("fill", required_argument, OPT_FILL), CLI_FLAG("quiet", 'q', &a->quiet),
+        CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int status = cli_options(argc, argv, "f:o:p:m:w:j:qh", opts, take_option, a);
     if (status != CLI_OK)
         return status;
     for (; optind < argc; optind++) {
@@ -622,13 +617,11 @@ int fface_cmd_similarity(int argc, char **argv)
     r.precision = (int)a.precision;
     r.nearest = a.nearest;
     r.quiet = a.quiet;
-    status = setup_options(&a, &r);
-    if (status == CLI_OK)
-        status = load_libraries(&a, &r);
-    if (status == CLI_OK)
-        status = setup_ranges(&a, &r);
-    if (status == CLI_OK)
-        status = setup_areas(&a, &r);
+    /* The set-up, step by step; each step needs the ones before it. */
+    static int (*const step[])(const sim_args *, sim_run *) = {setup_options, load_libraries, setup_ranges,
+                                                               setup_areas};
+    for (size_t i = 0; status == CLI_OK && i < sizeof step / sizeof *step; i++)
+        status = step[i](&a, &r);
     const fface_library *second = r.lib[1] ? r.lib[1] : r.lib[0];
     if (status == CLI_OK)
         status = select_exprs(r.lib[0], "rows", a.rows, &r.rows, &r.nrows);

@@ -102,19 +102,16 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const struct option longopts[] = {
-        {"output", required_argument, NULL, 'o'},     {"force", no_argument, NULL, OPT_FORCE},
-        {"library", required_argument, NULL, OPT_LIB}, {"rules", required_argument, NULL, OPT_RULES},
-        {"threads", required_argument, NULL, OPT_THREADS}, {"quiet", no_argument, NULL, OPT_QUIET},
-        {"render", optional_argument, NULL, OPT_RENDER}, RC_LONGOPTS,
-        {"profile", required_argument, NULL, OPT_PROFILE}, {"set", required_argument, NULL, OPT_SET},
-        {"help", no_argument, NULL, 'h'},             {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     rc_setup_init(&a->render);
-    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_FLAG(OPT_FORCE, &a->force), CLI_VALUE(OPT_LIB, &a->library),
-                                CLI_VALUE(OPT_RULES, &a->rules), CLI_FLAG(OPT_QUIET, &a->quiet),
-                                CLI_VALUE(OPT_PROFILE, &a->profile.spec), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_VALUE("output", 'o', &a->output), CLI_FLAG("force", OPT_FORCE, &a->force),
+        CLI_VALUE("library", OPT_LIB, &a->library), CLI_VALUE("rules", OPT_RULES, &a->rules),
+        CLI_OPT("threads", required_argument, OPT_THREADS), CLI_FLAG("quiet", OPT_QUIET, &a->quiet),
+        CLI_OPT("render", optional_argument, OPT_RENDER), RC_LONGOPTS,
+        CLI_VALUE("profile", OPT_PROFILE, &a->profile.spec), CLI_OPT("set", required_argument, OPT_SET),
+        CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_option, a);
     return rc ? rc : cli_one_input_to_dir("stimuli", argc, argv, "the spec file", a->output, &a->spec);
 }
 

@@ -68,16 +68,13 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const struct option longopts[] = {
-        {"output", required_argument, NULL, 'o'}, {"force", no_argument, NULL, OPT_FORCE},
-        {"gain", required_argument, NULL, OPT_GAIN}, {"size", required_argument, NULL, OPT_SIZE},
-        {"jspsych", required_argument, NULL, OPT_JSPSYCH}, {"quiet", no_argument, NULL, OPT_QUIET},
-        {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
-    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_FLAG(OPT_FORCE, &a->force),
-                                CLI_VALUE(OPT_JSPSYCH, &a->jspsych),
-                                CLI_FLAG(OPT_QUIET, &a->quiet), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_VALUE("output", 'o', &a->output), CLI_FLAG("force", OPT_FORCE, &a->force),
+        CLI_OPT("gain", required_argument, OPT_GAIN), CLI_OPT("size", required_argument, OPT_SIZE),
+        CLI_VALUE("jspsych", OPT_JSPSYCH, &a->jspsych), CLI_FLAG("quiet", OPT_QUIET, &a->quiet),
+        CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_option, a);
     return rc ? rc : cli_one_input_to_dir("study", argc, argv, "the spec file", a->output, &a->spec);
 }
 

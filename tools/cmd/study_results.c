@@ -69,14 +69,13 @@ static int take_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const struct option longopts[] = {
-        {"output", required_argument, NULL, 'o'}, {"study", required_argument, NULL, OPT_STUDY},
-        {"max-failed", required_argument, NULL, OPT_MAXFAILED}, {"level", required_argument, NULL, OPT_LEVEL},
-        {"force", no_argument, NULL, OPT_FORCE}, {"help", no_argument, NULL, 'h'}, {NULL, 0, NULL, 0}};
     memset(a, 0, sizeof *a);
     a->level = 0.95;
-    const cli_plain plain[] = {CLI_VALUE('o', &a->output), CLI_VALUE(OPT_STUDY, &a->study), CLI_FLAG(OPT_FORCE, &a->force), CLI_PLAIN_END};
-    int rc = cli_options(argc, argv, ":o:h", longopts, plain, take_option, a);
+    const cli_opt opts[] = {
+        CLI_VALUE("output", 'o', &a->output), CLI_VALUE("study", OPT_STUDY, &a->study),
+        CLI_OPT("max-failed", required_argument, OPT_MAXFAILED), CLI_OPT("level", required_argument, OPT_LEVEL),
+        CLI_FLAG("force", OPT_FORCE, &a->force), CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
+    int rc = cli_options(argc, argv, ":o:h", opts, take_option, a);
     if (rc != CLI_OK)
         return rc;
     if (optind >= argc)

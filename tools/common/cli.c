@@ -376,31 +376,40 @@ bool cli_parse_long(const char *s, long *value)
     return true;
 }
 
-/* Store option c when plain lists it; false when it does not. */
-static bool store_plain(const cli_plain *plain, int c, const char *arg)
+/* Store option c when opts holds it as a plain option; false when it does not. */
+static bool store_plain(const cli_opt *opts, int c, const char *arg)
 {
-    for (; plain && plain->c; plain++) {
-        if (plain->c != c)
+    for (; opts->name; opts++) {
+        if (opts->c != c || (!opts->value && !opts->flag))
             continue;
-        if (plain->value)
-            *plain->value = arg;
-        if (plain->flag)
-            *plain->flag = true;
+        if (opts->value)
+            *opts->value = arg;
+        else
+            *opts->flag = true;
         return true;
     }
     return false;
 }
 
-int cli_options(int argc, char **argv, const char *shortopts, const struct option *longopts, const cli_plain *plain,
-                cli_option_fn take, void *ctx)
+int cli_options(int argc, char **argv, const char *shortopts, const cli_opt *opts, cli_option_fn take, void *ctx)
 {
+    struct option longopts[CLI_OPTS_MAX + 1];
+    size_t n = 0;
+    for (; opts[n].name; n++) {
+        if (n == CLI_OPTS_MAX) {
+            cli_error("%s: more than %d options", argv[0], CLI_OPTS_MAX);
+            return CLI_FAIL;
+        }
+        longopts[n] = (struct option){opts[n].name, opts[n].has_arg, NULL, opts[n].c};
+    }
+    longopts[n] = (struct option){NULL, 0, NULL, 0};
     opterr = 0;
     optind = 1;
     int c, rc = CLI_OK;
     while (rc == CLI_OK && (c = getopt_long(argc, argv, shortopts, longopts, NULL)) != -1)
         if (c == '?' || c == ':')
             rc = take(ctx, c, argv[optind - 1]);
-        else if (!store_plain(plain, c, optarg))
+        else if (!store_plain(opts, c, optarg))
             rc = take(ctx, c, optarg);
     return rc;
 }

@@ -92,24 +92,28 @@ bool cli_parse_long(const char *s, long *value);
  * CLI_OK to go on; any other status stops the parsing. */
 typedef int (*cli_option_fn)(void *ctx, int c, const char *arg);
 
-/* An option whose whole work is to be stored: its argument goes to *value (an option with a
- * value), or true to *flag (an option without). A list of them ends with c == 0. */
-typedef struct cli_plain {
-    int c;               /* the option, as getopt_long returns it */
+/* One option of a command, the one place it is described: its long name, whether it takes a value
+ * (no_argument, required_argument or optional_argument of getopt.h), what getopt_long returns for
+ * it (its short name, or a code above 255), and, for a plain option (one whose whole work is to
+ * be stored), where: its value in *value, or true in *flag. A table ends with CLI_OPTS_END. */
+typedef struct cli_opt {
+    const char *name;
+    int has_arg;
+    int c;
     const char **value;
     bool *flag;
-} cli_plain;
-#define CLI_VALUE(c, value) {(c), (value), NULL}   /* a string option stored in *value */
-#define CLI_FLAG(c, flag) {(c), NULL, (flag)}      /* an option without a value: *flag = true */
-#define CLI_PLAIN_END {0, NULL, NULL}
+} cli_opt;
+#define CLI_VALUE(name, c, value) {(name), 1, (c), (value), NULL}        /* plain, stored in *value */
+#define CLI_FLAG(name, c, flag) {(name), 0, (c), NULL, (flag)}           /* plain, no value: *flag = true */
+#define CLI_OPT(name, has_arg, c) {(name), (has_arg), (c), NULL, NULL}   /* handed to take */
+#define CLI_OPTS_END {NULL, 0, 0, NULL, NULL}
+#define CLI_OPTS_MAX 64   /* most options of a table */
 
-/* The option loop of every command, once: getopt_long(argc, argv, shortopts, longopts) from
- * argv[1] on (optind reset, getopt's own messages off); an option of the list plain (NULL: none)
- * is stored, any other is handed to take(ctx, ...). CLI_OK with optind at the first operand, or
- * take's first status that is not CLI_OK. */
-struct option;
-int cli_options(int argc, char **argv, const char *shortopts, const struct option *longopts, const cli_plain *plain,
-                cli_option_fn take, void *ctx);
+/* The option loop of every command, once: getopt_long over argv from argv[1] on with shortopts and
+ * the long options of opts (optind reset, getopt's own messages off); a plain option is stored,
+ * any other handed to take(ctx, ...). CLI_OK with optind at the first operand, or take's first
+ * status that is not CLI_OK (CLI_FAIL, message printed, for a table of more than CLI_OPTS_MAX). */
+int cli_options(int argc, char **argv, const char *shortopts, const cli_opt *opts, cli_option_fn take, void *ctx);
 
 /* For take's '?' and ':': the usage error "option 'WORD' needs a value" for ':', "unknown option
  * 'WORD'" otherwise. Returns CLI_USAGE. */

@@ -10,22 +10,26 @@
 #include "fuzzyface/complex.h"
 #include "common/profile_cli.h"
 
-/* getopt_long codes of the shared options; CX_LONGOPTS lists their entries. */
+/* getopt_long codes of the shared options; CX_LONGOPTS lists their entries (cli_opt, common/cli.h). */
 enum { CX_OPT_LIBRARY = 300, CX_OPT_RULES, CX_OPT_AREAMAP, CX_OPT_WTA, CX_OPT_UNDECIDED, CX_OPT_SEED,
        CX_OPT_THRESHOLD, CX_OPT_ATTACK, CX_OPT_SUSTAIN, CX_OPT_RELEASE, CX_OPT_FPS, CX_OPT_MEASURE, CX_OPT_OWA,
        CX_OPT_RANGES, CX_OPT_DIVISOR, CX_OPT_PROFILE, CX_OPT_SET, CX_OPT_FILL, CX_OPT_BASIC, CX_OPT_LAST };
 
-#define CX_LONGOPTS                                                                                   \
-    {"library", required_argument, NULL, CX_OPT_LIBRARY}, {"rules", required_argument, NULL, CX_OPT_RULES}, \
-    {"area-map", required_argument, NULL, CX_OPT_AREAMAP}, {"winner-take-all", no_argument, NULL, CX_OPT_WTA}, \
-    {"undecided", required_argument, NULL, CX_OPT_UNDECIDED}, {"seed", required_argument, NULL, CX_OPT_SEED}, \
-    {"threshold", required_argument, NULL, CX_OPT_THRESHOLD},                                         \
-    {"attack", required_argument, NULL, CX_OPT_ATTACK}, {"sustain", required_argument, NULL, CX_OPT_SUSTAIN}, \
-    {"release", required_argument, NULL, CX_OPT_RELEASE}, {"fps", required_argument, NULL, CX_OPT_FPS},   \
-    {"measure", required_argument, NULL, CX_OPT_MEASURE}, {"owa", required_argument, NULL, CX_OPT_OWA},    \
-    {"ranges", required_argument, NULL, CX_OPT_RANGES}, {"divisor", required_argument, NULL, CX_OPT_DIVISOR}, \
-    {"profile", required_argument, NULL, CX_OPT_PROFILE}, {"set", required_argument, NULL, CX_OPT_SET}, \
-    {"fill", required_argument, NULL, CX_OPT_FILL}, {"basic", required_argument, NULL, CX_OPT_BASIC}
+#define CX_LONGOPTS                                                                                           \
+    CLI_OPT("library", required_argument, CX_OPT_LIBRARY), CLI_OPT("rules", required_argument, CX_OPT_RULES), \
+    CLI_OPT("area-map", required_argument, CX_OPT_AREAMAP),                                                   \
+    CLI_OPT("winner-take-all", no_argument, CX_OPT_WTA),                                                      \
+    CLI_OPT("undecided", required_argument, CX_OPT_UNDECIDED),                                                \
+    CLI_OPT("seed", required_argument, CX_OPT_SEED),                                                          \
+    CLI_OPT("threshold", required_argument, CX_OPT_THRESHOLD),                                                \
+    CLI_OPT("attack", required_argument, CX_OPT_ATTACK),                                                      \
+    CLI_OPT("sustain", required_argument, CX_OPT_SUSTAIN),                                                    \
+    CLI_OPT("release", required_argument, CX_OPT_RELEASE), CLI_OPT("fps", required_argument, CX_OPT_FPS),     \
+    CLI_OPT("measure", required_argument, CX_OPT_MEASURE), CLI_OPT("owa", required_argument, CX_OPT_OWA),     \
+    CLI_OPT("ranges", required_argument, CX_OPT_RANGES),                                                      \
+    CLI_OPT("divisor", required_argument, CX_OPT_DIVISOR),                                                    \
+    CLI_OPT("profile", required_argument, CX_OPT_PROFILE), CLI_OPT("set", required_argument, CX_OPT_SET),     \
+    CLI_OPT("fill", required_argument, CX_OPT_FILL), CLI_OPT("basic", required_argument, CX_OPT_BASIC)
 
 #define CX_BASIC_MAX 7           /* members of the default basic set */
 

@@ -11,16 +11,18 @@
 #include "fuzzyface/fap.h"
 #include "fuzzyface/render/render.h"
 
-/* getopt_long codes of the picture options; RC_LONGOPTS lists their entries. */
+/* getopt_long codes of the picture options; RC_LONGOPTS lists their entries (cli_opt, common/cli.h). */
 enum { RC_OPT_SIZE = 400, RC_OPT_BACKGROUND, RC_OPT_STYLE, RC_OPT_LINE_WIDTH, RC_OPT_LINE_COLOR, RC_OPT_FACE,
        RC_OPT_FFMPEG, RC_OPT_GAIN, RC_OPT_VERBOSE, RC_OPT_LAST };
 
-#define RC_LONGOPTS                                                                                   \
-    {"size", required_argument, NULL, RC_OPT_SIZE}, {"background", required_argument, NULL, RC_OPT_BACKGROUND}, \
-    {"style", required_argument, NULL, RC_OPT_STYLE}, {"line-width", required_argument, NULL, RC_OPT_LINE_WIDTH}, \
-    {"line-color", required_argument, NULL, RC_OPT_LINE_COLOR}, {"face", required_argument, NULL, RC_OPT_FACE}, \
-    {"ffmpeg", required_argument, NULL, RC_OPT_FFMPEG}, {"gain", required_argument, NULL, RC_OPT_GAIN}, \
-    {"verbose", no_argument, NULL, RC_OPT_VERBOSE}
+#define RC_LONGOPTS                                                                                       \
+    CLI_OPT("size", required_argument, RC_OPT_SIZE),                                                      \
+    CLI_OPT("background", required_argument, RC_OPT_BACKGROUND),                                          \
+    CLI_OPT("style", required_argument, RC_OPT_STYLE),                                                    \
+    CLI_OPT("line-width", required_argument, RC_OPT_LINE_WIDTH),                                          \
+    CLI_OPT("line-color", required_argument, RC_OPT_LINE_COLOR),                                          \
+    CLI_OPT("face", required_argument, RC_OPT_FACE), CLI_OPT("ffmpeg", required_argument, RC_OPT_FFMPEG), \
+    CLI_OPT("gain", required_argument, RC_OPT_GAIN), CLI_OPT("verbose", no_argument, RC_OPT_VERBOSE)
 
 #define RC_HELP                                                                                       \
     "  --size WxH            picture size in pixels (default 512x512; even sizes for video)\n"      \
