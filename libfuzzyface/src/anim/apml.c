@@ -4,6 +4,7 @@
 #include "fuzzyface/anim/apml.h"
 
 #include <ctype.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -170,15 +171,23 @@ int fface__apml_add_tag(fface_apml_doc *a, size_t *cap, const fface_apml_tag *t)
 /* Copy attribute attr into dst (size n); absent: dflt. */
 static int copy_attr(reader *r, xmlNodePtr node, const char *attr, char *dst, size_t n, const char *dflt)
 {
-    char *v = base_xml_attr(node, attr);
-    const char *src = v ? v : dflt;
+    return fface__attr_copy(base_xml_attr(node, attr), node, attr, dst, n, dflt, r->doc->name, r->err);
+}
+
+/* Text attributes of an element, each copied into its field of the tag (its default when absent):
+ * a table per element. */
+typedef struct text_attr {
+    const char *name;
+    size_t offset, size;   /* of the field in fface_apml_tag */
+    const char *dflt;
+} text_attr;
+#define TEXT_ATTR(name, field, dflt) {(name), offsetof(fface_apml_tag, field), sizeof((fface_apml_tag *)0)->field, (dflt)}
+
+static int text_attrs(reader *r, xmlNodePtr node, fface_apml_tag *t, const text_attr *a, size_t n)
+{
     int rc = FFACE_OK;
-    if (strlen(src) >= n)
-        rc = fface_error_set(r->err, FFACE_ERANGE, r->doc->name, base_xml_line(node), 0,
-                             "<%s> attribute %s is longer than %zu bytes", (const char *)node->name, attr, n - 1);
-    else
-        strcpy(dst, src);
-    xmlFree(v);
+    for (size_t i = 0; i < n && !rc; i++)
+        rc = copy_attr(r, node, a[i].name, (char *)t + a[i].offset, a[i].size, a[i].dflt);
     return rc;
 }
 
@@ -267,21 +276,22 @@ static int type_of(reader *r, xmlNodePtr node, fface_apml_tag *t, const char *df
 
 static int read_theme(reader *r, xmlNodePtr node, fface_apml_tag *t)
 {
+    static const text_attr text[] = {TEXT_ATTR("belief-relation", belief_relation, ""),
+                                     TEXT_ATTR("certainty", certainty, ""),
+                                     TEXT_ATTR("meta-cognitive", metacognitive, "")};
     int rc = affect_attr(r, node, t);
-    if (!rc) rc = copy_attr(r, node, "belief-relation", t->belief_relation, sizeof t->belief_relation, "");
-    if (!rc) rc = copy_attr(r, node, "certainty", t->certainty, sizeof t->certainty, "");
-    if (!rc) rc = copy_attr(r, node, "meta-cognitive", t->metacognitive, sizeof t->metacognitive, "");
+    if (!rc) rc = text_attrs(r, node, t, text, sizeof text / sizeof *text);
     if (!rc) rc = timing_attrs(r, node, t);
     return rc ? rc : expressivity_of(r, node, t);
 }
 
 static int read_emphasis(reader *r, xmlNodePtr node, fface_apml_tag *t)
 {
+    static const text_attr text[] = {TEXT_ATTR("x-pitchaccent", pitchaccent, "Hstar"),
+                                     TEXT_ATTR("deictic", deictic, ""), TEXT_ATTR("adjectival", adjectival, "")};
     int rc = type_of(r, node, t, "");
     if (!rc) rc = level_attr(r, node, t);
-    if (!rc) rc = copy_attr(r, node, "x-pitchaccent", t->pitchaccent, sizeof t->pitchaccent, "Hstar");
-    if (!rc) rc = copy_attr(r, node, "deictic", t->deictic, sizeof t->deictic, "");
-    if (!rc) rc = copy_attr(r, node, "adjectival", t->adjectival, sizeof t->adjectival, "");
+    if (!rc) rc = text_attrs(r, node, t, text, sizeof text / sizeof *text);
     if (!rc) rc = timing_attrs(r, node, t);
     return rc ? rc : expressivity_of(r, node, t);
 }

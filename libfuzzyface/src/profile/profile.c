@@ -216,6 +216,13 @@ static int set_ranges(fface_profile *p, const char *value, fface_error *err)
     return copy_text(p->ranges, sizeof p->ranges, "ranges", value, err);
 }
 
+/* A whole number in [0, hi] (parse_number's error outside it; what names the kind otherwise). */
+static int parse_whole(const char *key, const char *value, double hi, const char *what, double *out, fface_error *err)
+{
+    int rc = parse_number(key, value, 0, hi, out, err);
+    return !rc && *out != floor(*out) ? bad(err, key, value, what) : rc;
+}
+
 static int set_number_field(fface_profile *p, const char *key, const char *value, int *handled, fface_error *err)
 {
     double x;
@@ -226,9 +233,7 @@ static int set_number_field(fface_profile *p, const char *key, const char *value
         if (!rc)
             p->divisor = x;
     } else if (strcmp(key, "decimals") == 0) {
-        rc = parse_number(key, value, 0, 17, &x, err);
-        if (!rc && x != floor(x))
-            rc = bad(err, key, value, "an integer 0..17");
+        rc = parse_whole(key, value, 17, "an integer 0..17", &x, err);
         if (!rc)
             p->decimals = (int)x;
     } else if (strcmp(key, "threshold") == 0) {
@@ -236,9 +241,7 @@ static int set_number_field(fface_profile *p, const char *key, const char *value
         if (!rc)
             p->threshold = x;
     } else if (strcmp(key, "seed") == 0) {
-        rc = parse_number(key, value, 0, 4294967295.0, &x, err);
-        if (!rc && x != floor(x))
-            rc = bad(err, key, value, "a non-negative integer");
+        rc = parse_whole(key, value, 4294967295.0, "a non-negative integer", &x, err);
         if (!rc)
             p->seed = (unsigned long)x;
     } else if (strcmp(key, "weight-other") == 0) {

@@ -23,6 +23,20 @@ typedef struct reader {
 
 /* ---- small helpers ---- */
 
+static int nomem(const reader *r)
+{
+    return fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
+}
+
+/* Each element child of parent read with read, in order; the first error, or FFACE_OK. */
+static int read_children(reader *r, xmlNodePtr parent, int (*read)(reader *, xmlNodePtr))
+{
+    int rc = FFACE_OK;
+    for (xmlNodePtr c = base_xml_element(parent->children); c && !rc; c = base_xml_element(c->next))
+        rc = read(r, c);
+    return rc;
+}
+
 static long find_point(const fface_mesh *f, const char *id)
 {
     for (size_t i = 0; i < f->npts; i++)
@@ -144,12 +158,7 @@ static int read_points(reader *r, xmlNodePtr root)
         return fface_error_set(r->err, FFACE_ERANGE, r->file, base_xml_line(pts), 0, "more than %d points",
                                RF_MAX_POINTS);
     r->face->pts = calloc(n, sizeof *r->face->pts);
-    if (!r->face->pts)
-        return fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
-    int rc = FFACE_OK;
-    for (xmlNodePtr c = base_xml_element(pts->children); c && !rc; c = base_xml_element(c->next))
-        rc = read_point(r, c);
-    return rc;
+    return r->face->pts ? read_children(r, pts, read_point) : nomem(r);
 }
 
 /* ---- eyes ---- */
@@ -212,10 +221,7 @@ static int read_eye(reader *r, xmlNodePtr node)
 
 static int read_eyes(reader *r, xmlNodePtr root)
 {
-    int rc = FFACE_OK;
-    for (xmlNodePtr c = base_xml_element(child(root, "eyes")->children); c && !rc; c = base_xml_element(c->next))
-        rc = read_eye(r, c);
-    return rc;
+    return read_children(r, child(root, "eyes"), read_eye);
 }
 
 /* ---- the FAP map ---- */
@@ -339,12 +345,7 @@ static int read_faps(reader *r, xmlNodePtr root)
         return fface_error_set(r->err, FFACE_ERANGE, r->file, base_xml_line(faps), 0, "more than %d follow points",
                                RF_MAX_FOLLOWS);
     r->face->terms = calloc(n ? n : 1, sizeof *r->face->terms);
-    if (!r->face->terms)
-        return fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
-    int rc = FFACE_OK;
-    for (xmlNodePtr c = base_xml_element(faps->children); c && !rc; c = base_xml_element(c->next))
-        rc = read_fap(r, c);
-    return rc;
+    return r->face->terms ? read_children(r, faps, read_fap) : nomem(r);
 }
 
 /* ---- constraints ---- */
@@ -360,7 +361,7 @@ static int read_constraints(reader *r, xmlNodePtr root)
                                RF_MAX_CONSTRAINTS);
     r->face->above = calloc(n ? n : 1, sizeof *r->face->above);
     if (!r->face->above)
-        return fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
+        return nomem(r);
     int rc = FFACE_OK;
     for (xmlNodePtr c = base_xml_element(cs->children); c && !rc; c = base_xml_element(c->next)) {
         rf_above *a = &r->face->above[r->face->nabove];
@@ -388,7 +389,7 @@ static int id_list(reader *r, xmlNodePtr node, const char *attr, int **out, size
     int rc = FFACE_OK;
     *out = malloc(RF_MAX_SHAPE_POINTS * sizeof **out);
     if (!*out)
-        rc = fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
+        rc = nomem(r);
     char *save = NULL;
     for (char *tok = rc ? NULL : strtok_r(s, " \t\r\n", &save); tok && !rc; tok = strtok_r(NULL, " \t\r\n", &save)) {
         long i = find_point(r->face, tok);
@@ -487,7 +488,7 @@ static int read_outline(reader *r, xmlNodePtr node, rf_shape *sh)
         rc = fface_error_set(r->err, FFACE_ERANGE, r->file, base_xml_line(node), 0, "%s: fewer than %zu points",
                              sh->name, need);
     if (!rc && !(sh->corner = calloc(sh->n, 1)))
-        rc = fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
+        rc = nomem(r);
     if (!rc)
         rc = read_corners(r, node, sh);
     return rc;
@@ -536,12 +537,7 @@ static int read_drawing(reader *r, xmlNodePtr root)
     if (n > RF_MAX_SHAPES)
         return fface_error_set(r->err, FFACE_ERANGE, r->file, base_xml_line(d), 0, "more than %d shapes", RF_MAX_SHAPES);
     r->face->shapes = calloc(n, sizeof *r->face->shapes);
-    if (!r->face->shapes)
-        return fface_error_set(r->err, FFACE_ENOMEM, r->file, 0, 0, "out of memory");
-    int rc = FFACE_OK;
-    for (xmlNodePtr c = base_xml_element(d->children); c && !rc; c = base_xml_element(c->next))
-        rc = read_shape(r, c);
-    return rc;
+    return r->face->shapes ? read_children(r, d, read_shape) : nomem(r);
 }
 
 /* ---- FAPU ---- */
