@@ -332,14 +332,7 @@ static int report(int rc, const fface_error *err)
 
 static int setup_profile(const an_args *a, an_run *r)
 {
-    int rc = cli_profile_load(cmd, &a->profile, &r->profile);
-    fface_error err;
-    fface_error_clear(&err);
-    if (!rc && a->rules && fface_profile_set(&r->profile, "rules-dir", a->rules, &err))
-        rc = cli_report(&err);
-    if (!rc && a->area_map && fface_profile_set(&r->profile, "area-map", a->area_map, &err))
-        rc = cli_report(&err);
-    return rc;
+    return cli_profile_load_with(cmd, &a->profile, a->rules, a->area_map, &r->profile);
 }
 
 static int load_inputs(const an_args *a, an_run *r)

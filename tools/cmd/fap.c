@@ -373,11 +373,10 @@ static int cmd_convert(int argc, char **argv)
 
 int fface_cmd_fap(int argc, char **argv)
 {
-    if (argc < 2)
-        return cli_usage_error("fap", "expected an action: info, validate or convert");
-    const char *action = argv[1];
-    if (strcmp(action, "-h") == 0 || strcmp(action, "--help") == 0 || strcmp(action, "help") == 0)
-        return usage();
+    int status;
+    const char *action = cli_action("fap", argc, argv, "info, validate or convert", &status);
+    if (!action)
+        return status == CLI_HELP ? usage() : status;
     static const struct {
         const char *name;
         int (*run)(int, char **);

@@ -130,6 +130,15 @@ static int take_number(const char *arg, const char *what, double lo, double *v)
                ? CLI_OK : cli_usage_error("fit", "%s wants a number >= %g, not '%s'", what, lo, arg);
 }
 
+/* An option that takes one of two words: *is_second says whether it was the second. */
+static int take_either(const char *opt, const char *arg, const char *first, const char *second, int *is_second)
+{
+    if (strcmp(arg, first) != 0 && strcmp(arg, second) != 0)
+        return cli_usage_error("fit", "%s takes %s or %s, not '%s'", opt, first, second, arg);
+    *is_second = strcmp(arg, second) == 0;
+    return CLI_OK;
+}
+
 static int take_option(void *ctx, int c, const char *arg)
 {
     fit_args *a = ctx;
@@ -149,11 +158,7 @@ static int take_option(void *ctx, int c, const char *arg)
         a->renames[a->nrenames++] = arg;
         return CLI_OK;
     case OPT_EXPRESSIONS: return split_keep(a, arg);
-    case OPT_SYMMETRISE:
-        if (strcmp(arg, "mean") != 0 && strcmp(arg, "shepard") != 0)
-            return cli_usage_error("fit", "--symmetrise takes mean or shepard, not '%s'", arg);
-        a->shepard = strcmp(arg, "shepard") == 0;
-        return CLI_OK;
+    case OPT_SYMMETRISE: return take_either("--symmetrise", arg, "mean", "shepard", &a->shepard);
     case OPT_FIX: return take_fix(a, arg);
     case OPT_RESTARTS:
         status = positive_long(arg, "--restarts", &v);
@@ -168,11 +173,7 @@ static int take_option(void *ctx, int c, const char *arg)
         return status;
     case OPT_RIDGE: return take_number(arg, "--ridge", 0, &a->fo.ridge);
     case OPT_CV: return take_cv(a, arg);
-    case OPT_FORMAT:
-        if (strcmp(arg, "text") != 0 && strcmp(arg, "json") != 0)
-            return cli_usage_error("fit", "--format takes text or json, not '%s'", arg);
-        a->json = strcmp(arg, "json") == 0;
-        return CLI_OK;
+    case OPT_FORMAT: return take_either("--format", arg, "text", "json", &a->json);
     case '?': return cli_usage_error("fit", "unknown option or missing argument: '%s'", arg);
     default: return cli_usage_error("fit", "unknown option");
     }

@@ -119,15 +119,21 @@ static int one_frame(const args *a, const fface_mesh *face, const fface_fap_anim
     return CLI_FAIL;
 }
 
+/* The .fap file path, whole; CLI_OK or CLI_FAIL (message printed). */
+static int load_anim(const char *path, fface_fap_anim **anim)
+{
+    fface_error err;
+    fface_error_clear(&err);
+    return fface_fap_anim_load(path, anim, &err) ? cli_report(&err) : CLI_OK;
+}
+
 static int render_html(const args *a, const fface_mesh *face)
 {
     if (a->has_frame)
         return cli_usage_error("render", "--html plays every frame: no --frame");
     fface_fap_anim *anim;
-    fface_error err;
-    fface_error_clear(&err);
-    if (fface_fap_anim_load(a->pos[0], &anim, &err))
-        return cli_report(&err);
+    if (load_anim(a->pos[0], &anim) != CLI_OK)
+        return CLI_FAIL;
     int rc = rh_write_html(&a->setup, face, anim, a->wav, a->html);
     fface_fap_anim_free(anim);
     return rc;
@@ -161,10 +167,8 @@ static int render_fap(const args *a, const fface_mesh *face)
     if (a->wav && !video)
         return cli_usage_error("render", "--wav needs a video output (.mp4, .mkv, .mov)");
     fface_fap_anim *anim;
-    fface_error err;
-    fface_error_clear(&err);
-    if (fface_fap_anim_load(a->pos[0], &anim, &err))
-        return cli_report(&err);
+    if (load_anim(a->pos[0], &anim) != CLI_OK)
+        return CLI_FAIL;
     rc_warner w;
     rc_warner_init(&w, a->pos[0], &a->setup);
     int rc;

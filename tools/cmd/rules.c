@@ -472,11 +472,10 @@ static int cmd_engine(int argc, char **argv, options *o, const char *action)
 
 int fface_cmd_rules(int argc, char **argv)
 {
-    if (argc < 2)
-        return cli_usage_error("rules", "expected an action: check, eval, explain or export");
-    const char *action = argv[1];
-    if (strcmp(action, "-h") == 0 || strcmp(action, "--help") == 0 || strcmp(action, "help") == 0)
-        return usage();
+    int status;
+    const char *action = cli_action("rules", argc, argv, "check, eval, explain or export", &status);
+    if (!action)
+        return status == CLI_HELP ? usage() : status;
     static const char *const actions[] = {"check", "eval", "explain", "export"};
     char cmd[32];
     for (size_t a = 0; a < sizeof actions / sizeof actions[0]; a++) {

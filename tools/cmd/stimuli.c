@@ -330,12 +330,7 @@ static int generate(const fface_stimuli_spec *spec, cx_session *s, const char *d
 #pragma omp for schedule(dynamic, 4)
 #endif
         for (size_t i = 0; i < spec->n; i++) {
-            int stop;
-#ifdef FFACE_HAVE_OPENMP
-#pragma omp atomic read
-#endif
-            stop = failed;
-            if (stop || !ok)
+            if (cli_flag_read(&failed) || !ok)
                 continue;
             fface_error err;
             fface_error_clear(&err);

@@ -11,6 +11,7 @@
 #include "common/cli.h"
 #include "study_files.h"
 #include "fuzzyface/face.h"
+#include "fuzzyface/plot.h"
 #include "fuzzyface/study.h"
 
 static const char usage_text[] =
@@ -142,18 +143,20 @@ static int table_close(table *t)
     return bad ? CLI_FAIL : CLI_OK;
 }
 
-/* A field for CSV: ids, labels and file names; quoted when they hold a comma or a quote. */
+/* A field for CSV (ids, labels and file names, quoted as RFC 4180 says), then sep. */
 static void put(FILE *fp, const char *s, const char *sep)
 {
-    if (strpbrk(s, ",\"\r\n")) {
-        fputc('"', fp);
-        for (; *s; s++)
-            *s == '"' ? fputs("\"\"", fp) : fputc(*s, fp);
-        fputc('"', fp);
-    } else {
-        fputs(s, fp);
-    }
+    fface_plot_csv_field(fp, s);
     fputs(sep, fp);
+}
+
+/* A header row: lead, a column per label of s, then tail. */
+static void label_header(FILE *fp, const char *lead, const fface_study *s, const char *tail)
+{
+    fputs(lead, fp);
+    for (size_t l = 0; l < s->n_labels; l++)
+        fprintf(fp, ",%s", s->labels[l]);
+    fputs(tail, fp);
 }
 
 static void num(FILE *fp, double v, const char *sep)
@@ -182,10 +185,7 @@ static int write_labels(const char *dir, const fface_study_tally *ty)
     table t;
     if (table_open(&t, dir, "labels.csv"))
         return CLI_FAIL;
-    fputs("stimulus,expected,n", t.fp);
-    for (size_t l = 0; l < s->n_labels; l++)
-        fprintf(t.fp, ",%s", s->labels[l]);
-    fputs(",agreement\n", t.fp);
+    label_header(t.fp, "stimulus,expected,n", s, ",agreement\n");
     for (size_t k = 0; k < ty->n_targets; k++) {
         const fface_study_target *g = &ty->targets[k];
         if (g->task != FFACE_TASK_LABEL)
@@ -208,10 +208,7 @@ static int write_confusion(const char *dir, const fface_study_tally *ty)
     table t;
     if (table_open(&t, dir, "confusion.csv"))
         return CLI_FAIL;
-    fputs("expected,n", t.fp);
-    for (size_t l = 0; l < s->n_labels; l++)
-        fprintf(t.fp, ",%s", s->labels[l]);
-    fputc('\n', t.fp);
+    label_header(t.fp, "expected,n", s, "\n");
     for (size_t row = 0; row < s->n_labels; row++) {
         size_t count[FFACE_STUDY_MAX_LABELS] = {0}, n = 0;
         int any = 0;

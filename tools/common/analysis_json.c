@@ -111,6 +111,20 @@ static int read_frame(const reader *r, json_t *f, size_t t, aj_doc *d)
     return FFACE_OK;
 }
 
+/* Read each item i of the array a with read(r, item, i, d); *count says how many were read (the
+ * document's free frees those). The first error, or FFACE_OK. */
+static int read_each(const reader *r, json_t *a, int (*read)(const reader *, json_t *, size_t, aj_doc *), aj_doc *d,
+                     size_t *count)
+{
+    for (size_t i = 0; i < json_array_size(a); i++) {
+        int rc = read(r, json_array_get(a, i), i, d);
+        if (rc)
+            return rc;
+        *count = i + 1;
+    }
+    return FFACE_OK;
+}
+
 static int read_frames(const reader *r, json_t *root, aj_doc *d)
 {
     json_t *a = json_object_get(root, "frames");
@@ -121,13 +135,7 @@ static int read_frames(const reader *r, json_t *root, aj_doc *d)
     d->sim = malloc((n ? n : 1) * d->n_expr * sizeof *d->sim);
     if (!d->time || !d->sim)
         return fface_error_set(r->err, FFACE_ENOMEM, r->name, 0, 0, "out of memory");
-    for (size_t t = 0; t < n; t++) {
-        int rc = read_frame(r, json_array_get(a, t), t, d);
-        if (rc)
-            return rc;
-        d->n_frames = t + 1;
-    }
-    return FFACE_OK;
+    return read_each(r, a, read_frame, d, &d->n_frames);
 }
 
 static int moment(const reader *r, json_t *ep, const char *key, size_t i, double *v)
@@ -168,13 +176,7 @@ static int read_episodes(const reader *r, json_t *root, aj_doc *d)
         return fail(r, FFACE_EINVAL, "episodes", "expected an array");
     if (!(d->episode = calloc(n ? n : 1, sizeof *d->episode)))
         return fface_error_set(r->err, FFACE_ENOMEM, r->name, 0, 0, "out of memory");
-    for (size_t i = 0; i < n; i++) {
-        int rc = read_episode(r, json_array_get(a, i), i, d);
-        if (rc)
-            return rc;
-        d->n_episodes = i + 1;
-    }
-    return FFACE_OK;
+    return read_each(r, a, read_episode, d, &d->n_episodes);
 }
 
 static int read_doc(const reader *r, json_t *root, aj_doc *d)

@@ -434,6 +434,21 @@ int cli_one_input_to_dir(const char *cmd, int argc, char **argv, const char *wha
     return CLI_OK;
 }
 
+const char *cli_action(const char *cmd, int argc, char **argv, const char *actions, int *status)
+{
+    if (argc < 2) {
+        *status = cli_usage_error(cmd, "expected an action: %s", actions);
+        return NULL;
+    }
+    const char *action = argv[1];
+    if (strcmp(action, "-h") == 0 || strcmp(action, "--help") == 0 || strcmp(action, "help") == 0) {
+        *status = CLI_HELP;
+        return NULL;
+    }
+    *status = CLI_OK;
+    return action;
+}
+
 bool cli_wants_help(int argc, char **argv)
 {
     for (int i = 1; i < argc; i++) {

@@ -109,14 +109,8 @@ int cx_parse_common(const char *cmd, int code, const char *arg, cx_setup *s)
  * and a stimuli spec's options). */
 static int session_profile(cx_session *s, const cx_setup *setup)
 {
-    int rc = cli_profile_load(setup->cmd ? setup->cmd : "complex", &setup->profile, &s->profile);
-    fface_error err;
-    fface_error_clear(&err);
-    if (!rc && setup->rules && fface_profile_set(&s->profile, "rules-dir", setup->rules, &err))
-        rc = cli_report(&err);
-    if (!rc && setup->area_map && fface_profile_set(&s->profile, "area-map", setup->area_map, &err))
-        rc = cli_report(&err);
-    return rc;
+    return cli_profile_load_with(setup->cmd ? setup->cmd : "complex", &setup->profile, setup->rules,
+                                 setup->area_map, &s->profile);
 }
 
 /* A stimuli spec's <options> win over the profile, field by field. */

@@ -79,6 +79,19 @@ int cli_profile_load(const char *cmd, const cli_profile *cp, fface_profile *p)
     return CLI_OK;
 }
 
+int cli_profile_load_with(const char *cmd, const cli_profile *cp, const char *rules_dir, const char *area_map,
+                          fface_profile *p)
+{
+    int rc = cli_profile_load(cmd, cp, p);
+    fface_error err;
+    fface_error_clear(&err);
+    if (!rc && rules_dir && fface_profile_set(p, "rules-dir", rules_dir, &err))
+        rc = cli_report(&err);
+    if (!rc && area_map && fface_profile_set(p, "area-map", area_map, &err))
+        rc = cli_report(&err);
+    return rc;
+}
+
 int cli_profile_similarity(const fface_profile *p, const fface_library *const *libs, size_t n, fface_fuzzifier *fz,
                            fface_simopts *opts)
 {

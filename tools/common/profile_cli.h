@@ -34,6 +34,11 @@ int cli_profile_set_option(const char *cmd, cli_profile *cp, const char *arg);
 /* Load the profile and apply the overrides: CLI_OK, CLI_FAIL (the profile does not load: message
  * with file and line) or CLI_USAGE (an override's value is bad). */
 int cli_profile_load(const char *cmd, const cli_profile *cp, fface_profile *p);
+/* cli_profile_load, then what the command sets directly and wins over the profile: the rule bases'
+ * folder (rules-dir) and the area map, each when not NULL. The same statuses (CLI_FAIL for a value
+ * the profile refuses, message printed). */
+int cli_profile_load_with(const char *cmd, const cli_profile *cp, const char *rules_dir, const char *area_map,
+                          fface_profile *p);
 /* The fuzzifier (ranges from libs when the profile says "library") and the similarity options of
  * p; CLI_OK or CLI_FAIL (message printed). opts keeps a pointer to fz. */
 int cli_profile_similarity(const fface_profile *p, const fface_library *const *libs, size_t n, fface_fuzzifier *fz,

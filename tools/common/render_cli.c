@@ -251,12 +251,7 @@ static int render_frames_into(const rc_setup *s, const fface_mesh *face, const f
 #pragma omp for schedule(dynamic, 4)
 #endif
         for (long i = 0; i < anim->nframes; i++) {
-            int stop;
-#ifdef FFACE_HAVE_OPENMP
-#pragma omp atomic read
-#endif
-            stop = failed;
-            if (stop)
+            if (cli_flag_read(&failed))
                 continue;
             int rc = !ok ? CLI_FAIL : CLI_OK;
             if (rc == CLI_OK) {
