@@ -3,8 +3,8 @@
 #   1. unit, CLI, oracle tests on an optimised build (build/);
 #   2. the core alone (GSL and libxml2, no consumers or tools) with its unit tests (build-core/);
 #   3. the unit and CLI tests again on a GCC ASan+UBSan build (build-asan/);
-#   4. the unit and CLI tests on a clang ASan+UBSan build (build-clang-asan/): clang's UBSan reports
-#      what GCC's does not (pointer arithmetic on NULL, e.g. NULL + 0);
+#   4. the unit and CLI tests (but the browser tests) on a clang ASan+UBSan build (build-clang-asan/):
+#      clang's UBSan reports what GCC's does not (pointer arithmetic on NULL, e.g. NULL + 0);
 #   5. every libFuzzer harness fuzzed for FFACE_FUZZ_SECONDS (default 10) with a fixed -seed, from a
 #      copy of its seed corpus, on a clang ASan+UBSan build (build-clang-fuzz/, tests/fuzz/run.sh):
 #      a crash, leak, sanitizer report or broken property fails.
@@ -42,7 +42,9 @@ stage3() {
 stage4() {
   FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$here/build-clang-asan" -DCMAKE_C_COMPILER=clang \
     -DFFACE_SANITIZE=ON -DFFACE_WERROR=ON -DFFACE_BENCH=OFF
-  (cd "$here/build-clang-asan" && env "${asan_env[@]}" ctest --output-on-failure -j "$jobs" -LE oracle)
+  # the browser tests (cli.study_web) ran in stage 3: they test the pages, and time the face player
+  (cd "$here/build-clang-asan" && env "${asan_env[@]}" ctest --output-on-failure -j "$jobs" -LE oracle \
+     -E '^cli[.]study_web$')
 }
 stage5() {
   FFACE_TARGET=fuzz-harnesses "$here/scripts/setup.sh" "$here/build-clang-fuzz" -DCMAKE_C_COMPILER=clang \
