@@ -136,6 +136,27 @@ int cli_out_check(const char *path)
     return CLI_OK;
 }
 
+/* 1 when path exists and is neither a regular file nor a folder (a device, a FIFO, a socket). */
+static bool is_special(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode);
+}
+
+/* Set out up to write path in place (is_special); CLI_OK or CLI_FAIL (message printed). */
+static int in_place(cli_out *out, const char *path)
+{
+    out->path = malloc(strlen(path) + 1);
+    if (!out->path) {
+        cli_error("out of memory");
+        return CLI_FAIL;
+    }
+    strcpy(out->path, path);
+    out->tmp = out->path;
+    out->in_place = true;
+    return CLI_OK;
+}
+
 int cli_out_open(cli_out *out, const char *path)
 {
     memset(out, 0, sizeof *out);
@@ -145,6 +166,17 @@ int cli_out_open(cli_out *out, const char *path)
     }
     if (cli_out_check(path) != CLI_OK)
         return CLI_FAIL;
+    if (is_special(path)) {
+        if (in_place(out, path) != CLI_OK)
+            return CLI_FAIL;
+        out->fp = fopen(path, "w");
+        if (!out->fp) {
+            cli_error("%s: cannot open output: %s", path, strerror(errno));
+            cli_out_abort(out);
+            return CLI_FAIL;
+        }
+        return CLI_OK;
+    }
     int fd = create_temp_beside(out, path);
     if (fd < 0)
         return CLI_FAIL;
@@ -163,6 +195,8 @@ int cli_out_reserve(cli_out *out, const char *path)
     memset(out, 0, sizeof *out);
     if (cli_out_check(path) != CLI_OK)
         return CLI_FAIL;
+    if (is_special(path))
+        return in_place(out, path);   /* the other program writes to the device itself */
     int fd = create_temp_beside(out, path);
     if (fd < 0)
         return CLI_FAIL;
@@ -187,12 +221,13 @@ int cli_out_commit(cli_out *out)
         bad |= fclose(out->fp) != 0;
         out->fp = NULL;
     }
-    if (bad || cli_temp_rename(out->tmp, out->path) != 0) {
+    if (bad || (!out->in_place && cli_temp_rename(out->tmp, out->path) != 0)) {
         cli_error("%s: cannot write output: %s", out->path, strerror(errno));
         cli_out_abort(out);
         return CLI_FAIL;
     }
-    free(out->tmp);
+    if (!out->in_place)
+        free(out->tmp);
     free(out->path);
     memset(out, 0, sizeof *out);
     return status;
@@ -219,6 +254,8 @@ int cli_out_commit_all(cli_out *const outs[], size_t n)
                 cli_error("%s: cannot write output: %s", o->path, strerror(errno));
             rc = CLI_FAIL;
         }
+        if (o->in_place)
+            continue;   /* written already: nothing to rename */
         which[k] = i;
         tmp[k] = o->tmp;
         final[k++] = o->path;
@@ -241,7 +278,7 @@ int cli_out_commit_all(cli_out *const outs[], size_t n)
         if (rc == CLI_OK || !renamed[i])
             cli_out_abort(outs[i]);   /* after a success: frees; else removes what is not renamed */
         else {
-            free(outs[i]->tmp);       /* renamed into place before the failure: keep it */
+            free(outs[i]->tmp);       /* renamed into place before the failure: keep it (never in_place) */
             free(outs[i]->path);
             memset(outs[i], 0, sizeof *outs[i]);
         }
@@ -253,9 +290,10 @@ void cli_out_abort(cli_out *out)
 {
     if (out->fp && out->fp != stdout)
         fclose(out->fp);
-    if (out->tmp)
+    if (out->tmp && !out->in_place) {
         cli_temp_remove(out->tmp);
-    free(out->tmp);
+        free(out->tmp);
+    }
     free(out->path);
     memset(out, 0, sizeof *out);
 }

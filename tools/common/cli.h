@@ -40,11 +40,14 @@ int cli_usage_error(const char *cmd, const char *fmt, ...)
     ;
 
 /* An output that appears only when complete: written to a temporary file beside the target and
- * renamed into place by cli_out_commit. "-" or NULL means stdout. */
+ * renamed into place by cli_out_commit. "-" or NULL means stdout. A path that exists and is neither
+ * a regular file nor a folder (a device such as /dev/null, a FIFO, a socket) is written in place:
+ * renaming a temporary over it would replace the device with a regular file. */
 typedef struct cli_out {
     FILE *fp;
-    char *path;   /* final path, NULL for stdout */
-    char *tmp;    /* temporary path, NULL for stdout */
+    char *path;      /* final path, NULL for stdout */
+    char *tmp;       /* temporary path, NULL for stdout; path itself when in_place */
+    bool in_place;   /* written straight to path: never renamed or removed */
 } cli_out;
 
 int cli_out_open(cli_out *out, const char *path);     /* CLI_OK or CLI_FAIL (message printed) */
