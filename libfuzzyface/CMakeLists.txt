@@ -46,6 +46,10 @@ add_library(fuzzyface::fuzzyface ALIAS fuzzyface)
 add_library(fuzzyface_shared SHARED $<TARGET_OBJECTS:fuzzyface_objects>)
 add_library(fuzzyface::fuzzyface_shared ALIAS fuzzyface_shared)
 set_target_properties(fuzzyface_shared PROPERTIES OUTPUT_NAME fuzzyface VERSION ${PROJECT_VERSION} SOVERSION 0)
+# Never unloaded (DF_1_NODELETE): the OpenMP pool's threads outlive the calls that started them, and
+# a program that dlcloses the library (Python's finalisation frees cffi's handle) would unmap libgomp's
+# code under threads still spinning in it: a segfault at exit, 7 of 300 Python runs on a loaded machine.
+target_link_options(fuzzyface_shared PRIVATE "LINKER:-z,nodelete")
 if(FFACE_COVERAGE)   # its objects are instrumented: the shared library needs gcov's runtime (Python loads it)
   target_link_options(fuzzyface_shared PRIVATE --coverage)
 endif()

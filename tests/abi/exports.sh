@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The shared library exports exactly what the public headers declare: every dynamic symbol it
 # defines is declared FFACE_API in a header under include/fuzzyface/, and every FFACE_API
-# declaration of the core's headers (not the consumers' anim/ and render/) is exported.
+# declaration of the core's headers (not the consumers' anim/ and render/) is exported; and it is
+# never unloaded (-z nodelete).
 # Usage: exports.sh LIBFUZZYFACE.so INCLUDE_DIR
 set -euo pipefail
 lib=${1:?library}; inc=${2:?include dir}
@@ -30,5 +31,7 @@ if [ -n "$missing" ]; then
 fi
 n=$(wc -l < "$work/exported")
 [ "$n" -gt 100 ] || { echo "only $n exported symbols: is $lib the core library?"; status=1; }
+# marked never to be unloaded (libfuzzyface/CMakeLists.txt says why)
+readelf -d "$lib" | grep -q -E 'FLAGS_1.*NODELETE' || { echo "$lib is not linked with -z nodelete"; status=1; }
 [ $status -eq 0 ] && echo "ok: $n exported symbols, each declared by a public header"
 exit $status
