@@ -136,8 +136,8 @@ static int check_writable(const fface_library *lib, fface_error *err)
     return FFACE_OK;
 }
 
-/* XML-escape s; in attributes white space characters become character references so they survive
- * attribute-value normalisation. */
+/* XML-escape s. No tab, newline or return reaches here: names hold no white space
+ * (check_writable) and texts are collapsed to single spaces first (put_text_element). */
 static void put_escaped(FILE *fp, const char *s, int attribute)
 {
     for (; *s; s++) {
@@ -146,9 +146,6 @@ static void put_escaped(FILE *fp, const char *s, int attribute)
         case '<': fputs("&lt;", fp); break;
         case '>': fputs("&gt;", fp); break;
         case '"': fputs(attribute ? "&quot;" : "\"", fp); break;
-        case '\t': fputs(attribute ? "&#9;" : " ", fp); break;
-        case '\n': fputs(attribute ? "&#10;" : " ", fp); break;
-        case '\r': fputs(attribute ? "&#13;" : " ", fp); break;
         default: fputc(*s, fp);
         }
     }
