@@ -88,7 +88,9 @@ long fface_au_series_column(const fface_au_series *s, int au)
 
 /* ---- header ---- */
 
-/* "AU" + 1 or 2 digits + suffix (exactly): the AU number, or 0. */
+/* "AU" + 1 or 2 digits + suffix (exactly): the AU number, or 0 (for AU0 and AU00 too; two digits
+ * never exceed FFACE_AU_MAX). */
+_Static_assert(FFACE_AU_MAX >= 99, "two-digit AU numbers must all be valid");
 static int au_number(const fface_csvcell *c, const char *suffix)
 {
     size_t slen = strlen(suffix);
@@ -101,7 +103,7 @@ static int au_number(const fface_csvcell *c, const char *suffix)
             return 0;
         n = n * 10 + (c->text[i] - '0');
     }
-    return n >= 1 && n <= FFACE_AU_MAX ? n : 0;
+    return n;
 }
 
 static fface_aucsv_format detect_format(const fface_csvcell *cells, size_t n)

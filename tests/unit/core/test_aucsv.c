@@ -337,6 +337,72 @@ static void test_edges(void **state)
     free(big);
 }
 
+/* Header cells that only look like AU columns, a byte-order mark, blank lines of tabs, a frame
+ * count that a low frame rate puts beyond 1e9 s, a face_id that is not whole, a bad format option,
+ * and the writer's refusals. */
+static void test_more_edges(void **state)
+{
+    (void)state;
+    /* AUx1, AU00 and AU123 are not AU columns: the file has none */
+    expect_error("frame,time,AUx1,AU00,AU123,au01\n0,0,1,1,1,1\n", NULL, FFACE_ENOTFOUND, 1, 0,
+                 "no action-unit column (AUnn_r, or AUnn)");
+    fface_aucsv_opts of;
+    fface_aucsv_opts_default(&of);
+    of.format = FFACE_AUCSV_OPENFACE;   /* without a valid AUnn_r the format is not detected */
+    expect_error("frame,timestamp,AU1x_r,AU00_r,AU0x_c,AU1_c\n", &of, FFACE_ENOTFOUND, 1, 0,
+                 "no action-unit column (AUnn_r):");
+    /* a byte-order mark before the header, blank lines of spaces and tabs before and between */
+    fface_au_series *s = read_ok("\t \n\xEF\xBB\xBF" "frame,time,AU99\n\t\n3,0.5,0.25\n \t \n4,0.75,1\n", NULL);
+    assert_int_equal(s->n_aus, 1);
+    assert_int_equal(s->au[0], 99);
+    assert_int_equal(s->n_frames, 2);
+    assert_int_equal(s->frame[1], 4);
+    assert_close(s->intensity[1], 1, 0);
+    assert_close(s->fps, 4, 1e-12);
+    fface_au_series_free(s);
+    /* no time column: frame / fps, which must stay within 1e9 s */
+    fface_aucsv_opts o;
+    fface_aucsv_opts_default(&o);
+    o.fps = 0.001;
+    expect_error("frame,confidence,AU01_r\n2000000000000,0.9,1\n", &o, FFACE_ERANGE, 2, 1,
+                 "frame 2000000000000 at 0.001 fps is beyond 1e9 s");
+    o.fps = 10;
+    s = read_ok("frame,confidence,AU01_r\n5,0.9,1\n6,0.9,2\n", &o);
+    assert_close(s->time[0], 0.5, 1e-15);
+    assert_close(s->time[1], 0.6, 1e-15);
+    fface_au_series_free(s);
+    expect_error("frame,face_id,timestamp,AU01_r\n1,0.5,0,1\n", NULL, FFACE_EPARSE, 2, 3, "face_id: not a whole number");
+    expect_error("frame,face_id,timestamp,AU01_r\n1,x,0,1\n", NULL, FFACE_EPARSE, 2, 3, "face_id: not a number");
+    expect_error("frame,timestamp,AU01_r\nx,0,1\n", NULL, FFACE_EPARSE, 2, 1, "frame: not a number");
+    expect_error("frame,timestamp,success,AU01_r\n1,0,,1\n", NULL, FFACE_EPARSE, 2, 5, "success: empty cell");
+    fface_aucsv_opts_default(&o);
+    o.format = (fface_aucsv_format)(FFACE_AUCSV_PLAIN + 1);
+    expect_error("frame,time,AU01\n", &o, FFACE_EINVAL, 0, 0, "invalid arguments");
+    fface_aucsv_opts_default(&o);
+    o.fps = 2e6;
+    expect_error("frame,time,AU01\n", &o, FFACE_EINVAL, 0, 0, "invalid arguments");
+    o.fps = 0;
+    o.min_confidence = -0.5;
+    expect_error("frame,time,AU01\n", &o, FFACE_EINVAL, 0, 0, "invalid arguments");
+    fface_aucsv_opts_default(&o);
+    fface_error err;
+    assert_int_equal(fface_aucsv_read(stdin, NULL, &o, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_aucsv_read(stdin, NULL, NULL, &s, &err), FFACE_EINVAL);
+    assert_int_equal(fface_aucsv_load(NULL, &o, &s, &err), FFACE_EIO);
+    assert_null(s);
+    /* the writer */
+    s = read_ok("frame,time,AU01\n0,0,0.5\n", NULL);
+    assert_int_equal(fface_au_series_write_plain(NULL, stdout, &err), FFACE_EINVAL);
+    assert_int_equal(fface_au_series_write_plain(s, NULL, &err), FFACE_EINVAL);
+    FILE *full = fopen("/dev/full", "w");
+    if (full) {
+        assert_int_equal(fface_au_series_write_plain(s, full, &err), FFACE_EIO);
+        assert_string_equal(err.message, "write error");
+        fclose(full);
+    }
+    fface_au_series_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -344,6 +410,7 @@ int main(void)
         cmocka_unit_test(test_openface_full_header), cmocka_unit_test(test_openface_face_id),
         cmocka_unit_test(test_pyfeat_rows), cmocka_unit_test(test_plain_and_roundtrip),
         cmocka_unit_test(test_format_names), cmocka_unit_test(test_errors), cmocka_unit_test(test_edges),
+        cmocka_unit_test(test_more_edges),
     };
     return cmocka_run_group_tests_name("aucsv", tests, NULL, NULL);
 }
