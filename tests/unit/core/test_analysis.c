@@ -280,6 +280,32 @@ static void test_similarity_and_episodes(void **state)
     o.nearest = 0;
     assert_int_equal(fface_analysis_run(s, u.lib, &u.so, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
     assert_null(a);
+    assert_non_null(strstr(err.message, "analysis: invalid arguments"));
+    /* each argument and option in turn */
+    fface_analysis_opts_default(&o);
+    fface_library *empty = fface_library_alloc();
+    fface_simopts no_fz = u.so;
+    no_fz.fuzzifier = NULL;
+    assert_int_equal(fface_analysis_run(NULL, u.lib, &u.so, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, NULL, &u.so, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, empty, &u.so, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, u.lib, NULL, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, u.lib, &no_fz, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, u.lib, &u.so, NULL, NULL, make_face, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, u.lib, &u.so, NULL, &o, NULL, &f, &a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_run(s, u.lib, &u.so, NULL, &o, make_face, &f, NULL, &err), FFACE_EINVAL);
+    const double bad_threshold[] = {-0.1, 1.5, NAN}, bad_duration[] = {-1, NAN, INFINITY};
+    for (int i = 0; i < 3; i++) {
+        fface_analysis_opts_default(&o);
+        o.threshold = bad_threshold[i];
+        a = (fface_analysis *)1;
+        assert_int_equal(fface_analysis_run(s, u.lib, &u.so, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+        assert_null(a);
+        fface_analysis_opts_default(&o);
+        o.min_duration = bad_duration[i];
+        assert_int_equal(fface_analysis_run(s, u.lib, &u.so, NULL, &o, make_face, &f, &a, &err), FFACE_EINVAL);
+    }
+    fface_library_free(empty);
     fface_au_series_free(s);
     fface_library_free(u.lib);
 }
