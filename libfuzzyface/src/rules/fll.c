@@ -92,10 +92,9 @@ static int tokenize(parser *p, const char *s, const char *end, bool parens, cons
     return FFACE_OK;
 }
 
+/* Tokens are never empty (tokenize starts one only at a non-space byte). */
 static bool valid_name(const token *t)
 {
-    if (t->n == 0)
-        return false;
     for (size_t i = 0; i < t->n; i++)
         if (!(isalnum((unsigned char)t->s[i]) || t->s[i] == '_' || t->s[i] == '.'))
             return false;
@@ -128,7 +127,7 @@ static int check_name(parser *p, const token *t, const char *what)
 static int parse_number(parser *p, const token *t, double *v)
 {
     char buf[128];
-    if (t->n == 0 || t->n >= sizeof buf)
+    if (t->n >= sizeof buf)
         return perr(p, FFACE_EPARSE, t->col, "expected a number, found '%.*s'", (int)t->n, t->s);
     memcpy(buf, t->s, t->n);
     buf[t->n] = '\0';
@@ -139,8 +138,8 @@ static int parse_number(parser *p, const token *t, double *v)
     char *endp;
     errno = 0;
     double x = strtod(buf, &endp);
-    if (*endp != '\0' || errno == ERANGE || !isfinite(x) || !(isdigit((unsigned char)buf[0]) || buf[0] == '-' ||
-                                                              buf[0] == '+' || buf[0] == '.'))
+    /* (a finite number strtod took whole starts with a sign, a digit or '.': tokens hold no space) */
+    if (*endp != '\0' || errno == ERANGE || !isfinite(x))
         return perr(p, FFACE_EPARSE, t->col, "expected a number, found '%s'", buf);
     *v = x;
     return FFACE_OK;

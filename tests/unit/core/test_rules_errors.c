@@ -173,6 +173,35 @@ static const error_case cases[] = {
             "  aggregation: Maximum\n  defuzzifier: Centroid exact\n  term: lo Ramp 0 1\nRuleBlock: b\n"
             "  implication: EinsteinProduct\n  rule: if x is low then o is lo\n",
      FFACE_EUNSUPPORTED, 11, 9, "needs implication Minimum or AlgebraicProduct"},
+    /* numbers, counts and resolutions at their bounds */
+    {false, "InputVariable: a\n  range: 0 1111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111111\n", FFACE_EPARSE, 2, 12, "expected a number, found '111"},
+    {false, "InputVariable: a\n  range: 0 1e999\n", FFACE_EPARSE, 2, 12, "expected a number, found '1e999'"},
+    {false, "InputVariable: a\n  range: 0 infinity\n", FFACE_EPARSE, 2, 12, "expected a number, found 'infinity'"},
+    {false, "OutputVariable: o\n  defuzzifier: Centroid 1e9\n", FFACE_EPARSE, 2, 25, "expected a resolution"},
+    {false, "OutputVariable: o\n  defuzzifier: Centroid -3\n", FFACE_EPARSE, 2, 25, "expected a resolution"},
+    {false, "RuleBlock: b\n  activation: First 2.5 0.5\n", FFACE_EPARSE, 2, 21, "expected a number of rules, found '2.5'"},
+    {false, "RuleBlock: b\n  activation: First 1e10 0.5\n", FFACE_EPARSE, 2, 21, "expected a number of rules"},
+    {false, "RuleBlock: b\n  activation: none 1\n", FFACE_EPARSE, 2, 20, "expected end of line"},
+    /* the order of each class's parameters, each comparison failing in turn */
+    {false, "InputVariable: a\n  term: t Triangle 0 2 1\n", FFACE_EINVAL, 2, 20, "out of order: expected a <= b <= c"},
+    {false, "InputVariable: a\n  term: t Trapezoid 1 0 2 3\n", FFACE_EINVAL, 2, 21, "a <= b <= c <= d"},
+    {false, "InputVariable: a\n  term: t Trapezoid 0 1 3 2\n", FFACE_EINVAL, 2, 21, "a <= b <= c <= d"},
+    {false, "InputVariable: a\n  term: t PiShape 0 1 3 2\n", FFACE_EINVAL, 2, 19, "a <= b <= c <= d"},
+    {false, "InputVariable: a\n  term: t ZShape 2 1\n", FFACE_EINVAL, 2, 18, "start < end"},
+    {false, "InputVariable: a\n  term: t Cosine 0 0\n", FFACE_EINVAL, 2, 18, "a positive width"},
+    {false, "InputVariable: a\n  term: t Spike 0 -1\n", FFACE_EINVAL, 2, 17, "a positive width"},
+    {false, "InputVariable: a\n  term: t GaussianProduct 0 -1 1 1\n", FFACE_EINVAL, 2, 27, "positive widths"},
+    {false, "InputVariable: a\n  term: t Discrete 1 0 0 1 2 0\n", FFACE_EINVAL, 2, 20, "strictly increasing x"},
+    {false, "InputVariable: a\n  term: t Discrete\n", FFACE_EPARSE, 2, 19, "expected pairs 'x y' for Discrete term 't'"},
+    {false, "InputVariable: a\n  term:\n", FFACE_EPARSE, 2, 8, "expected 'term: NAME CLASS PARAMETERS...'"},
+    /* rules: parentheses and the end of the line where a word is expected */
+    {true, "  rule: if x(is low) then o is lo\n", FFACE_EPARSE, 1, 13, "expected 'is' after 'x'"},
+    {true, "  rule: if x\n", FFACE_EPARSE, 1, 13, "expected 'is' after 'x'"},
+    {true, "  rule: if ) then o is lo\n", FFACE_EPARSE, 1, 12, "expected a variable, found ')'"},
+    {true, "  rule: if x is low then ( o is lo )\n", FFACE_EPARSE, 1, 26, "expected an output variable, found '('"},
+    {true, "  rule: if x is )\n", FFACE_EPARSE, 1, 17, "expected a term of 'x'"},
+    {true, "  rule: if x is (\n", FFACE_EPARSE, 1, 17, "expected a term of 'x'"},
+    {true, "  rule: if (x is low\n", FFACE_EPARSE, 1, 21, "expected ')'"},
     {false, "Engine: a\0b\n", FFACE_EPARSE, 0, 0, "found a NUL byte"},
 };
 
@@ -257,6 +286,36 @@ static void test_tolerated_forms(void **state)
     assert_string_equal(fface_engine_rule_text(e, 0), "if (x is low) then o is lo");
     assert_int_equal(fface_engine_rule_line(e, 0), 13);
     assert_string_equal(fface_engine_block_name(e, 0), "");
+    fface_engine_free(e);
+}
+
+/* Names of letters, digits, '_' and '.', a key with blanks before its colon, "none" activation,
+ * a Discrete term with a trailing height, and a NULL text of length 0 (an empty engine). */
+static void test_more_forms(void **state)
+{
+    (void)state;
+    const char *text = "Engine   : dotted\n"
+                       "InputVariable: in_1.a\n"
+                       "  range: .5 +1.5\n"
+                       "  term: lo_w.1 Discrete 0.5 1 1.5 0 0.75\n"
+                       "OutputVariable: o\n"
+                       "  range: 0 1\n"
+                       "  aggregation: Maximum\n"
+                       "  defuzzifier: Centroid 10\n"
+                       "  term: lo Triangle 0 0.5 1\n"
+                       "RuleBlock: b\n"
+                       "  implication: Minimum\n"
+                       "  activation: none\n"
+                       "  rule: if in_1.a is lo_w.1 then o is lo\n";
+    fface_engine *e = NULL;
+    fface_error err;
+    assert_int_equal(fface_engine_parse(text, strlen(text), "forms.fll", &e, &err), FFACE_OK);
+    assert_string_equal(fface_engine_name(e), "dotted");
+    assert_int_equal(fface_engine_input_count(e), 1);
+    assert_string_equal(fface_engine_rule_text(e, 0), "if in_1.a is lo_w.1 then o is lo");
+    fface_engine_free(e);
+    assert_int_equal(fface_engine_parse(NULL, 0, "null.fll", &e, &err), FFACE_OK);
+    assert_int_equal(fface_engine_input_count(e), 0);
     fface_engine_free(e);
 }
 
@@ -349,6 +408,7 @@ int main(void)
         cmocka_unit_test(test_base_is_valid),
         cmocka_unit_test(test_every_error_path),
         cmocka_unit_test(test_tolerated_forms),
+        cmocka_unit_test(test_more_forms),
         cmocka_unit_test(test_load_errors),
         cmocka_unit_test(test_too_many_words),
         cmocka_unit_test(test_too_many_rule_tokens_column),
