@@ -390,7 +390,7 @@ static int read_face_fap(reader *r, xmlNodePtr node, fface_bml_behaviour *b)
         double num = -1, value = NAN;
         if ((rc = number_attr(r, c, "num", 0, 1, FFACE_NFAPS, &num)) || (rc = number_attr(r, c, "value", 0, -1e5, 1e5, &value)))
             return rc;
-        if (num != floor(num) || isnan(value))
+        if (num < 1 || num != floor(num) || isnan(value))   /* num < 1: absent (number_attr keeps -1) */
             return fface_error_set(r->err, FFACE_ESCHEMA, r->doc->name, base_xml_line(c), 0,
                                    "<ff:fap> needs num (an integer FAP number) and value");
         for (size_t i = 0; i < b->nfaps; i++)
