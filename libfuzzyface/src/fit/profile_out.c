@@ -10,9 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* s is never NULL: the name is checked, texts are written only when given, map names are arrays. */
 static void put_escaped(FILE *fp, const char *s)
 {
-    for (; s && *s; s++) {
+    for (; *s; s++) {
         switch (*s) {
         case '&': fputs("&amp;", fp); break;
         case '<': fputs("&lt;", fp); break;
