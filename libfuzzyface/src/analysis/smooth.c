@@ -43,8 +43,8 @@ size_t fface_smooth_kernel(double window, double fps)
     if (frames > 1e6)
         frames = 1e6;
     /* The odd integer nearest window * fps: 2m + 1 with m = round((frames - 1) / 2). */
-    double m = floor((frames - 1) / 2 + 0.5);
-    return m < 0 ? 1 : 2 * (size_t)m + 1;
+    double m = floor((frames - 1) / 2 + 0.5);   /* >= 0: frames > 0 */
+    return 2 * (size_t)m + 1;
 }
 
 /* Both GSL workspaces of one kernel size, whichever the kind uses. */

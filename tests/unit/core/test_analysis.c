@@ -504,6 +504,15 @@ static void test_episode_expr_and_animation(void **state)
     assert_int_equal(fface_analysis_episode_expr(a, s, &one, "", make_face, &f, &x, &err), FFACE_EINVAL);
     one.offset = 99;
     assert_int_equal(fface_analysis_episode_expr(a, s, &one, "x", make_face, &f, &x, &err), FFACE_EINVAL);
+    /* each argument, and an onset after the offset */
+    one.offset = 4;
+    assert_int_equal(fface_analysis_episode_expr(NULL, s, &one, "x", make_face, &f, &x, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_episode_expr(a, NULL, &one, "x", make_face, &f, &x, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_episode_expr(a, s, NULL, "x", make_face, &f, &x, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_episode_expr(a, s, &one, "x", NULL, &f, &x, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_episode_expr(a, s, &one, "x", make_face, &f, NULL, &err), FFACE_EINVAL);
+    fface_episode backwards = {.expr = 2, .onset = 4, .apex = 4, .offset = 3};
+    assert_int_equal(fface_analysis_episode_expr(a, s, &backwards, "x", make_face, &f, &x, &err), FFACE_EINVAL);
 
     fface_fap_anim *anim = NULL;
     s->frame[0] = 10;   /* renumbered from 0 */
@@ -525,6 +534,13 @@ static void test_episode_expr_and_animation(void **state)
     s->fps = 0;
     assert_int_equal(fface_analysis_animation(s, "observed", make_face, &f, &anim, &err), FFACE_EINVAL);
     assert_null(anim);
+    s->fps = 10;
+    assert_int_equal(fface_analysis_animation(NULL, "observed", make_face, &f, &anim, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_animation(s, "observed", NULL, &f, &anim, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_animation(s, "observed", make_face, &f, NULL, &err), FFACE_EINVAL);
+    s->fps = NAN;
+    assert_int_equal(fface_analysis_animation(s, "observed", make_face, &f, &anim, &err), FFACE_EINVAL);
+    s->fps = 10;
     fface_analysis_free(a);
     fface_au_series_free(s);
     fface_library_free(u.lib);
@@ -555,13 +571,53 @@ static void test_baseline(void **state)
     assert_int_equal(fface_analysis_baseline(s, 10, 20, NULL, &err), FFACE_ENOTFOUND);
     assert_int_equal(fface_analysis_baseline(s, 2, 1, NULL, &err), FFACE_EINVAL);
     assert_int_equal(fface_analysis_baseline(s, NAN, 1, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_baseline(s, 0, NAN, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_baseline(NULL, 0, 1, NULL, &err), FFACE_EINVAL);
     fface_au_series_free(s);
+}
+
+/* The smoothing options' refusals, kind names, and the kernel size at its bounds. */
+static void test_smooth_refusals(void **state)
+{
+    (void)state;
+    fface_au_series *s = series(4, 1, NULL);
+    fface_smooth_opts o;
+    fface_error err;
+    fface_smooth_opts_default(&o);
+    assert_int_equal(fface_analysis_smooth(NULL, &o, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_smooth(s, NULL, &err), FFACE_EINVAL);
+    o.window = -1;
+    assert_int_equal(fface_analysis_smooth(s, &o, &err), FFACE_EINVAL);
+    o.window = INFINITY;
+    assert_int_equal(fface_analysis_smooth(s, &o, &err), FFACE_EINVAL);
+    fface_smooth_opts_default(&o);
+    o.alpha = INFINITY;
+    assert_int_equal(fface_analysis_smooth(s, &o, &err), FFACE_EINVAL);
+    o.alpha = NAN;
+    assert_int_equal(fface_analysis_smooth(s, &o, &err), FFACE_EINVAL);
+    o.kind = FFACE_SMOOTH_MEDIAN;   /* alpha is the Gaussian's only */
+    assert_int_equal(fface_analysis_smooth(s, &o, &err), FFACE_OK);
+    o.kind = (fface_smooth_kind)(FFACE_SMOOTH_MEDIAN + 1);
+    assert_int_equal(fface_analysis_smooth(s, &o, &err), FFACE_EINVAL);
+    fface_au_series_free(s);
+    fface_smooth_kind k = FFACE_SMOOTH_MEDIAN;
+    assert_int_equal(fface_smooth_kind_parse(NULL, &k), FFACE_ENOTFOUND);
+    assert_int_equal(fface_smooth_kind_parse("boxcar", &k), FFACE_ENOTFOUND);
+    assert_int_equal(k, FFACE_SMOOTH_MEDIAN);
+    assert_int_equal(fface_smooth_kind_parse(fface_smooth_kind_name(FFACE_SMOOTH_GAUSSIAN), &k), FFACE_OK);
+    assert_int_equal(k, FFACE_SMOOTH_GAUSSIAN);
+    assert_int_equal(fface_smooth_kernel(0.5, 0), 1);
+    assert_int_equal(fface_smooth_kernel(0, 25), 1);
+    assert_int_equal(fface_smooth_kernel(INFINITY, 25), 1);
+    assert_int_equal(fface_smooth_kernel(NAN, 25), 1);
+    assert_int_equal(fface_smooth_kernel(0.01, 25), 1);         /* 0.25 frames */
+    assert_int_equal(fface_smooth_kernel(1e7, 1), 1000001);     /* capped at 1e6 frames */
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_kernel_size),          cmocka_unit_test(test_gaussian_by_hand),
+        cmocka_unit_test(test_kernel_size),          cmocka_unit_test(test_smooth_refusals),          cmocka_unit_test(test_gaussian_by_hand),
         cmocka_unit_test(test_runs_and_median),      cmocka_unit_test(test_similarity_and_episodes),
         cmocka_unit_test(test_callback_error),       cmocka_unit_test(test_clues),
         cmocka_unit_test(test_episode_expr_and_animation), cmocka_unit_test(test_baseline),
