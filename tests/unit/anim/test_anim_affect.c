@@ -350,6 +350,18 @@ static void test_complex_affects(void **state)
     assert_int_equal(fface_affect_plan_compute(&l, lib, NULL, &o, &q, &err), FFACE_EINVAL);
     o.threshold = NAN;
     assert_int_equal(fface_affect_plan_compute(&l, lib, t, &o, &q, &err), FFACE_EINVAL);
+    o.threshold = INFINITY;
+    assert_int_equal(fface_affect_plan_compute(&l, lib, t, &o, &q, &err), FFACE_EINVAL);
+    o.threshold = -0.5;
+    assert_int_equal(fface_affect_plan_compute(&l, lib, t, &o, &q, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "face plan: NULL argument or bad threshold");
+    o.threshold = 0;
+    assert_int_equal(fface_affect_plan_compute(NULL, lib, t, &o, &q, &err), FFACE_EINVAL);
+    assert_int_equal(fface_affect_plan_compute(&l, lib, t, &o, NULL, &err), FFACE_EINVAL);
+    fface_cf *items = l.items;
+    l.items = NULL;   /* items promised but absent */
+    assert_int_equal(fface_affect_plan_compute(&l, lib, t, &o, &q, &err), FFACE_EINVAL);
+    l.items = items;
     fface_affect_plan_free(NULL);
     fface_cf_list_clear(&l);
     fface_affect_timing_free(t);

@@ -9,6 +9,8 @@
 #include <string.h>
 
 #include "fuzzyface/anim/bml.h"
+#include "fuzzyface/face.h"
+#include "fuzzyface/fap.h"
 #include "testutil.h"
 
 #define NS "xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" xmlns:ff=\"urn:fuzzyface:bml:1.0\""
@@ -268,11 +270,64 @@ static void test_sync_names(void **state)
     assert_string_equal(fface_bml_kind_name((fface_bml_kind)-1), "?");
 }
 
+/* The realiser's and the sampler's refusals. */
+static void test_realise_refusals(void **state)
+{
+    (void)state;
+    fface_library *lib;
+    fface_error err;
+    assert_int_equal(fface_library_load_bundled(&lib, &err), FFACE_OK);
+    fface_bml_doc *d = read_ok(BLOCK "<speech id=\"s\"><text>a b</text></speech><head id=\"h\" lexeme=\"NOD\"/></bml>");
+    double st[2] = {0, 0.5}, en[2] = {0.4, 0.9}, ac[2] = {0.1, 0.6};
+    fface_speech sp = {.nwords = 2, .word_start = st, .word_end = en, .word_accent = ac, .duration = 1, .rate = 22050};
+    fface_bml_opts o;
+    fface_bml_opts_default(&o);
+    o.library = lib;
+    o.fps = 25;
+    fface_bml_realised *r = (fface_bml_realised *)1;
+    assert_int_equal(fface_bml_realise(NULL, &sp, &o, &r, &err), FFACE_EINVAL);
+    assert_null(r);
+    assert_int_equal(fface_bml_realise(d, &sp, NULL, &r, &err), FFACE_EINVAL);
+    assert_int_equal(fface_bml_realise(d, NULL, &o, &r, &err), FFACE_EINVAL);   /* words but no speech */
+    sp.nwords = 1;                                                              /* a speech of other words */
+    assert_int_equal(fface_bml_realise(d, &sp, &o, &r, &err), FFACE_EINVAL);
+    sp.nwords = 2;
+    const double fps[] = {0, -25, 1001, NAN};
+    for (int i = 0; i < 4; i++) {
+        o.fps = fps[i];
+        assert_int_equal(fface_bml_realise(d, &sp, &o, &r, &err), FFACE_EINVAL);
+        assert_string_equal(err.message, "bml realise: NULL argument, bad fps or speech mismatch");
+    }
+    o.fps = 25;
+    o.library = NULL;
+    assert_int_equal(fface_bml_realise(d, &sp, &o, &r, &err), FFACE_EINVAL);
+    o.library = lib;
+    assert_int_equal(fface_bml_realise(d, &sp, &o, &r, &err), FFACE_OK);
+    /* the sampler wants an animation of the realised frames at the realised rate */
+    fface_fap_anim *a = fface_fap_anim_alloc("t", r->fps, r->nframes);
+    assert_non_null(a);
+    assert_int_equal(fface_bml_sample(NULL, a, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "must have 0 frames at 0 fps"));
+    assert_int_equal(fface_bml_sample(r, NULL, &err), FFACE_EINVAL);
+    a->header.fps = r->fps + 1;
+    assert_int_equal(fface_bml_sample(r, a, &err), FFACE_EINVAL);
+    a->header.fps = r->fps;
+    a->nframes--;
+    assert_int_equal(fface_bml_sample(r, a, &err), FFACE_EINVAL);
+    a->nframes++;
+    assert_int_equal(fface_bml_sample(r, a, &err), FFACE_OK);
+    fface_fap_anim_free(a);
+    fface_bml_realised_free(r);
+    fface_bml_free(d);
+    fface_library_free(lib);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_warnings),        cmocka_unit_test(test_marks),       cmocka_unit_test(test_speech_errors),
         cmocka_unit_test(test_behaviour_errors), cmocka_unit_test(test_kept_values), cmocka_unit_test(test_sync_names),
+        cmocka_unit_test(test_realise_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

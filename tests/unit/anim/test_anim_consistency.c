@@ -104,6 +104,14 @@ static void test_valid_plan_untouched(void **state)
     assert_int_equal(fface_consistency_apply(p, &g, 0, TH, NULL, NULL, &err), FFACE_EINVAL);
     assert_int_equal(fface_consistency_apply(NULL, &g, 25, TH, NULL, NULL, &err), FFACE_EINVAL);
     assert_int_equal(fface_consistency_apply(p, NULL, 25, TH, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_consistency_apply(p, &g, 25, NULL, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_consistency_apply(p, &g, INFINITY, TH, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_consistency_apply(p, &g, NAN, TH, NULL, NULL, &err), FFACE_EINVAL);
+    const double bad0[3] = {0, 17000, 17000}, bad2[3] = {17000, 17000, NAN};
+    assert_int_equal(fface_consistency_apply(p, &g, 25, bad0, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_consistency_apply(p, &g, 25, bad2, NULL, NULL, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "consistency: NULL argument, bad fps or threshold");
+    assert_memory_equal(before, p->track->v, sizeof before);
     fface_head_plan_free(p);
     fface_cf_list_clear(&l);
 }

@@ -355,7 +355,21 @@ static void test_asked_regions(void **state)
     assert_int_equal(fface_gaze_plan_compute(NULL, m, 1, &p, &err), FFACE_EINVAL);
     l.duration = NAN;
     assert_int_equal(fface_gaze_plan_compute(&l, m, 1, &p, &err), FFACE_EINVAL);
+    l.duration = INFINITY;
+    assert_int_equal(fface_gaze_plan_compute(&l, m, 1, &p, &err), FFACE_EINVAL);
+    l.duration = -1;
+    assert_int_equal(fface_gaze_plan_compute(&l, m, 1, &p, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "gaze plan: NULL argument or bad duration");
     l.duration = 0;
+    assert_int_equal(fface_gaze_plan_compute(&l, NULL, 1, &p, &err), FFACE_EINVAL);
+    assert_int_equal(fface_gaze_plan_compute(&l, m, 1, NULL, &err), FFACE_EINVAL);
+    fface_cf *items = l.items;
+    size_t nitems = l.n;
+    l.n = 1;
+    l.items = NULL;   /* items promised but absent */
+    assert_int_equal(fface_gaze_plan_compute(&l, m, 1, &p, &err), FFACE_EINVAL);
+    l.items = items;
+    l.n = nitems;
     p = gaze(&l, m, 1);
     assert_int_equal(p->n, 0);
     fface_gaze_plan_free(p);
