@@ -114,6 +114,13 @@ static void test_ranges_file_and_errors(void **state)
         {"fap,lo,hi\n31,1,1e300\n", FFACE_EINVAL, 2, "finite"},
         {"fap,lo,hi\n31,1,2\n# x\n31,1,3\n", FFACE_EDUP, 4, "twice"},
         {"# only a comment\n", FFACE_EPARSE, 1, "no header"},
+        {"fap,lo,hi\nx,1,2\n", FFACE_EPARSE, 2, "the FAP is not an integer"},
+        {"fap,lo,hi\n31,1,\n", FFACE_EPARSE, 2, "hi is not a number"},
+        {"fap,lo,hi\n31,-inf,2\n", FFACE_EINVAL, 2, "range of FAP 31 is not a finite value"},
+        {"fap,lo,hi\n31,1,inf\n", FFACE_EINVAL, 2, "not a finite value"},
+        {"fap,lo,hi\n31,-1e300,2\n", FFACE_EINVAL, 2, "not a finite value"},
+        {"fap,lo,hi\n0,1,2\n", FFACE_EINVAL, 2, "unknown FAP number 0"},
+        {"fap,lo,hi\n69,1,2\n", FFACE_EINVAL, 2, "unknown FAP number 69"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         r.lo[31] = 77;
@@ -123,6 +130,40 @@ static void test_ranges_file_and_errors(void **state)
         assert_close(r.lo[31], 77, 0);   /* r is untouched on failure */
     }
     assert_int_equal(fface_ranges_load("/nonexistent/ranges.csv", &r, &err), FFACE_EIO);
+    /* a line longer than the reader's buffer */
+    char big[1200] = "fap,lo,hi\n31,1,";
+    size_t n = strlen(big);
+    memset(big + n, '2', 1000);
+    big[n + 1000] = '\n';
+    big[n + 1001] = '\0';
+    assert_int_equal(load_text(big, &r, &err), FFACE_EPARSE);
+    assert_int_equal(err.line, 2);
+    assert_non_null(strstr(err.message, "line longer than 510 bytes"));
+    /* the last line without a newline is read */
+    assert_int_equal(load_text("fap,lo,hi\n31,-2,3", &r, &err), FFACE_OK);
+    assert_close(r.lo[31], -2, 0);
+    assert_close(r.hi[31], 3, 0);
+    /* profile names: too long, or unknown */
+    char name[80];
+    memset(name, 'g', 70);
+    name[70] = '\0';
+    assert_int_equal(fface_ranges_load(name, &r, &err), FFACE_ENOTFOUND);
+    assert_non_null(strstr(err.message, "unknown ranges profile 'gggg"));
+    assert_int_equal(fface_ranges_load("nosuch", &r, &err), FFACE_ENOTFOUND);
+    assert_non_null(strstr(err.message, "unknown ranges profile 'nosuch'"));
+    /* a library in the list that is NULL */
+    const fface_library *none[2] = {NULL, NULL};
+    assert_int_equal(fface_ranges_from_libraries(none, 2, &r), FFACE_EINVAL);
+    assert_int_equal(fface_ranges_from_libraries(NULL, 0, &r), FFACE_OK);
+    assert_close(r.lo[31], 0, 0);
+    assert_int_equal(fface_ranges_from_libraries(NULL, 0, NULL), FFACE_EINVAL);
+    /* a write error */
+    FILE *full = fopen("/dev/full", "w");
+    if (full) {
+        setvbuf(full, NULL, _IONBF, 0);
+        assert_int_equal(fface_ranges_save(&r, full, &err), FFACE_EIO);
+        fclose(full);
+    }
 }
 
 static void test_save_reads_back(void **state)
