@@ -420,6 +420,66 @@ static const char *edit(const char *text, const char *from, const char *to)
     return out;
 }
 
+/* The same answers with unquoted fields and bare newlines read the same; the reader's bounds. */
+static void test_response_forms(void **state)
+{
+    (void)state;
+    fface_study *s = small_study();
+    const char *ans[8], *conf[8];
+    answers_for(s, 0, ans, conf, 0);
+    static char plain[8192];
+    size_t used = 0;
+    used += (size_t)snprintf(plain + used, sizeof plain - used,
+                             "rt,stimulus,ff_study,ff_participant,ff_order,ff_trial,ff_answer,ff_confidence\n"
+                             ",<p>intro</p>,%s,P,0,,,\n", s->fingerprint);
+    for (size_t i = 0; i < s->n_trials; i++) {
+        size_t t = i < s->n_practice ? i : s->orders[i - s->n_practice];
+        used += (size_t)snprintf(plain + used, sizeof plain - used, "%s,x,%s,P,0,%s,%s,%s%s", i == 1 ? "" : "650.5",
+                                 s->fingerprint, s->trials[t].id, ans[i], conf[i], i + 1 < s->n_trials ? "\n" : "");
+    }
+    fface_study_responses *r = NULL;
+    fface_error err;
+    int rc = fface_study_responses_load_memory(s, plain, strlen(plain), "plain.csv", &r, &err);
+    if (rc)
+        fail_msg("%s:%ld: %s", err.file, err.line, err.message);
+    assert_int_equal(r->n, 6);
+    assert_int_equal(r->order, 0);
+    assert_string_equal(r->participant, "P");
+    assert_int_equal(r->answers[0].line, 3);
+    assert_close(r->answers[0].rt, 650.5, 0);
+    assert_true(isnan(r->answers[1].rt));   /* an empty rt */
+    fface_study_responses_free(r);
+    /* the first trial row's order and participant */
+    char bad[8400];
+    const char *row = strstr(plain, "\n650.5");
+    assert_non_null(row);
+    row = strchr(row + 1, '\n');            /* the end of the practice row */
+    const char *orders[] = {"", "0x", "2"};
+    for (int i = 0; i < 3; i++) {
+        snprintf(bad, sizeof bad, "rt,stimulus,ff_study,ff_participant,ff_order,ff_trial,ff_answer,ff_confidence\n"
+                 "650.5,x,%s,P,%s,practice:1,joy,%s", s->fingerprint, orders[i], row);
+        expect_csv_error(s, bad, 2, "is not one of the study's 0..1");
+    }
+    char longid[200];
+    memset(longid, 'p', 150);
+    longid[150] = '\0';
+    snprintf(bad, sizeof bad, "rt,stimulus,ff_study,ff_participant,ff_order,ff_trial,ff_answer,ff_confidence\n"
+             "650.5,x,%s,%s,0,practice:1,joy,%s", s->fingerprint, longid, row);
+    expect_csv_error(s, bad, 2, "participant id empty or too long");
+    /* a field over 65536 bytes, more than 256 fields */
+    size_t big = 70000;
+    char *huge = malloc(big + 256);
+    int k = snprintf(huge, big + 256, "rt,stimulus,ff_study,ff_participant,ff_order,ff_trial,ff_answer,ff_confidence\n1,");
+    memset(huge + k, 'h', big);
+    huge[k + (int)big] = '\0';
+    expect_csv_error(s, huge, 2, "a field longer than 65536 bytes");
+    memset(huge, ',', 300);
+    huge[300] = '\0';
+    expect_csv_error(s, huge, 1, "more than 256 fields");
+    free(huge);
+    fface_study_free(s);
+}
+
 static void test_response_errors(void **state)
 {
     (void)state;
@@ -544,6 +604,7 @@ int main(void)
         cmocka_unit_test(test_label_errors),
         cmocka_unit_test(test_answers_valid),
         cmocka_unit_test(test_responses_and_tally),
+        cmocka_unit_test(test_response_forms),
         cmocka_unit_test(test_response_errors),
         cmocka_unit_test(test_binomial_ci),
         cmocka_unit_test(test_mean_ci),
