@@ -222,6 +222,60 @@ static void test_errors(void **state)
     assert_int_equal(fface_greta_import(NULL, &lib, &err), FFACE_EINVAL);
 }
 
+/* Edge forms: empty required names, FAP numbers that are no expression FAP, a non-FAP child of a
+ * declaration, white space of every kind in an instance, an instance over 128 bytes, a library file
+ * name with blanks and no extension, and an expression defined twice. */
+static void test_edge_forms(void **state)
+{
+    (void)state;
+    const char *ok = "<facelibrary/>";
+    check_error(ok, "<facelibrary>\n<actiondeclaration name=''/></facelibrary>", FFACE_ESCHEMA, 2,
+                "<actiondeclaration> lacks the required attribute 'name'");
+    check_error("<facelibrary><expression instance='x'>\n<action name=''/></expression></facelibrary>", ok,
+                FFACE_ESCHEMA, 2, "<action> lacks the required attribute 'name'");
+    check_error("<facelibrary>\n<expression instance=''/></facelibrary>", ok, FFACE_ESCHEMA, 2,
+                "lacks the required attribute 'instance'");
+    char longname[400];
+    snprintf(longname, sizeof longname, "<facelibrary>\n<expression instance='%0129d'/></facelibrary>", 7);
+    check_error(longname, ok, FFACE_ERANGE, 2, "expression name longer than 128 bytes");
+    char dir[] = "/tmp/fface-greta-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char faces[300], aus[300];
+    snprintf(faces, sizeof faces, "%s/my faces", dir);
+    snprintf(aus, sizeof aus, "%s/aus.xml", dir);
+    FILE *fp = fopen(aus, "w");
+    fputs("<facelibrary><actiondeclaration name='AUa'><fap num='31' value='10'/>\n<fap num='2' value='5'/>\n"
+          "<fap num='69' value='5'/>\n<fap num='40.5' value='5'/>\n<comment/></actiondeclaration></facelibrary>", fp);
+    fclose(fp);
+    fp = fopen(faces, "w");
+    fputs("<facelibrary><expression instance='a&#9;b&#10;c&#13;d e'><action name='AUa' intensity='0.5'/></expression>\n"
+          "<expression instance='twice'><action name='AUa'/></expression>\n"
+          "<expression instance='twice'><action name='AUa' intensity='0.2'/></expression></facelibrary>", fp);
+    fclose(fp);
+    fface_warnings w;
+    fface_warnings_init(&w);
+    fface_greta_sources src = {.faces = faces, .aus = aus, .warnings = &w};
+    fface_library *lib;
+    fface_error err;
+    assert_int_equal(fface_greta_import(&src, &lib, &err), FFACE_OK);
+    assert_string_equal(lib->name, "greta:my_faces");
+    assert_int_equal(lib->n, 2);
+    assert_string_equal(lib->expr[0].name, "a_b_c_d_e");
+    assert_close(fap(lib, "a_b_c_d_e", 31), 5, 0);
+    assert_close(fap(lib, "twice", 31), 2, 0);   /* the later definition */
+    assert_true(has_warning(&w, "FAP 2 is not a FAP 3..68; ignored", 2));
+    assert_true(has_warning(&w, "FAP 69 is not a FAP 3..68", 3));
+    assert_true(has_warning(&w, "FAP 40.5 is not a FAP 3..68", 4));
+    assert_true(has_warning(&w, "action unit AUa: <comment> is not a FAP value; ignored", 5));
+    assert_true(has_warning(&w, "expression name 'a_b_c_d_e': white space replaced by '_'", 1));
+    assert_true(has_warning(&w, "expression 'twice' defined again", 3));
+    fface_library_free(lib);
+    fface_warnings_free(&w);
+    unlink(faces);
+    unlink(aus);
+    rmdir(dir);
+}
+
 /* An AU declared twice: the later declaration replaces the earlier one, with a warning. */
 static void test_au_declared_twice(void **state)
 {
@@ -349,6 +403,7 @@ int main(void)
         cmocka_unit_test(test_semantics_by_hand),
         cmocka_unit_test(test_fallback_libraries),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_edge_forms),
         cmocka_unit_test(test_au_declared_twice),
         cmocka_unit_test(test_2007_layout),
         cmocka_unit_test(test_greta_corpus),
