@@ -7,6 +7,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "fuzzyface/anim/bml.h"
 #include "fuzzyface/face.h"
@@ -322,12 +324,148 @@ static void test_realise_refusals(void **state)
     fface_library_free(lib);
 }
 
+/* ==== The realiser's parameter files, each error of their readers ==== */
+
+static const char good_realiser[] = "name,value\nhead_prepare,0.15\nhead_cycle,0.5\nface_attack,0.3\nface_release,0.4\n"
+                                    "face_duration,1.5\ngaze_shift,0.1\ngaze_duration,1.0\ngaze_head_share,0.6\n";
+static const char good_head[] = "lexeme,fap,amplitude,hold,keys\nNOD,48,20000,0,0.35:1 0.75:-0.25\nTILT,50,15000,1,\n";
+static const char good_lexemes[] = "lexeme,kind,value\nRAISE_BROWS,aus,1 2\nLEFT,aus,1L 2L\nSMILE,expression,joy\n";
+
+static void put(const char *dir, const char *name, const char *text)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/datasets/bml/%s", dir, name);
+    FILE *fp = fopen(path, "w");
+    assert_non_null(fp);
+    fputs(text, fp);
+    fclose(fp);
+}
+
+/* Load the parameters from dir with these three files: the code, and for an error its file's name,
+ * line and message. */
+static void params_case(const char *dir, const char *realiser, const char *head, const char *lexemes, int code,
+                        const char *file, long line, const char *msg)
+{
+    put(dir, "realiser.csv", realiser);
+    put(dir, "head.csv", head);
+    put(dir, "lexemes.csv", lexemes);
+    fface_bml_params *p = (fface_bml_params *)1;
+    fface_error err;
+    fface_error_clear(&err);
+    int rc = fface_bml_params_load_bundled(&p, &err);
+    if (rc != code || (code && (!strstr(err.file, file) || err.line != line || !strstr(err.message, msg))))
+        fail_msg("got %d %s:%ld: %s (wanted %d %s:%ld '%s')", rc, err.file, err.line, err.message, code, file, line, msg);
+    if (code)
+        assert_null(p);
+    fface_bml_params_free(code ? NULL : p);
+}
+
+static void test_params_files(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/fface-bmlp-XXXXXX", sub[600];
+    assert_non_null(mkdtemp(dir));
+    snprintf(sub, sizeof sub, "%s/datasets", dir);
+    assert_int_equal(mkdir(sub, 0700), 0);
+    snprintf(sub, sizeof sub, "%s/datasets/bml", dir);
+    assert_int_equal(mkdir(sub, 0700), 0);
+    const char *old = getenv("FUZZYFACE_DATADIR");
+    char *saved = old ? strdup(old) : NULL;
+    setenv("FUZZYFACE_DATADIR", dir, 1);
+    const char *R = good_realiser, *H = good_head, *L = good_lexemes;
+    params_case(dir, R, H, L, FFACE_OK, NULL, 0, NULL);
+    /* realiser.csv */
+    params_case(dir, "name,value\nhead_prepare,0.15\nbogus,1\n", H, L, FFACE_EPARSE, "realiser.csv", 3,
+                "expected a known name and a value");
+    params_case(dir, "name,value\nhead_prepare\n", H, L, FFACE_EPARSE, "realiser.csv", 2, "expected a known name");
+    params_case(dir, "name,value\nhead_cycle,0.01\n", H, L, FFACE_ERANGE, "realiser.csv", 2,
+                "head_cycle: 0.01 outside [0.05, 10] or given twice");
+    params_case(dir, "name,value\nhead_prepare,0.1\nhead_prepare,0.2\n", H, L, FFACE_ERANGE, "realiser.csv", 3,
+                "head_prepare: 0.2 outside [0, 10] or given twice");
+    params_case(dir, "name,value\nhead_prepare,0.15\nhead_cycle,0.5\nface_attack,0.3\nface_release,0.4\n"
+                     "face_duration,1.5\ngaze_shift,0.1\ngaze_duration,1.0\n", H, L, FFACE_EINVAL, "realiser.csv", 0,
+                "no gaze_head_share");
+    params_case(dir, "name,value\nhead_prepare,0.15\nhead_cycle,0.5\nface_attack,1\nface_release,1\n"
+                     "face_duration,1.5\ngaze_shift,0.1\ngaze_duration,1.0\ngaze_head_share,0.6\n", H, L, FFACE_EINVAL,
+                "realiser.csv", 0, "face_attack + face_release exceed face_duration");
+    params_case(dir, "name,value\nhead_prepare,0.15\nhead_cycle,0.5\nface_attack,0.3\nface_release,0.4\n"
+                     "face_duration,1.5\ngaze_shift,0.6\ngaze_duration,1.0\ngaze_head_share,0.6\n", H, L, FFACE_EINVAL,
+                "realiser.csv", 0, "2 gaze_shift exceed gaze_duration");
+    /* head.csv */
+    const char *hh = "lexeme,fap,amplitude,hold,keys\n";
+    char h[2048];
+#define HEAD(row) (snprintf(h, sizeof h, "%s%s", hh, row), h)
+    params_case(dir, R, HEAD("NOD,48,20000,0\n"), L, FFACE_EPARSE, "head.csv", 2, "expected 5 fields (at most 16 rows)");
+    params_case(dir, R, HEAD("NOD,47,20000,0,0.5:1\n"), L, FFACE_ERANGE, "head.csv", 2, "fap 48, 49 or 50");
+    params_case(dir, R, HEAD("NOD,48,200000,0,0.5:1\n"), L, FFACE_ERANGE, "head.csv", 2, "|amplitude| <= 100000");
+    params_case(dir, R, HEAD("NOD,48,-200000,0,0.5:1\n"), L, FFACE_ERANGE, "head.csv", 2, "|amplitude| <= 100000");
+    params_case(dir, R, HEAD("NOD,48,20000,2,0.5:1\n"), L, FFACE_ERANGE, "head.csv", 2, "hold 0 or 1");
+    const char *bad_keys[] = {"0.5:1 0.4:1", "0.5:1 0.5:1", "0.5:2", "0.5:-1.5", "1.5:0", "0:1", "0.5", "0.5:1x", "x:1"};
+    for (size_t i = 0; i < sizeof bad_keys / sizeof bad_keys[0]; i++) {
+        char row[128];
+        snprintf(row, sizeof row, "NOD,48,20000,0,%s\n", bad_keys[i]);
+        params_case(dir, R, HEAD(row), L, FFACE_EPARSE, "head.csv", 2, "is not fraction:factor");
+    }
+    params_case(dir, R, HEAD("NOD,48,20000,0,0.1:1 0.2:1 0.3:1 0.4:1 0.5:1 0.6:1 0.7:1 0.8:1 0.9:1 0.95:1 0.96:1 "
+                             "0.97:1 0.98:1 0.99:1 0.991:1 0.992:1 0.993:1\n"), L, FFACE_EPARSE, "head.csv", 2,
+                "is not fraction:factor");
+    params_case(dir, R, HEAD("NOD,48,20000,0,\n"), L, FFACE_EINVAL, "head.csv", 2,
+                "a movement that is not held needs keys");
+    params_case(dir, R, HEAD("NOD,x,20000,0,0.5:1\n"), L, FFACE_EPARSE, "head.csv", 2, "fap");
+    size_t used = (size_t)snprintf(h, sizeof h, "%s", hh);
+    for (int i = 0; i < 17; i++)
+        used += (size_t)snprintf(h + used, sizeof h - used, "T%d,50,100,1,\n", i);
+    params_case(dir, R, h, L, FFACE_EPARSE, "head.csv", 18, "at most 16 rows");
+#undef HEAD
+    /* lexemes.csv */
+    const char *lh = "lexeme,kind,value\n";
+    char l[1024];
+#define LEX(row) (snprintf(l, sizeof l, "%s%s", lh, row), l)
+    params_case(dir, R, H, LEX("X,gesture,1\n"), FFACE_EPARSE, "lexemes.csv", 2, "expected lexeme,kind (aus or expression)");
+    params_case(dir, R, H, LEX("X,aus\n"), FFACE_EPARSE, "lexemes.csv", 2, "expected lexeme,kind");
+    const char *bad_aus[] = {"0", "100", "L1", "1LL", "1X", "1 2B", "-1", " "};
+    for (size_t i = 0; i < sizeof bad_aus / sizeof bad_aus[0]; i++) {
+        char row[64];
+        snprintf(row, sizeof row, "X,aus,%s\n", bad_aus[i]);
+        params_case(dir, R, H, LEX(row), FFACE_EPARSE, "lexemes.csv", 2, "is not AUs separated by blanks");
+    }
+    params_case(dir, R, H, LEX("X,aus,1 2 4 5 6 7 9 10 12 15 17 20 23 24 25 26 27 28 41 43 45 46\n"), FFACE_EPARSE,
+                "lexemes.csv", 2, "is not AUs separated by blanks");
+    params_case(dir, R, H, LEX("X,aus,99R 1L\n"), FFACE_OK, NULL, 0, NULL);
+#undef LEX
+    /* a missing file */
+    char path[700];
+    snprintf(path, sizeof path, "%s/datasets/bml/head.csv", dir);
+    unlink(path);
+    fface_bml_params *p;
+    fface_error err;
+    assert_int_equal(fface_bml_params_load_bundled(&p, &err), FFACE_EIO);
+    assert_null(p);
+    if (saved) {
+        setenv("FUZZYFACE_DATADIR", saved, 1);
+        free(saved);
+    } else {
+        unsetenv("FUZZYFACE_DATADIR");
+    }
+    const char *names[] = {"realiser.csv", "lexemes.csv"};
+    for (int i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/datasets/bml/%s", dir, names[i]);
+        unlink(path);
+    }
+    snprintf(path, sizeof path, "%s/datasets/bml", dir);
+    rmdir(path);
+    snprintf(path, sizeof path, "%s/datasets", dir);
+    rmdir(path);
+    rmdir(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_warnings),        cmocka_unit_test(test_marks),       cmocka_unit_test(test_speech_errors),
         cmocka_unit_test(test_behaviour_errors), cmocka_unit_test(test_kept_values), cmocka_unit_test(test_sync_names),
         cmocka_unit_test(test_realise_refusals),
+        cmocka_unit_test(test_params_files),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
