@@ -390,6 +390,16 @@ static void test_reader_errors(void **state)
     expect("<point id=\"3.5\" x=\"3\"", "<point id=\"3.5\" x=\"1e7\"", FFACE_ERANGE, "finite");
     expect("<point id=\"9.15\" x=\"0\" y=\"-1\"", "<point id=\"9.15\" x=\"0\" y=\"5\"", FFACE_ERANGE, "FAPU");
     expect("<point id=\"3.5\"", "<point id=\"a-very-long-point-identifier-over-31\"", FFACE_ESCHEMA, NULL);
+    /* the view in y, each eye size, an eye FAP that is no angle (colours are checked by the schema) */
+    expect("y1=\"10\"", "y1=\"-10\"", FFACE_ERANGE, "<view>: x1 must exceed x0 and y1 y0");
+    expect("depth=\"1\"", "depth=\"0\"", FFACE_ERANGE, "depth, iris and pupil-radius must be > 0");
+    expect("iris=\"0.5\"", "iris=\"-0.5\"", FFACE_ERANGE, "pupil-radius < iris");
+    expect("pupil-radius=\"0.2\"", "pupil-radius=\"-0.2\"", FFACE_ERANGE, "must be > 0");
+    expect("yaw=\"23\"", "yaw=\"3\"", FFACE_ERANGE, "<eye yaw=\"3\">: FAP 3 is not an eye rotation of that axis");
+    expect("pitch=\"25\"", "pitch=\"23\"", FFACE_ERANGE, "<eye pitch=\"23\">");
+    expect("dilate=\"29\"", "dilate=\"3\"", FFACE_ERANGE, "<eye dilate=\"3\">: FAP 3 is not an eye dilation");
+    expect("stroke=\"#000000\"", "stroke=\"#000000\" width=\"-1\"", FFACE_ERANGE, "width");
+    expect("fill=\"#0000ff\"", "fill=\"#00f\"", FFACE_ESCHEMA, NULL);   /* three digits: the schema wants 6 or 8 */
     fface_mesh *f;
     fface_error err;
     assert_int_equal(fface_mesh_load("/nonexistent/face.xml", &f, &err), FFACE_EIO);
