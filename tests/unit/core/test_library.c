@@ -291,6 +291,20 @@ static void test_streaming_precedence(void **state)
     check_error("<library name='x'>\n<expression name='a' b>\n</expression>\n</library>", FFACE_EPARSE, 2,
                 "Specification mandates value for attribute b");
     check_error(" \n\t ", FFACE_EPARSE, 1, "Document is empty");
+    /* Elements out of place: the schema reports them; the reader, which sees them first, builds nothing. */
+    check_error("<library name='x'>\n<fap num='31' value='1'/>\n</library>", FFACE_ESCHEMA, 2, "schema");
+    check_error("<library name='x'>\n<au name='AU1'/>\n</library>", FFACE_ESCHEMA, 2, "schema");
+    check_error("<library name='x'>\n<variant name='v'/>\n</library>", FFACE_ESCHEMA, 2, "schema");
+    check_error("<library name='x'>\n<source>s</source>\n</library>", FFACE_ESCHEMA, 2, "schema");
+    check_error(LIB("<trapezoid a='0' b='1' c='2' d='3'/>"), FFACE_ESCHEMA, 3, "schema");
+    check_error(LIB("<point x='0' mu='1'/>"), FFACE_ESCHEMA, 3, "schema");
+    check_error(LIB("<polyline><point x='0' mu='1'/></polyline>"), FFACE_ESCHEMA, 3, "schema");
+    /* Text in CDATA sections and character references is text like any other. */
+    fface_error e2;
+    fface_library *cd = load_string(LIB("<source><![CDATA[a <b> & c]]> &#x41;</source><fap num='31' value='1'/>"), FFACE_OK,
+                                    &e2);
+    assert_string_equal(cd->expr[0].source, "a <b> & c A");
+    fface_library_free(cd);
     /* The library is complete after a clean read. */
     fface_error err;
     fface_library *lib = load_string(LIB("<fap num='31' value='1'/>"), FFACE_OK, &err);
