@@ -119,6 +119,11 @@ static void test_lexicon_errors(void **state)
     expect_error(HEADER "performative,x,m,0.5,1,1,0.5:0:0\n", FFACE_EPARSE, 2, "t:hrx:hry:hrz");
     expect_error(HEADER "performative,x,m,0.5,1,1,0.5:0:0:0:0\n", FFACE_EPARSE, 2, "t:hrx:hry:hrz");
     expect_error(HEADER "performative,x,m,0.5,1,1,0.5:0:inf:0\n", FFACE_EPARSE, 2, "t:hrx:hry:hrz");
+    expect_error(HEADER "performative,x,m,0.5,1,1,x:0:0:0\n", FFACE_EPARSE, 2, "key 'x:0:0:0' is not t:hrx:hry:hrz");
+    expect_error(HEADER "performative,x,m,0.5,1,1,0.5;0:0:0\n", FFACE_EPARSE, 2, "t:hrx:hry:hrz");
+    expect_error(HEADER "performative,x,m,0.5,1,1,0.5:0:0:0x\n", FFACE_EPARSE, 2, "t:hrx:hry:hrz");
+    expect_error(HEADER "performative,x,m,-0.5,1,1,0.5:0:0:0\n", FFACE_ERANGE, 2, "activation -0.5 outside [0, 1]");
+    expect_error(HEADER "performative,x,m,0.5,1,0,0.5:0:0:0\n", FFACE_ERANGE, 2, "cycles 0 is not an integer");
     expect_error(HEADER "performative,x,m,0.5,1,1,0.5:0:100001:0\n", FFACE_ERANGE, 2, "rotation beyond");
     expect_error(HEADER "performative,x,m,0.5,1,1,1:0:0:0\n", FFACE_ERANGE, 2, "outside (0, duration");
     expect_error(HEADER "performative,x,m,0.5,1,1,0:0:0:0\n", FFACE_ERANGE, 2, "outside (0, duration");
@@ -415,6 +420,22 @@ static void test_overlap_and_emphasis(void **state)
     assert_int_equal(fface_head_plan_compute(&l, lex, &o, &q, &err), FFACE_EINVAL);
     assert_int_equal(fface_head_plan_compute(NULL, lex, NULL, &q, &err), FFACE_EINVAL);
     assert_int_equal(fface_head_plan_compute(&l, NULL, NULL, &q, &err), FFACE_EINVAL);
+    assert_int_equal(fface_head_plan_compute(&l, lex, NULL, NULL, &err), FFACE_EINVAL);
+    o.threshold = NAN;
+    assert_int_equal(fface_head_plan_compute(&l, lex, &o, &q, &err), FFACE_EINVAL);
+    o.threshold = INFINITY;
+    assert_int_equal(fface_head_plan_compute(&l, lex, &o, &q, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "head plan: NULL argument or bad threshold");
+    fface_cf *items = l.items;
+    l.items = NULL;   /* items promised but absent */
+    assert_int_equal(fface_head_plan_compute(&l, lex, NULL, &q, &err), FFACE_EINVAL);
+    l.items = items;
+    assert_int_equal(fface_head_lexicon_count(NULL), 0);
+    assert_null(fface_head_lexicon_entry(NULL, 0));
+    assert_null(fface_head_lexicon_entry(lex, fface_head_lexicon_count(lex)));
+    assert_non_null(fface_head_lexicon_entry(lex, 0));
+    assert_null(fface_head_lexicon_find(NULL, &l.items[0]));
+    assert_null(fface_head_lexicon_find(lex, NULL));
     fface_head_plan_free(NULL);
     fface_cf_list_clear(&l);
     fface_head_lexicon_free(lex);
