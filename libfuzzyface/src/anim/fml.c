@@ -393,9 +393,10 @@ static int note_skip(reader *r, const fface_fml_intention *it, const char *why)
 {
     const char *s = dangling(r->doc, &it->start), *e = dangling(r->doc, &it->end);
     char refs[200] = "";
-    if (s || e)
-        snprintf(refs, sizeof refs, "; its %s%s%s name%s no time marker (not resolved)", s ? "start " : "",
-                 s && e ? "and end " : e ? "end " : "", s && e ? "" : s ? s : e, s && e ? "" : "s");
+    if (s && e)
+        snprintf(refs, sizeof refs, "; its start %s and end %s name no time marker (not resolved)", s, e);
+    else if (s || e)
+        snprintf(refs, sizeof refs, "; its %s %s names no time marker (not resolved)", s ? "start" : "end", s ? s : e);
     return warn(r->doc, it->line, "<%s id=\"%s\"> skipped: %s%s", it->elem, it->id, why, refs) ? oom(r) : FFACE_OK;
 }
 

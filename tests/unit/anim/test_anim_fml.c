@@ -349,6 +349,41 @@ static void test_speech_part(void **state)
     assert_int_equal(fface_fml_sniff("<apml>", 6), 0);
 }
 
+/* Skipped intentions name the references that resolve to no marker; the speech's ignored attributes;
+ * CDATA words; a short pause; the inhibited regulation; an expressivity value that is no number. */
+static void test_skips_and_forms(void **state)
+{
+    (void)state;
+    fface_fml_doc *doc = read_ok(
+        "<fml-apml><bml><speech id=\"s1\" language=\"en\" voice=\"v\" start=\"0\" speed_num=\"120\">"
+        "<tm id=\"a\"/>one <![CDATA[two]]> <pause id=\"p\" duration_sym=\"short\"/>three<tm id=\"b\"/></speech></bml>"
+        "<fml><deictic id=\"d1\" start=\"s1:a\" end=\"s1:b\"/>"
+        "<deictic id=\"d2\" start=\"s1:nowhere\" end=\"s1:b\"/>"
+        "<beat id=\"d3\" start=\"s1:a\" end=\"s1:gone\"/>"
+        "<world id=\"d4\" ref_type=\"place\" ref_id=\"r\" start=\"s1:x\" end=\"s2:y\"/>"
+        "<other id=\"d5\" type=\"t\" start=\"s1:start\" end=\"s1:end\"/>"
+        "<emotion id=\"e\" type=\"joy\" regulation=\"inhibited\" start=\"s1:a\" end=\"s1:b\"/>"
+        "</fml></fml-apml>");
+    assert_int_equal(doc->speech->nwords, 3);
+    assert_int_equal(doc->speech->ntags, 1);
+    assert_close(doc->speech->tags[0].sec, 0.25, 0);   /* short */
+    assert_int_equal(doc->nwarnings, 6);
+    assert_non_null(strstr(doc->warnings[0].message, "<speech> speed_num=\"120\" ignored: the rate is --wpm's"));
+    assert_string_equal(doc->warnings[1].message,
+                        "<deictic id=\"d1\"> skipped: a pointing gesture (fuzzyface animates a face and a head, no arms)");
+    assert_non_null(strstr(doc->warnings[2].message, "; its start s1:nowhere names no time marker (not resolved)"));
+    assert_non_null(strstr(doc->warnings[3].message, "<beat id=\"d3\"> skipped: a hand gesture"));
+    assert_non_null(strstr(doc->warnings[3].message, "; its end s1:gone names no time marker"));
+    /* both (a bug once: "its start and end  name", neither reference named) */
+    assert_non_null(strstr(doc->warnings[4].message, "; its start s1:x and end s2:y name no time marker (not resolved)"));
+    assert_null(strstr(doc->warnings[5].message, "names no time marker"));   /* start and end are the speech's */
+    assert_int_equal(doc->items[doc->n - 1].regulation, FFACE_FML_INHIBITED);
+    fface_fml_free(doc);
+    read_fails("<fml-apml><bml><speech id=\"s1\" language=\"en\" voice=\"v\">\n<description level=\"1\" type=\"t\">"
+               "<tmp>fast</tmp></description>hi</speech></bml><fml/></fml-apml>",
+               FFACE_EPARSE, 2, "<tmp> 'fast' is not a number");
+}
+
 /* ==== Errors ==== */
 
 static void test_read_errors(void **state)
@@ -447,6 +482,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_corpus_c3),   cmocka_unit_test(test_corpus_intro), cmocka_unit_test(test_time_parse),
         cmocka_unit_test(test_functions),   cmocka_unit_test(test_regulation),   cmocka_unit_test(test_speech_part),
+        cmocka_unit_test(test_skips_and_forms),
         cmocka_unit_test(test_read_errors), cmocka_unit_test(test_time_errors),
     };
     return cmocka_run_group_tests_name("anim_fml", tests, NULL, NULL);
