@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include "fuzzyface/anim/bml.h"
+#include "fuzzyface/anim/keyframes.h"
+#include "fuzzyface/au.h"
 #include "fuzzyface/face.h"
 #include "fuzzyface/fap.h"
 #include "testutil.h"
@@ -459,6 +461,70 @@ static void test_params_files(void **state)
     rmdir(dir);
 }
 
+/* The faceFacs written for an expression's AUs: only names AUnn (either case of "AU", 1..99, at
+ * most one capital letter after) carry an FACS number. */
+static void test_write_au_names(void **state)
+{
+    (void)state;
+    static const char libxml[] = "<library name=\"t\"><expression name=\"smile\">"
+                                 "<au name=\"AU6\" intensity=\"0.5\" side=\"left\"/><au name=\"AU12\"/></expression></library>";
+    char path[4096];
+    fface_aulib *aus = NULL;
+    fface_error err;
+    assert_int_equal(fface_aulib_load(fface_test_src("tests/cli/data/au/test-aus.xml", path, sizeof path), &aus, &err),
+                     FFACE_OK);
+    fface_library_opts lo = {.aus = aus};
+    fface_library *lib = NULL;
+    assert_int_equal(fface_library_load_memory_with(libxml, strlen(libxml), "t.xml", &lo, &lib, &err), FFACE_OK);
+    fface_expr *smile = &lib->expr[0];
+    static const char *const names[] = {"AU6", "au12", "AU43E", "Au15", "aU26", "AU12e", "AU12EE", "AUx", "XU1",
+                                        "AX1",  "AU0",   "AU100", "A"};
+    enum { N = sizeof names / sizeof *names };
+    free(smile->aus);
+    smile->aus = calloc(N, sizeof *smile->aus);
+    for (size_t i = 0; i < N; i++) {
+        snprintf(smile->aus[i].name, sizeof smile->aus[i].name, "%s", names[i]);
+        smile->aus[i].intensity = 1;
+        smile->aus[i].side = FFACE_SIDE_BOTH;
+    }
+    smile->n_aus = N;
+    fface_keytrack *tr = fface_keytrack_alloc(FFACE_NFAPS + 1);
+    unsigned char used[FFACE_NFAPS + 1] = {0};
+    static const double times[] = {0, 0.4, 1.0}, level[] = {0, 0.5, 0};
+    for (int k = 0; k < 3; k++) {
+        double v[FFACE_NFAPS + 1] = {0};
+        for (size_t i = 0; i < smile->n; i++) {
+            v[smile->v[i].fap] = level[k] * smile->v[i].value;
+            used[smile->v[i].fap] = 1;
+        }
+        fface_key key = {.t = times[k], .role = level[k] > 0 ? FFACE_KEY_TARGET : FFACE_KEY_REST, .owner = 0};
+        assert_int_equal(fface_keytrack_add(tr, &key, v), FFACE_OK);
+    }
+    assert_int_equal(fface_keytrack_prepare(tr), FFACE_OK);
+    const char *fnames[] = {"smile"};
+    fface_apml_doc speech = {0};
+    fface_bml_out o = {.id = "w", .speech = &speech, .duration = 2, .face = tr, .face_used = used, .face_names = fnames,
+                       .nface = 1, .library = lib, .aus = aus};
+    char *text = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&text, &len);
+    assert_int_equal(fface_bml_write(fp, &o, &err), FFACE_OK);
+    fclose(fp);
+    static const char *const written[] = {"face1_au1\" au=\"6\"", "face1_au2\" au=\"12\"", "face1_au3\" au=\"43\"",
+                                          "face1_au4\" au=\"15\"", "face1_au5\" au=\"26\""};
+    for (int i = 0; i < 5; i++)
+        assert_non_null(strstr(text, written[i]));
+    int count = 0;
+    for (const char *q = strstr(text, "<ext:faceFacs"); q; q = strstr(q + 1, "<ext:faceFacs"))
+        count++;
+    assert_int_equal(count, 5);
+    assert_null(strstr(text, "face1_au6\""));
+    free(text);
+    fface_keytrack_free(tr);
+    fface_library_free(lib);
+    fface_aulib_free(aus);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -466,6 +532,7 @@ int main(void)
         cmocka_unit_test(test_behaviour_errors), cmocka_unit_test(test_kept_values), cmocka_unit_test(test_sync_names),
         cmocka_unit_test(test_realise_refusals),
         cmocka_unit_test(test_params_files),
+        cmocka_unit_test(test_write_au_names),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
