@@ -56,6 +56,9 @@ static void test_lookup(void **state)
         {"dʒ", 6}, {"s", 7},   {"ts", 7}, {"n", 8},   {"ɹ", 9},   {"ɑː", 10}, {"aɪ", 10}, {"aʊ", 10},
         {"ɛ", 11}, {"əl", 11}, {"ɚ", 11}, {"iː", 12}, {"ɪ", 12},  {"oʊ", 13}, {"ɔɪ", 13}, {"uː", 14},
         {"w", 14}, {"ˈa", 10}, {"tʰ", 4}, {"e\xcc\x83", 11},  {"ɜː", 11}, {"☃", -1}, {"", -1},
+        /* combining marks U+0300..U+036F at both ends of their two lead bytes; U+0370 is none */
+        {"e\xcc\x80", 11}, {"e\xcc\xbf", 11}, {"e\xcd\x80", 11}, {"e\xcd\xaf", 11}, {"\xcd\xafp", 1},
+        {"\xcd\xb0", -1}, {"\xcc\x41", -1}, {"eʲ", 11}, {"eʷ", 11}, {"e˞", 11}, {"eˑ", 11}, {"ˌp", 1},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         int v = fface_lips_viseme(l, cases[i].ph);
