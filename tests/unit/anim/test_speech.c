@@ -253,6 +253,21 @@ static void test_bad_options(void **state)
     fface_speech_opts_default(&o);
     o.boundary_short = NAN;
     assert_int_equal(fface_speech_synthesize(doc, &o, &sp, &err), FFACE_EINVAL);
+    /* each bound of the rate and of both boundary silences */
+    fface_speech_opts_default(&o);
+    o.wpm = 451;
+    assert_int_equal(fface_speech_synthesize(doc, &o, &sp, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "speaking rate 451 wpm is outside [80, 450]"));
+    const double bad[] = {-0.1, FFACE_APML_MAX_PAUSE + 1};
+    for (int i = 0; i < 2; i++) {
+        fface_speech_opts_default(&o);
+        o.boundary_short = bad[i];
+        assert_int_equal(fface_speech_synthesize(doc, &o, &sp, &err), FFACE_EINVAL);
+        fface_speech_opts_default(&o);
+        o.boundary_long = bad[i];
+        assert_int_equal(fface_speech_synthesize(doc, &o, &sp, &err), FFACE_EINVAL);
+        assert_non_null(strstr(err.message, "boundary silences must be within [0, "));
+    }
     /* 61 pauses of 60 s: more silence than FFACE_SPEECH_MAX_SILENCE allows */
     char xml[8192];
     int n = snprintf(xml, sizeof xml, "<apml><performative type=\"inform\"><theme>a");
@@ -722,6 +737,14 @@ static void test_pad(void **state)
     assert_int_equal(fface_speech_pad(st, 4.0, NULL, NULL, &err), FFACE_EINVAL);
     assert_int_equal(fface_speech_pad(st, -1.0, collect_sink, &c, &err), FFACE_EINVAL);
     assert_int_equal(fface_speech_pad(NULL, 1.0, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_speech_pad(st, NAN, collect_sink, &c, &err), FFACE_EINVAL);
+    assert_int_equal(fface_speech_pad(st, 2e5, collect_sink, &c, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "pad speech: no speech or a bad duration");
+    int rate = st->rate;
+    st->rate = 0;
+    assert_int_equal(fface_speech_pad(st, 4.0, collect_sink, &c, &err), FFACE_EINVAL);
+    st->rate = rate;
+    assert_int_equal(c.n, 66150);   /* nothing sent on a refusal */
     c.fail_at = c.calls + 1;
     c.set_message = 1;
     assert_int_equal(fface_speech_pad(st, 4.0, collect_sink, &c, &err), FFACE_EIO);
