@@ -142,6 +142,19 @@ static void test_errors(void **state)
          FFACE_EPARSE, 1, "entity"},
         {"<!DOCTYPE stimuli SYSTEM 'http://example.org/x.dtd'><stimuli/>", FFACE_EPARSE, 1, "DOCTYPE"},
         {"<stimuli><stimulus id='a' type='fake' expression='j'/></stimuli>\x01", FFACE_EPARSE, 1, NULL},
+        /* each bound of the envelope and of the threshold */
+        {"<stimuli><envelope attack='-1'/><stimulus id='a' type='fake' expression='j'/></stimuli>", FFACE_ERANGE, 1,
+         "envelope: durations must be >= 0"},
+        {"<stimuli><envelope sustain='-1'/><stimulus id='a' type='fake' expression='j'/></stimuli>", FFACE_ERANGE, 1,
+         "envelope"},
+        {"<stimuli><envelope release='-1'/><stimulus id='a' type='fake' expression='j'/></stimuli>", FFACE_ERANGE, 1,
+         "envelope"},
+        {"<stimuli><envelope fps='1001'/><stimulus id='a' type='fake' expression='j'/></stimuli>", FFACE_ERANGE, 1,
+         "fps in (0, 1000]"},
+        {"<stimuli><options threshold='0'/><stimulus id='a' type='fake' expression='j'/></stimuli>", FFACE_ERANGE, 1,
+         "threshold 0 is not in (0, 1)"},
+        {"<stimuli><options threshold='-0.5'/><stimulus id='a' type='fake' expression='j'/></stimuli>", FFACE_ERANGE, 1,
+         "threshold -0.5 is not in (0, 1)"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         fface_stimuli_spec *spec = (fface_stimuli_spec *)1;
@@ -172,6 +185,25 @@ static void test_long_names_and_io(void **state)
     assert_non_null(strstr(err.message, "longer than 127 bytes"));
     snprintf(doc, sizeof doc, "<stimuli><each type='fake' expressions='j %s'/></stimuli>", name);
     assert_int_equal(load(doc, &spec, &err), FFACE_ERANGE);
+    /* generated ids keep letters, digits, '_', '.' and '-', and replace anything else with '_' */
+    assert_int_equal(load("<stimuli><pairs type='masked' expressions='Ab.9-z_ x+y:z'/></stimuli>", &spec, &err), FFACE_OK);
+    assert_int_equal(spec->n, 2);
+    assert_string_equal(spec->items[0].id, "masked-Ab.9-z_-x_y_z");
+    assert_string_equal(spec->items[1].id, "masked-x_y_z-Ab.9-z_");
+    assert_string_equal(spec->items[0].fake, "x+y:z");
+    fface_stimuli_free(spec);
+    /* a name too long in each role of the two-name types */
+    const char *const two[][2] = {{"type='masked' felt='", "' fake='j'"}, {"type='masked' felt='j' fake='", "'"},
+                                  {"type='qualified' felt='", "' with='j'"}, {"type='qualified' felt='j' with='", "'"},
+                                  {"type='inhibited' expression='", "'"}, {"type='modulated' expression='", "' factor='2'"}};
+    for (int i = 0; i < 6; i++) {
+        char attrs[400];
+        snprintf(attrs, sizeof attrs, "%s%s%s", two[i][0], name, two[i][1]);
+        snprintf(doc, sizeof doc, "<stimuli>\n<stimulus id='a' %s/></stimuli>", attrs);
+        assert_int_equal(load(doc, &spec, &err), FFACE_ERANGE);
+        assert_int_equal(err.line, 2);
+        assert_non_null(strstr(err.message, "is longer than 127 bytes"));
+    }
     memset(name, 'y', 120);
     name[120] = '\0';
     snprintf(doc, sizeof doc, "<stimuli><pairs type='masked' expressions='%s j'/></stimuli>", name);
