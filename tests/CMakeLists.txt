@@ -72,6 +72,31 @@ foreach(part ${FFACE_PARTS})
   endforeach()
 endforeach()
 
+# Allocation-failure injection (unit/oom/oom.h): unit/oom/test_oom_<part>.c for each part built,
+# linked with oom.c and with the allocators the library calls wrapped (-Wl,--wrap: every call of
+# the static libraries' code goes to oom.c's __wrap_ functions), label "unit".
+set(FFACE_OOM_WRAPPED malloc calloc realloc strdup gsl_vector_alloc gsl_vector_calloc gsl_matrix_alloc
+    gsl_matrix_calloc gsl_rng_alloc gsl_root_fsolver_alloc gsl_multimin_fminimizer_alloc gsl_filter_median_alloc
+    gsl_filter_gaussian_alloc)
+list(TRANSFORM FFACE_OOM_WRAPPED PREPEND "LINKER:--wrap=")
+foreach(part ${FFACE_PARTS})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/unit/oom/test_oom_${part}.c)
+  if(NOT EXISTS ${src})
+    continue()
+  endif()
+  set(consumer ${part})
+  if(part STREQUAL "core")
+    set(consumer "")
+  endif()
+  add_executable(test_oom_${part} ${src} unit/oom/oom.c)
+  target_link_libraries(test_oom_${part} PRIVATE fface_testutil GSL::gsl LibXml2::LibXml2 m)
+  target_include_directories(test_oom_${part} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit/oom)
+  target_link_options(test_oom_${part} PRIVATE ${FFACE_OOM_WRAPPED})
+  fface_link_consumer(test_oom_${part} "${consumer}")
+  add_test(NAME unit.test_oom_${part} COMMAND test_oom_${part})
+  fface_test_props(unit.test_oom_${part} unit)
+endforeach()
+
 # The shared library exports exactly what the public headers declare.
 add_test(NAME abi.exports COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/abi/exports.sh
          $<TARGET_FILE:fuzzyface_shared> ${PROJECT_SOURCE_DIR}/libfuzzyface/include/fuzzyface)

@@ -257,7 +257,7 @@ FFACE_API int fface_library_load_bundled(fface_library **lib, fface_error *err);
  * again gives identical bytes. Expressions written as AUs are saved in the FAP form. FFACE_EINVAL
  * (a name or text that is not valid UTF-8 or holds control characters; an expression without a
  * name; an AU name that is empty or holds white space or ':', an intensity that is not finite or
- * outside [0, 1], an unknown side), FFACE_EIO (write error). */
+ * outside [0, 1], an unknown side), FFACE_EIO (write error), FFACE_ENOMEM (what was written is incomplete). */
 FFACE_API int fface_library_save(const fface_library *lib, FILE *fp, fface_error *err);
 /* The expression of that name (exact, case-sensitive match), or NULL. Linear search. */
 FFACE_API const fface_expr *fface_library_find(const fface_library *lib, const char *name);

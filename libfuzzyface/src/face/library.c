@@ -158,13 +158,10 @@ static void put_number_attr(FILE *fp, const char *name, double x)
     fprintf(fp, " %s=\"%s\"", name, buf);
 }
 
-/* Words of text (white space collapsed) on lines of at most WRAP_COLUMNS after indent. */
-static void put_wrapped(FILE *fp, const char *text, int indent)
+/* Words of text (white space collapsed already; cut into words in place) on lines of at most
+ * WRAP_COLUMNS after indent. */
+static void put_wrapped(FILE *fp, char *copy, int indent)
 {
-    char *copy = base_strdup(text);
-    if (!copy)
-        return;
-    base_xml_collapse_space(copy);
     int col = 0;
     for (char *word = copy, *next; word && *word; word = next) {
         next = strchr(word, ' ');
@@ -182,21 +179,21 @@ static void put_wrapped(FILE *fp, const char *text, int indent)
         put_escaped(fp, word, 0);
         col += len;
     }
-    free(copy);
 }
 
-/* <source>/<notes>: on one line when it fits, else wrapped between lines of their own. */
-static void put_text_element(FILE *fp, const char *tag, const char *text)
+/* <source>/<notes>: on one line when it fits, else wrapped between lines of their own. 0, or -1
+ * when out of memory (nothing written). */
+static int put_text_element(FILE *fp, const char *tag, const char *text)
 {
     if (!text)
-        return;
+        return 0;
     char *copy = base_strdup(text);
     if (!copy)
-        return;
+        return -1;
     base_xml_collapse_space(copy);
     if (!copy[0]) {
         free(copy);
-        return;
+        return 0;
     }
     if (4 + 2 * (strlen(tag) + 2) + 1 + strlen(copy) <= WRAP_COLUMNS) {
         fprintf(fp, "    <%s>", tag);
@@ -208,6 +205,7 @@ static void put_text_element(FILE *fp, const char *tag, const char *text)
         fprintf(fp, "\n    </%s>\n", tag);
     }
     free(copy);
+    return 0;
 }
 
 static void put_set(FILE *fp, const fface_set *s)
@@ -267,21 +265,23 @@ static void put_facs(FILE *fp, const fface_expr *e)
     }
 }
 
-static void put_expression(FILE *fp, const fface_expr *e)
+/* 0, or -1 when out of memory. */
+static int put_expression(FILE *fp, const fface_expr *e)
 {
     fputs("  <expression name=\"", fp);
     put_escaped(fp, e->name, 1);
     put_facs(fp, e);
     if (!e->source && !e->notes && e->n == 0) {
         fputs("\"/>\n", fp);
-        return;
+        return 0;
     }
     fputs("\">\n", fp);
-    put_text_element(fp, "source", e->source);
-    put_text_element(fp, "notes", e->notes);
+    if (put_text_element(fp, "source", e->source) || put_text_element(fp, "notes", e->notes))
+        return -1;
     for (size_t j = 0; j < e->n; j++)
         put_fap(fp, &e->v[j]);
     fputs("  </expression>\n", fp);
+    return 0;
 }
 
 int fface_library_save(const fface_library *lib, FILE *fp, fface_error *err)
@@ -293,7 +293,9 @@ int fface_library_save(const fface_library *lib, FILE *fp, fface_error *err)
     put_escaped(fp, lib->name ? lib->name : "unnamed", 1);
     fputs(lib->n ? "\">\n" : "\"/>\n", fp);
     for (size_t i = 0; i < lib->n; i++)
-        put_expression(fp, &lib->expr[i]);
+        if (put_expression(fp, &lib->expr[i]))
+            return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory writing expression '%.200s'",
+                                   lib->expr[i].name);
     if (lib->n)
         fputs("</library>\n", fp);
     if (fflush(fp) || ferror(fp))
