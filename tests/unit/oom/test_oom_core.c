@@ -5,6 +5,7 @@
 #include "oom.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -366,6 +367,415 @@ static int op_owa(void *ctx)
     return rc;
 }
 
+
+/* ---- FAP animations ----------------------------------------------------------------------- */
+
+static int op_fap(void *ctx)
+{
+    (void)ctx;
+    fface_fap_anim *a = NULL, *b = NULL, *c = NULL;
+    int rc = fface_fap_anim_load(src("datasets/examples/smile.fap"), &a, &oom_err);
+    if (!rc)
+        rc = fface_fap_anim_resample(a, 10, &b, &oom_err);
+    FILE *fp = NULL;
+    if (!rc) {
+        oom_pause();
+        fp = tmpfile();
+        oom_resume();
+        assert_non_null(fp);
+        rc = fface_fap_anim_write_csv(b, fp, &oom_err);
+    }
+    if (!rc) {
+        rewind(fp);
+        rc = fface_fap_anim_read_csv(fp, "csv", "again", 10, &c, &oom_err);
+    }
+    if (fp)
+        fclose(fp);
+    if (!rc) {
+        fp = sink();
+        rc = fface_fap_anim_write(c, fp, &oom_err);
+        fclose(fp);
+    }
+    fface_fap_anim_free(c);
+    fface_fap_anim_free(b);
+    fface_fap_anim_free(a);
+    return rc;
+}
+
+static int op_fap_stream(void *ctx)
+{
+    (void)ctx;
+    fface_fap_reader *r;
+    int rc = fface_fap_reader_open(src("datasets/examples/nod-greta.fap"), &r, &oom_err);
+    if (rc)
+        return rc;
+    FILE *fp = sink();
+    fface_fap_writer *w = NULL;
+    const fface_fap_header *h = fface_fap_reader_header(r);
+    rc = fface_fap_writer_open(fp, h->name, h->fps, h->nframes, &w, &oom_err);
+    fface_fap_frame frame;
+    int got = 1;
+    while (!rc && (rc = fface_fap_reader_next(r, &frame, &got, &oom_err)) == FFACE_OK && got)
+        rc = fface_fap_writer_frame(w, &frame, &oom_err);
+    int wrc = fface_fap_writer_close(w, rc ? NULL : &oom_err);
+    if (!rc && w)
+        rc = wrc;
+    fclose(fp);
+    fface_fap_reader_close(r);
+    return rc;
+}
+
+/* ---- profiles ----------------------------------------------------------------------------- */
+
+static int profile(const char *name)
+{
+    fface_profile p;
+    int rc = fface_profile_load(name, &p, &oom_err);
+    if (rc)
+        return rc;
+    const fface_library *libs[] = {fx.lib};
+    fface_fuzzifier fz;
+    fface_simopts so;
+    rc = fface_profile_fuzzifier(&p, libs, 1, &fz, &oom_err);
+    if (!rc)
+        rc = fface_profile_simopts(&p, &fz, &so, &oom_err);
+    if (!rc)
+        rc = fface_profile_set(&p, "area-weight", "brows=2", &oom_err);
+    if (!rc)
+        rc = fface_profile_set(&p, "tie-order", "joy anger", &oom_err);
+    if (!rc)
+        rc = fface_profile_set(&p, "unused", "14 15 23-30", &oom_err);
+    FILE *fp = sink();
+    if (!rc)
+        rc = fface_profile_save(&p, fp, &oom_err);
+    fclose(fp);
+    return rc;
+}
+
+static int op_profile_default(void *ctx)
+{
+    (void)ctx;
+    return profile("default");
+}
+
+static int op_profile_greta(void *ctx)
+{
+    (void)ctx;
+    return profile("greta2007-java");
+}
+
+/* ---- judgments and fitting ---------------------------------------------------------------- */
+
+static const char pairs_csv[] = "# source: test pairs\n# citation: made up\na,b,similarity\n"
+                                "joy,anger,0.1\njoy,sadness,0.2\nanger,disgust,0.7\nfear,surprise,0.8\n"
+                                "sadness,fear,0.4\njoy,surprise,0.3\n";
+static const char confusion_csv[] = "shown,joy,anger,fear,n\njoy,8,1,1,10\nanger,1,7,2,10\nfear,0,3,7,10\n";
+
+static int op_judgments(void *ctx)
+{
+    (void)ctx;
+    fface_judgments j;
+    fface_judgments_init(&j);
+    fface_jopts o;
+    fface_jopts_default(&o);
+    const char *renames[] = {"happy=joy"}, *keep[] = {"joy", "anger", "fear"};
+    o.renames = renames;
+    o.n_renames = 1;
+    int rc = fface_judgments_parse(pairs_csv, strlen(pairs_csv), "pairs.csv", &o, &j, &oom_err);
+    o.symmetrise = FFACE_SYM_SHEPARD;
+    o.keep = keep;
+    o.n_keep = 3;
+    if (!rc)
+        rc = fface_judgments_parse(confusion_csv, strlen(confusion_csv), "confusion.csv", &o, &j, &oom_err);
+    if (!rc)
+        rc = fface_judgments_read(src("datasets/human/muros2021-controls-frontal.csv"), NULL, &j, &oom_err);
+    if (!rc)
+        rc = fface_judgments_check(&j, fx.lib, &oom_err);
+    fface_judgments_free(&j);
+    return rc;
+}
+
+struct fit {
+    fface_judgments j;
+};
+
+static int fit_setup(void *ctx)
+{
+    struct fit *f = ctx;
+    fface_judgments_init(&f->j);
+    int rc = fface_judgments_parse(pairs_csv, strlen(pairs_csv), "pairs.csv", NULL, &f->j, NULL);
+    if (!rc)
+        rc = fface_judgments_parse(pairs_csv, strlen(pairs_csv), "again.csv", NULL, &f->j, NULL);
+    return rc;
+}
+
+static void fit_teardown(void *ctx)
+{
+    struct fit *f = ctx;
+    fface_judgments_free(&f->j);
+}
+
+static int op_fit(void *ctx)
+{
+    struct fit *f = ctx;
+    fface_fitparams start, best;
+    fface_fitparams_default(&start, &fx.map);
+    fface_fitopts fo;
+    fface_fitopts_default(&fo);
+    fo.restarts = 1;
+    fo.max_iter = 5;
+    double pred[12];
+    fface_agreement agree[2];
+    double mean;
+    int rc = fface_fit_predict(&f->j, fx.lib, &fx.sim, &fx.fz, &fx.map, &start, pred, &oom_err);
+    if (!rc)
+        rc = fface_fit_agreement(&f->j, fx.lib, &fx.sim, &fx.fz, &fx.map, &start, agree, &mean, &oom_err);
+    if (!rc)
+        rc = fface_fit(&f->j, fx.lib, &fx.sim, &fx.fz, &fx.map, &start, &fo, &best, &oom_err);
+    if (!rc)
+        rc = fface_fit_cv_sources(&f->j, fx.lib, &fx.sim, &fx.fz, &fx.map, &start, &fo, agree, &oom_err);
+    fo.fit_areas = 0;
+    fo.fit_alpha = 0;
+    fo.max_iter = 2;
+    if (!rc)
+        rc = fface_fit_cv_pairs(&f->j, fx.lib, &fx.sim, &fx.fz, &fx.map, &start, &fo, agree, pred, &oom_err);
+    fface_fit_profile prof = {.name = "fitted", .description = "a test", .source = "pairs", .params = &best,
+                              .map = &fx.map};
+    FILE *fp = sink();
+    if (!rc)
+        rc = fface_fit_profile_write(fp, &prof, &oom_err);
+    fclose(fp);
+    return rc;
+}
+
+/* ---- stimuli and studies ------------------------------------------------------------------ */
+
+static int op_stimuli(void *ctx)
+{
+    (void)ctx;
+    fface_stimuli_spec *spec;
+    int rc = fface_stimuli_load(src("datasets/examples/stimuli-paper.xml"), &spec, &oom_err);
+    fface_stimuli_free(spec);
+    return rc;
+}
+
+static int op_study(void *ctx)
+{
+    (void)ctx;
+    fface_study *st;
+    int rc = fface_study_load(src("datasets/examples/study-paper.xml"), NULL, &st, &oom_err);
+    if (rc)
+        return rc;
+    fface_study_tally *t = fface_study_tally_alloc(st);
+    if (!t)
+        rc = FFACE_ENOMEM;
+    for (int i = 0; !rc && i < 3; i++) {
+        char rel[128];
+        snprintf(rel, sizeof rel, "datasets/examples/study-paper-scripted/P%d.csv", i);
+        fface_study_responses *r;
+        rc = fface_study_responses_load(st, src(rel), &r, &oom_err);
+        if (!rc)
+            fface_study_tally_add(t, r, SIZE_MAX);   /* 0 counted, 1 dropped: no failure */
+        fface_study_responses_free(r);
+    }
+    fface_study_tally_free(t);
+    fface_study_free(st);
+    return rc;
+}
+
+/* ---- action units over time and their analysis -------------------------------------------- */
+
+static char plain_csv[] = "frame,time,success,AU01,AU04,AU06,AU12,AU15\n"
+                                "0,0.0,1,0.0,0.0,0.1,0.2,0.0\n1,0.1,1,0.0,0.0,0.5,0.8,0.0\n"
+                                "2,0.2,1,0.0,0.0,0.6,0.9,0.0\n3,0.3,0,,,,,\n4,0.4,1,0.0,0.1,0.6,0.9,0.0\n"
+                                "5,0.5,1,0.0,0.0,0.6,0.8,0.1\n6,0.6,1,0.7,0.8,0.0,0.0,0.6\n"
+                                "7,0.7,1,0.7,0.8,0.0,0.0,0.6\n8,0.8,1,0.7,0.9,0.0,0.0,0.6\n";
+
+/* Frame t's face: the library's expression t / 3 (so episodes of 3 frames). */
+static int frame_face(size_t t, fface_expr *e, void *user, fface_error *err)
+{
+    (void)user;
+    (void)err;
+    const fface_expr *from = &fx.lib->expr[(t / 3) % fx.lib->n];
+    while (e->n)
+        fface_expr_remove(e, e->v[0].fap);
+    for (size_t i = 0; i < from->n; i++) {
+        int rc = fface_expr_set_crisp(e, from->v[i].fap, from->v[i].value);
+        if (rc)
+            return rc;
+    }
+    return FFACE_OK;
+}
+
+static int op_aucsv(void *ctx)
+{
+    (void)ctx;
+    oom_pause();
+    FILE *fp = fmemopen(plain_csv, strlen(plain_csv), "r");
+    oom_resume();
+    assert_non_null(fp);
+    fface_au_series *s;
+    fface_aucsv_opts o;
+    fface_aucsv_opts_default(&o);
+    int rc = fface_aucsv_read(fp, "plain.csv", &o, &s, &oom_err);
+    fclose(fp);
+    if (rc)
+        return rc;
+    fface_smooth_opts so;
+    fface_smooth_opts_default(&so);
+    so.window = 0.3;
+    rc = fface_analysis_smooth(s, &so, &oom_err);
+    so.kind = FFACE_SMOOTH_MEDIAN;
+    if (!rc)
+        rc = fface_analysis_smooth(s, &so, &oom_err);
+    double base[8];
+    if (!rc)
+        rc = fface_analysis_baseline(s, -INFINITY, INFINITY, base, &oom_err);
+    fp = sink();
+    if (!rc)
+        rc = fface_au_series_write_plain(s, fp, &oom_err);
+    fclose(fp);
+    fface_au_series_free(s);
+    return rc;
+}
+
+struct analysis {
+    fface_au_series *s;
+};
+
+static int analysis_setup(void *ctx)
+{
+    struct analysis *a = ctx;
+    FILE *fp = fmemopen(plain_csv, strlen(plain_csv), "r");
+    fface_error err;
+    fface_aucsv_opts o;
+    fface_aucsv_opts_default(&o);
+    int rc = fface_aucsv_read(fp, "plain.csv", &o, &a->s, &err);
+    fclose(fp);
+    if (rc)
+        print_error("%s:%ld: %s\n", err.file, err.line, err.message);
+    return rc;
+}
+
+static void analysis_teardown(void *ctx)
+{
+    struct analysis *a = ctx;
+    fface_au_series_free(a->s);
+}
+
+static int op_analysis(void *ctx)
+{
+    struct analysis *an = ctx;
+    fface_analysis_opts o;
+    fface_analysis_opts_default(&o);
+    o.nthreads = 1;
+    o.block = 4;
+    o.min_duration = 0.1;
+    static const char *const none[] = {"nothing", NULL};
+    o.no_episode = none;
+    fface_analysis *a = NULL;
+    int rc = fface_analysis_run(an->s, fx.lib, &fx.sim, &fx.map, &o, frame_face, NULL, &a, &oom_err);
+    fface_complex_opts co;
+    fface_complex_opts_default(&co);
+    if (!rc)
+        rc = fface_analysis_clues(a, fx.ctx, &fx.sim, &co, frame_face, NULL, &oom_err);
+    if (!rc && a->n_episodes) {
+        char line[512];
+        fface_analysis_describe(a, an->s, fx.ctx, &a->episode[0], line, sizeof line);
+        fface_expr e;
+        rc = fface_analysis_episode_expr(a, an->s, &a->episode[0], "episode", frame_face, NULL, &e, &oom_err);
+        if (!rc)
+            fface_expr_free(&e);
+    }
+    fface_fap_anim *anim = NULL;
+    if (!rc)
+        rc = fface_analysis_animation(an->s, "faces", frame_face, NULL, &anim, &oom_err);
+    fface_fap_anim_free(anim);
+    fface_analysis_free(a);
+    return rc;
+}
+
+/* ---- plots -------------------------------------------------------------------------------- */
+
+static char matrix_csv[] = ",joy,\"anger, hot\",fear\njoy,1,0.2,0.3\n\"anger, hot\",0.2,1,0.5\nfear,0.3,0.5,1\n";
+
+static int op_plot(void *ctx)
+{
+    (void)ctx;
+    fface_plot_opts po;
+    fface_plot_opts_default(&po);
+    FILE *fp = sink();
+    int rc = fface_plot_membership(fp, &po, &fx.lib->expr[0], &fx.lib->expr[1], NULL, 0, &fx.fz, &oom_err);
+    fface_plot_matrix *m = NULL;
+    if (!rc) {
+        oom_pause();
+        FILE *in = fmemopen(matrix_csv, strlen(matrix_csv), "r");
+        oom_resume();
+        rc = fface_plot_matrix_read_csv(in, "m.csv", &m, &oom_err);
+        fclose(in);
+    }
+    if (!rc)
+        rc = fface_plot_matrix_write_csv(fp, m, 3, &oom_err);
+    if (!rc) {
+        fface_plot_heatmap_data h = {.m = m->m, .row_labels = (const char *const *)m->row_labels,
+                                     .col_labels = (const char *const *)m->col_labels, .lo = 0, .hi = 1,
+                                     .value_label = "similarity"};
+        rc = fface_plot_heatmap(fp, &po, &h, &oom_err);
+    }
+    fface_plot_matrix_free(m);
+    double x[5] = {0, 1, 2, 3, 4}, y[5] = {0.1, 0.5, NAN, 0.7, 0.2};
+    fface_plot_series ser[2] = {{"one", 5, x, y}, {"two", 5, x, x}};
+    fface_plot_interval iv = {1, 2, "episode", 0};
+    if (!rc)
+        rc = fface_plot_timeline(fp, &po, ser, 1, &iv, 1, 0.5, &oom_err);
+    y[2] = 0.3;
+    if (!rc)
+        rc = fface_plot_curves(fp, &po, ser, 2, "x", "y", &oom_err);
+    fface_engine *e = NULL;
+    if (!rc) {
+        oom_pause();
+        rc = fface_engine_load(src("rules/sfr_fake.fll"), &e, &oom_err);
+        oom_resume();
+    }
+    if (!rc)
+        rc = fface_plot_rules(fp, &po, e, 0, &oom_err);
+    fface_engine_free(e);
+    fface_plot_area areas[2] = {{"brows", FFACE_PLOT_SOURCE_FELT, 0.5, -0.2}, {"cheeks", FFACE_PLOT_SOURCE_FAKE, NAN, NAN}};
+    if (!rc)
+        rc = fface_plot_areas(fp, &po, areas, 2, "anger", "joy", &oom_err);
+    fclose(fp);
+    return rc;
+}
+
+/* ---- Greta's libraries -------------------------------------------------------------------- */
+
+static const char greta_aus[] =
+    "<?xml version='1.0'?>\n<facelibrary>\n"
+    "<actiondeclaration name='AUa'><fap num='31' value='100'/><fap num='32' value='100'/></actiondeclaration>\n"
+    "<actiondeclaration name='AUb'><fap num='31' value='-60'/><fap num='59' value='75'/></actiondeclaration>\n"
+    "</facelibrary>\n";
+static const char greta_faces[] =
+    "<?xml version='1.0'?>\n<facelibrary>\n"
+    "<expression class='faceexp' instance='mix'><action name='AUa' intensity='0.5'/><action name='AUb'/></expression>\n"
+    "<expression class='faceexp' instance='sides'><action name='AUa' side='LEFT'/>"
+    "<action name='AUzz' intensity='0.3' side='RIGHT'/></expression>\n"
+    "</facelibrary>\n";
+static char greta_aus_path[256], greta_faces_path[256];
+
+static int op_greta(void *ctx)
+{
+    (void)ctx;
+    fface_warnings w;
+    fface_warnings_init(&w);
+    fface_greta_sources gs = {.faces = greta_faces_path, .aus = greta_aus_path, .fallback_faces = greta_faces_path,
+                              .fallback_aus = greta_aus_path, .warnings = &w};
+    fface_library *lib;
+    int rc = fface_greta_import(&gs, &lib, &oom_err);
+    fface_library_free(lib);
+    fface_warnings_free(&w);
+    return rc;
+}
+
 #define CASE(fn) {#fn, NULL, op_##fn, NULL}
 
 static void test_library(void **state)
@@ -403,6 +813,31 @@ static void test_rules(void **state)
         oom_run(&cases[i], NULL);
 }
 
+
+static void test_files(void **state)
+{
+    (void)state;
+    static const oom_case cases[] = {CASE(fap), CASE(fap_stream), CASE(profile_default), CASE(profile_greta),
+                                     CASE(judgments), CASE(stimuli), CASE(study), CASE(aucsv), CASE(plot),
+                                     CASE(greta)};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
+        oom_run(&cases[i], NULL);
+}
+
+static void test_fit(void **state)
+{
+    (void)state;
+    struct fit f;
+    oom_run(&(oom_case){"fit", fit_setup, op_fit, fit_teardown}, &f);
+}
+
+static void test_analysis(void **state)
+{
+    (void)state;
+    struct analysis a;
+    oom_run(&(oom_case){"analysis", analysis_setup, op_analysis, analysis_teardown}, &a);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -416,6 +851,8 @@ static int setup(void **state)
     fface_library_fuzzify(fx.lib, &fx.fz);
     fface_simopts_default(&fx.sim);
     fx.sim.fuzzifier = &fx.fz;
+    fface_test_tmpfile(greta_aus, strlen(greta_aus), greta_aus_path, sizeof greta_aus_path);
+    fface_test_tmpfile(greta_faces, strlen(greta_faces), greta_faces_path, sizeof greta_faces_path);
     return 0;
 }
 
@@ -425,6 +862,8 @@ static int teardown(void **state)
     fface_complex_free(fx.ctx);
     fface_aulib_free(fx.aus);
     fface_library_free(fx.lib);
+    unlink(greta_aus_path);
+    unlink(greta_faces_path);
     return 0;
 }
 
@@ -435,6 +874,9 @@ int main(void)
         cmocka_unit_test(test_similarity),
         cmocka_unit_test(test_complex),
         cmocka_unit_test(test_rules),
+        cmocka_unit_test(test_files),
+        cmocka_unit_test(test_fit),
+        cmocka_unit_test(test_analysis),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
