@@ -8,51 +8,75 @@
 #include <jansson.h>
 #include <stdlib.h>
 
-static json_t *vec(const double *v, size_t n)
+/* Every builder below sets *bad when one of jansson's allocations failed (a value or a container
+ * it could not make, an append or a set it refused), so that the document is dropped rather than
+ * handed over with pieces missing. */
+static json_t *ok(json_t *v, int *bad)
 {
-    json_t *a = json_array();
+    if (!v)
+        *bad = 1;
+    return v;
+}
+
+/* Append v (NULL: not made) to array a; a fails too when a is NULL (v is freed then). */
+static void append(json_t *a, json_t *v, int *bad)
+{
+    if (json_array_append_new(a, v))
+        *bad = 1;
+}
+
+static void set(json_t *o, const char *key, json_t *v, int *bad)
+{
+    if (json_object_set_new(o, key, v))
+        *bad = 1;
+}
+
+static json_t *vec(const double *v, size_t n, int *bad)
+{
+    json_t *a = ok(json_array(), bad);
     for (size_t i = 0; i < n; i++)
-        json_array_append_new(a, json_real(v[i]));
+        append(a, json_real(v[i]), bad);
     return a;
 }
 
-static json_t *points_json(const fface_mesh *f)
+static json_t *points_json(const fface_mesh *f, int *bad)
 {
-    json_t *a = json_array();
+    json_t *a = ok(json_array(), bad);
     for (size_t i = 0; i < f->npts; i++)
-        json_array_append_new(a, json_pack("{s:s, s:o, s:b}", "id", f->pts[i].id, "p", vec(f->pts[i].p, 3), "head",
-                                           f->pts[i].head));
+        append(a, json_pack("{s:s, s:o, s:b}", "id", f->pts[i].id, "p", vec(f->pts[i].p, 3, bad), "head",
+                            f->pts[i].head), bad);
     return a;
 }
 
 /* Per FAP number (index 0..68; null for the FAPs the model does not render). */
-static json_t *faps_json(const fface_mesh *f)
+static json_t *faps_json(const fface_mesh *f, int *bad)
 {
-    json_t *a = json_array();
+    json_t *a = ok(json_array(), bad);
     for (int k = 0; k <= FFACE_NFAPS; k++) {
         const rf_fap *fp = &f->fap[k];
         if (!fp->present) {
-            json_array_append_new(a, json_null());
+            append(a, json_null(), bad);
             continue;
         }
-        json_t *terms = json_array();
+        json_t *terms = ok(json_array(), bad);
         for (size_t t = fp->first; t < fp->first + fp->n; t++)
-            json_array_append_new(terms, json_pack("[i, f]", f->terms[t].point, f->terms[t].weight));
-        json_array_append_new(a, json_pack("{s:i, s:f, s:f, s:o, s:f, s:o}", "point", fp->point, "lo", fp->lo, "hi", fp->hi,
-                                           "dir", vec(fp->dir, 3), "unit", fp->unit, "terms", terms));
+            append(terms, json_pack("[i, f]", f->terms[t].point, f->terms[t].weight), bad);
+        append(a, json_pack("{s:i, s:f, s:f, s:o, s:f, s:o}", "point", fp->point, "lo", fp->lo, "hi", fp->hi, "dir",
+                            vec(fp->dir, 3, bad), "unit", fp->unit, "terms", terms), bad);
     }
     return a;
 }
 
-static json_t *eyes_json(const fface_mesh *f)
+static json_t *eyes_json(const fface_mesh *f, int *bad)
 {
-    json_t *a = json_array();
+    json_t *a = ok(json_array(), bad);
     for (int s = 0; s < 2; s++) {
         const rf_eye *e = &f->eye[s];
-        json_array_append_new(a, !e->present ? json_null()
-                                             : json_pack("{s:i, s:f, s:f, s:f, s:i, s:i, s:i}", "pupil", e->pupil, "depth",
-                                                         e->depth, "iris", e->iris, "pupil_r", e->pupil_r, "yaw", e->yaw,
-                                                         "pitch", e->pitch, "dilate", e->dilate));
+        append(a, !e->present ? json_null()
+                              : json_pack("{s:i, s:f, s:f, s:f, s:i, s:i, s:i}", "pupil", e->pupil, "depth", e->depth,
+                                          "iris", e->iris, "pupil_r", e->pupil_r, "yaw", e->yaw, "pitch", e->pitch,
+                                          "dilate", e->dilate),
+               bad);
     }
     return a;
 }
@@ -62,33 +86,43 @@ static const char *kind_name(rf_shape_kind k)
     return k == RF_REGION ? "region" : k == RF_LINE ? "line" : "iris";
 }
 
-static json_t *shape_json(const rf_shape *sh)
+static json_t *shape_json(const rf_shape *sh, int *bad)
 {
-    json_t *pts = json_array(), *corner = json_array();
+    json_t *pts = ok(json_array(), bad), *corner = ok(json_array(), bad);
     for (size_t i = 0; i < sh->n; i++) {
-        json_array_append_new(pts, json_integer(sh->pts[i]));
-        json_array_append_new(corner, json_integer(sh->corner[i]));
+        append(pts, json_integer(sh->pts[i]), bad);
+        append(corner, json_integer(sh->corner[i]), bad);
     }
-    json_t *o = json_pack("{s:s, s:s, s:o, s:o, s:f, s:i, s:i, s:i, s:f}", "kind", kind_name(sh->kind), "name", sh->name,
-                          "pts", pts, "corner", corner, "width", sh->width, "clip", sh->clip, "eye", sh->eye, "appear",
-                          sh->appear, "full", sh->full);
-    json_object_set_new(o, "fill", sh->has_fill || sh->kind == RF_IRIS ? vec(sh->fill, 4) : json_null());
-    json_object_set_new(o, "stroke", sh->has_stroke ? vec(sh->stroke, 4) : json_null());
+    json_t *o = ok(json_pack("{s:s, s:s, s:o, s:o, s:f, s:i, s:i, s:i, s:f}", "kind", kind_name(sh->kind), "name",
+                             sh->name, "pts", pts, "corner", corner, "width", sh->width, "clip", sh->clip, "eye", sh->eye,
+                             "appear", sh->appear, "full", sh->full),
+                   bad);
+    set(o, "fill", sh->has_fill || sh->kind == RF_IRIS ? vec(sh->fill, 4, bad) : json_null(), bad);
+    set(o, "stroke", sh->has_stroke ? vec(sh->stroke, 4, bad) : json_null(), bad);
     if (sh->kind == RF_IRIS)
-        json_object_set_new(o, "pupil", vec(sh->pupil, 4));
+        set(o, "pupil", vec(sh->pupil, 4, bad), bad);
     return o;
 }
 
+/* The whole rig, or NULL when an allocation failed. */
 static json_t *rig_json(const fface_mesh *f)
 {
-    json_t *shapes = json_array(), *above = json_array();
+    int bad = 0;
+    json_t *shapes = ok(json_array(), &bad), *above = ok(json_array(), &bad);
     for (size_t i = 0; i < f->nshapes; i++)
-        json_array_append_new(shapes, shape_json(&f->shapes[i]));
+        append(shapes, shape_json(&f->shapes[i], &bad), &bad);
     for (size_t i = 0; i < f->nabove; i++)
-        json_array_append_new(above, json_pack("[i, i]", f->above[i].upper, f->above[i].lower));
-    return json_pack("{s:s, s:o, s:o, s:f, s:f, s:o, s:o, s:o, s:o, s:o}", "name", f->name, "view", vec(f->view, 4),
-                     "pivot", vec(f->pivot, 3), "au", f->fapu.au, "irisd", f->fapu.irisd, "points", points_json(f),
-                     "faps", faps_json(f), "eyes", eyes_json(f), "above", above, "shapes", shapes);
+        append(above, json_pack("[i, i]", f->above[i].upper, f->above[i].lower), &bad);
+    json_t *root = ok(json_pack("{s:s, s:o, s:o, s:f, s:f, s:o, s:o, s:o, s:o, s:o}", "name", f->name, "view",
+                                vec(f->view, 4, &bad), "pivot", vec(f->pivot, 3, &bad), "au", f->fapu.au, "irisd",
+                                f->fapu.irisd, "points", points_json(f, &bad), "faps", faps_json(f, &bad), "eyes",
+                                eyes_json(f, &bad), "above", above, "shapes", shapes),
+                      &bad);
+    if (bad) {
+        json_decref(root);
+        return NULL;
+    }
+    return root;
 }
 
 int fface_render_rig_json(const fface_mesh *face, char **json, fface_error *err)

@@ -9,6 +9,10 @@
 #include <string.h>
 #include <unistd.h>
 
+#include <libxml/globals.h>
+#include <libxml/xmlerror.h>
+#include <libxml/xmlmemory.h>
+
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_filter.h>
 #include <gsl/gsl_matrix.h>
@@ -23,7 +27,9 @@ static atomic_int armed;       /* counting (and failing) allocations */
 static atomic_long counter;    /* allocations of this attempt */
 static atomic_long fail_at;    /* the one that fails (1-based) */
 static atomic_int injected;    /* it has happened */
-static long trace_at = -1;     /* OOM_TRACE=N: print the stack of the failing allocation at N */
+static atomic_int libs_armed;  /* the case's libs: libxml2's and the other libraries' allocations too */
+static long trace_at = -1;
+#define OOM_EXHAUSTIVE 2000     /* OOM_TRACE=N: print the stack of the failing allocation at N */
 
 /* Count one allocation; 1 when it is the one to fail. */
 static int should_fail(void)
@@ -72,6 +78,35 @@ char *__wrap_strdup(const char *s)
     return should_fail() ? NULL : __real_strdup(s);
 }
 
+/* libxml2's allocator (xmlMemSetup) and the others of oom_lib_malloc: glibc's underneath, so that
+ * memory they allocated before the setup is freed alike. */
+static int lib_should_fail(void)
+{
+    return atomic_load(&libs_armed) && should_fail();
+}
+
+void *oom_lib_malloc(size_t n)
+{
+    return lib_should_fail() ? NULL : __real_malloc(n);
+}
+
+static void *oom_lib_realloc(void *p, size_t n)
+{
+    return lib_should_fail() ? NULL : __real_realloc(p, n);
+}
+
+static char *oom_lib_strdup(const char *s)
+{
+    return lib_should_fail() ? NULL : __real_strdup(s);
+}
+
+/* libxml2's generic error messages ("Memory allocation failed ...") are not printed. */
+static void quiet(void *ctx, const char *fmt, ...)
+{
+    (void)ctx;
+    (void)fmt;
+}
+
 /* GSL's allocators report through gsl_error (the tests turn its handler off) and return NULL. */
 #define OOM_GSL_WRAP(type, name, params, args) \
     type *__real_##name params; \
@@ -116,24 +151,31 @@ long oom_run(const oom_case *c, void *ctx)
     if (!init) {
         init = 1;
         gsl_set_error_handler_off();
+        xmlMemSetup(free, oom_lib_malloc, oom_lib_realloc, oom_lib_strdup);
+        xmlSetGenericErrorFunc(NULL, quiet);
         const char *t = getenv("OOM_TRACE");
         trace_at = t && *t ? atol(t) : -1;
         void *warm[1];
         backtrace(warm, 1);   /* loads what backtrace needs before any allocation fails */
     }
-    const char *v = getenv("OOM_VERBOSE");
+    const char *v = getenv("OOM_VERBOSE"), *all_libs = getenv("OOM_LIBS");
+    int libs = c->libs || (all_libs && *all_libs && strcmp(all_libs, "0") != 0);
     int verbose = v && *v && strcmp(v, "0") != 0;
     long ignored = 0;
-    for (long n = 1; n < 10000000; n++) {
+    /* Every N up to OOM_EXHAUSTIVE, then about a thousand N per further thousand allocations (an
+     * operation of many thousands, a JSON document of the face model, would take N^2). */
+    for (long n = 1; n < 10000000; n += n < OOM_EXHAUSTIVE ? 1 : n / 1000) {
         if (c->setup && c->setup(ctx) != FFACE_OK)
             fail_msg("%s: setup failed", c->name);
         fface_error_clear(&oom_err);
         atomic_store(&counter, 0);
         atomic_store(&injected, 0);
         atomic_store(&fail_at, n);
+        atomic_store(&libs_armed, libs);
         atomic_store(&armed, 1);
         int rc = c->op(ctx);
         atomic_store(&armed, 0);
+        atomic_store(&libs_armed, 0);
         long made = atomic_load(&counter);
         int inj = atomic_load(&injected);
         fface_error e = oom_err;

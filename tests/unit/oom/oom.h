@@ -27,12 +27,16 @@ typedef struct oom_case {
     int (*setup)(void *ctx);
     int (*op)(void *ctx);
     void (*teardown)(void *ctx);
+    int libs;   /* 1: the allocations of libxml2 (xmlMemSetup) and of the libraries a test hands
+                   oom_lib_malloc (jansson's json_set_alloc_funcs) count and fail too */
 } oom_case;
 
-/* Run c with allocation N = 1, 2, ... failing, until one attempt made fewer than N allocations
- * (it must then have returned FFACE_OK). Returns the number of allocations of the full run.
+/* Run c with allocation N = 1, 2, ... failing (every N up to 2000, then steps of N / 1000), until
+ * one attempt made fewer than N allocations (it must then have returned FFACE_OK). Returns the number of allocations of the full run.
  * OOM_VERBOSE=1 in the environment prints each case's count and the N at which a failed
- * allocation still gave FFACE_OK (a fallback, or an error ignored: worth a look). */
+ * allocation still gave FFACE_OK (a fallback, or an error ignored: worth a look); OOM_TRACE=N prints
+ * the stack of allocation N of each case (addr2line -e PROGRAM turns the offsets into lines);
+ * OOM_LIBS=1 sets libs in every case. */
 long oom_run(const oom_case *c, void *ctx);
 
 /* Within an operation: 1 while an injected failure has happened in this attempt. */
@@ -41,6 +45,10 @@ int oom_injected(void);
 /* Pause and resume the injection inside op (allocations in between neither count nor fail). */
 void oom_pause(void);
 void oom_resume(void);
+
+/* Allocators for the libraries a test hands them (json_set_alloc_funcs(oom_lib_malloc, free)):
+ * they count and fail only in a case with libs set. */
+void *oom_lib_malloc(size_t n);
 
 /* A pointer result as a status: FFACE_OK or FFACE_ENOMEM. */
 #define OOM_NONNULL(p) ((p) ? FFACE_OK : FFACE_ENOMEM)

@@ -776,7 +776,7 @@ static int op_greta(void *ctx)
     return rc;
 }
 
-#define CASE(fn) {#fn, NULL, op_##fn, NULL}
+#define CASE(fn) {#fn, NULL, op_##fn, NULL, 0}
 
 static void test_library(void **state)
 {
@@ -794,7 +794,7 @@ static void test_similarity(void **state)
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         oom_run(&cases[i], NULL);
     struct cluster c;
-    oom_run(&(oom_case){"cluster", cluster_setup, op_cluster, cluster_teardown}, &c);
+    oom_run(&(oom_case){"cluster", cluster_setup, op_cluster, cluster_teardown, 0}, &c);
 }
 
 static void test_complex(void **state)
@@ -828,14 +828,14 @@ static void test_fit(void **state)
 {
     (void)state;
     struct fit f;
-    oom_run(&(oom_case){"fit", fit_setup, op_fit, fit_teardown}, &f);
+    oom_run(&(oom_case){"fit", fit_setup, op_fit, fit_teardown, 0}, &f);
 }
 
 static void test_analysis(void **state)
 {
     (void)state;
     struct analysis a;
-    oom_run(&(oom_case){"analysis", analysis_setup, op_analysis, analysis_teardown}, &a);
+    oom_run(&(oom_case){"analysis", analysis_setup, op_analysis, analysis_teardown, 0}, &a);
 }
 
 static int setup(void **state)
