@@ -87,7 +87,7 @@ typedef struct fface_plot_heatmap_data {
 /* Heatmap with row and column labels and a colour bar; cell values printed in the cells when the
  * matrix has at most 20 rows and columns. Errors: FFACE_EINVAL (empty matrix, a NULL label,
  * lo >= hi, an order of the wrong size or not a permutation, a non-finite value, a tree whose
- * cluster numbers are out of range), FFACE_EIO. */
+ * cluster numbers are out of range), FFACE_ENOMEM, FFACE_EIO. */
 FFACE_API int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const fface_plot_heatmap_data *h,
                        fface_error *err);
 

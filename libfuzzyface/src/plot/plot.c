@@ -396,13 +396,16 @@ static void put_tics(FILE *fp, const char *axis, const char *const *labels, cons
 }
 
 /* gsl_permutation_valid would report through GSL's error handler, which is the program's, not
- * ours: check by hand that every index appears once. NULL (the given order) is fine. */
+ * ours: check by hand that every index appears once. NULL (the given order) is fine. 1 when it is
+ * a permutation, 0 when not, -1 when out of memory. */
 static int is_permutation(const gsl_permutation *p)
 {
     if (!p)
         return 1;
     unsigned char *seen = calloc(p->size ? p->size : 1, 1);
-    int ok = seen != NULL;
+    if (!seen)
+        return -1;
+    int ok = 1;
     for (size_t i = 0; ok && i < p->size; i++) {
         ok = p->data[i] < p->size && !seen[p->data[i]];
         if (ok)
@@ -434,7 +437,10 @@ static int check_heatmap(const fface_plot_heatmap_data *h, fface_error *err)
     if ((h->rows && h->rows->size != m->size1) || (h->cols && h->cols->size != m->size2))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "order sizes do not match the %zu x %zu matrix",
                                m->size1, m->size2);
-    if (!is_permutation(h->rows) || !is_permutation(h->cols))
+    int rows = is_permutation(h->rows), cols = rows < 0 ? rows : is_permutation(h->cols);
+    if (rows < 0 || cols < 0)
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory");
+    if (!rows || !cols)
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "a display order is not a permutation");
     if (!tree_valid(h->row_tree, m->size1))
         return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0, "the row tree names clusters that do not exist");
@@ -457,14 +463,14 @@ static size_t longest_label(const char *const *labels, size_t n)
 }
 
 /* The dendrogram as line segments: each merge joins its two clusters (at their heights and at
- * the mean display row of their leaves) with a bracket at the merge height. Returns the largest
- * height, or NaN (nothing written) when a height is not finite. */
-static double put_tree_block(FILE *fp, const fface_cluster_merge *t, const gsl_permutation *rows, size_t n)
+ * the mean display row of their leaves) with a bracket at the merge height. *out gets the largest
+ * height, or NaN (nothing written) when a height is not finite. 0, or -1 when out of memory. */
+static int put_tree_block(FILE *fp, const fface_cluster_merge *t, const gsl_permutation *rows, size_t n, double *out)
 {
     double *y = malloc((2 * n) * sizeof *y), *hgt = malloc((2 * n) * sizeof *hgt), top = 0;
     if (!y || !hgt) {
         BASE_FREE(y, hgt);
-        return NAN;
+        return -1;
     }
     for (size_t i = 0; i < n; i++) {
         y[perm_at(rows, i)] = (double)i;
@@ -485,7 +491,8 @@ static double put_tree_block(FILE *fp, const fface_cluster_merge *t, const gsl_p
         fputs("EOD\n", fp);
     }
     BASE_FREE(y, hgt);
-    return top;
+    *out = top;
+    return 0;
 }
 
 /* Pixel geometry of a heatmap: cells of 48 px, room for the labels (about 7 px per character;
@@ -572,7 +579,9 @@ int fface_plot_heatmap(FILE *fp, const fface_plot_opts *opts, const fface_plot_h
             fprintf(fp, NUM "%s", gsl_matrix_get(hd->m, perm_at(hd->rows, i), perm_at(hd->cols, j)),
                     j + 1 < nc ? " " : "\n");
     fputs("EOD\n", fp);
-    double top = tree ? put_tree_block(fp, hd->row_tree, hd->rows, nr) : NAN;
+    double top = NAN;
+    if (tree && put_tree_block(fp, hd->row_tree, hd->rows, nr, &top))
+        return fface_error_set(err, FFACE_ENOMEM, NULL, 0, 0, "out of memory (the script is incomplete)");
     fputs("set multiplot title ", fp);
     fface_plot_put_quoted(fp, opts && opts->title ? opts->title : "Heatmap (clustered, average linkage)");
     fputs(" font ',12'\n", fp);

@@ -776,6 +776,157 @@ static int op_greta(void *ctx)
     return rc;
 }
 
+
+/* ---- rule bases of every kind --------------------------------------------------------------- */
+
+static const char engine_fll[] =
+    "InputVariable: x\n  range: -10 10\n"
+    "  term: tri Triangle 0 1 3\n  term: trap Trapezoid 0 1 2 4 0.8\n  term: rect Rectangle 1 2\n"
+    "  term: ramp Ramp 4 2\n  term: gauss Gaussian 1 0.5\n  term: bell Bell 0 2 1.5\n  term: sig Sigmoid 0 2\n"
+    "  term: disc Discrete 0 0 1 1 3 0.5\n  term: s SShape 0 2\n  term: z ZShape 0 2\n"
+    "  term: pi PiShape 0 1 2 3\n  term: con Concave 1 2\n  term: cos Cosine 0 2\n  term: spike Spike 0 1\n"
+    "  term: gp GaussianProduct 0 1 1 1\n  term: sd SigmoidDifference 0 10 10 2\n"
+    "  term: sp SigmoidProduct 0 10 -10 2\n"
+    "InputVariable: y\n  range: 0 1\n  term: low Ramp 1 0\n  term: high Ramp 0 1\n  term: unused Triangle 0 0.5 1\n"
+    "OutputVariable: o\n  range: 0 4\n  aggregation: Maximum\n  defuzzifier: Centroid 100\n  default: 0\n"
+    "  term: a Triangle 0 1 2\n  term: b Discrete 1 0 2 1 3 0\n  term: c Trapezoid 2 3 3.5 4\n"
+    "OutputVariable: m\n  range: 0 4\n  aggregation: Maximum\n  defuzzifier: MeanOfMaximum 50\n"
+    "  term: a Triangle 0 1 2\n  term: c Trapezoid 2 3 3.5 4\n"
+    "OutputVariable: never\n  range: 0 1\n  defuzzifier: Centroid 10\n  aggregation: Maximum\n  term: t Triangle 0 0.5 1\n"
+    "RuleBlock: one\n  conjunction: Minimum\n  disjunction: Maximum\n  implication: Minimum\n"
+    "  activation: General\n"
+    "  rule: if x is tri and y is high then o is a\n"
+    "  rule: if x is disc or y is low then o is b with 0.5\n"
+    "  rule: if x is not gauss then o is c and m is a\n"
+    "RuleBlock: two\n  implication: Minimum\n  activation: Highest 2\n"
+    "  rule: if x is very sig then m is c\n  rule: if y is somewhat high then m is a\n";
+
+static void lint_fn(void *ctx, const fface_lint_issue *issue)
+{
+    (void)issue;
+    ++*(size_t *)ctx;
+}
+
+static int op_engine_kinds(void *ctx)
+{
+    (void)ctx;
+    fface_engine *e;
+    int rc = fface_engine_parse(engine_fll, strlen(engine_fll), NULL, &e, &oom_err);
+    if (rc)
+        return rc;
+    fface_engine_workspace *ws = fface_engine_workspace_alloc(e);
+    if (!ws)
+        rc = FFACE_ENOMEM;
+    double in[2] = {1.5, 0.7}, out[3];
+    if (!rc)
+        rc = fface_engine_eval(e, in, out, ws, &oom_err);
+    size_t issues = 0;
+    if (!rc)
+        fface_engine_lint(e, lint_fn, &issues);
+    FILE *fp = sink(), *data = NULL;
+    if (!rc)
+        rc = fface_engine_write_fll(e, fp);
+    if (!rc) {
+        static char rows[] = "x y\n# a comment\n1.5 0.7\n\n-2 0.1\n3 0.9\n";
+        oom_pause();
+        data = fmemopen(rows, strlen(rows), "r");
+        oom_resume();
+        size_t n;
+        rc = fface_engine_eval_fld(e, data, "data.fld", fp, 3, ws, &n, &oom_err);
+        fclose(data);
+    }
+    fclose(fp);
+    fface_engine_workspace_free(ws);
+    fface_engine_free(e);
+    return rc;
+}
+
+/* ---- a file larger than the first read buffer (64 KiB) -------------------------------------- */
+
+static char big_path[256];
+
+static int op_big_file(void *ctx)
+{
+    (void)ctx;
+    fface_judgments j;
+    fface_judgments_init(&j);
+    int rc = fface_judgments_read(big_path, NULL, &j, &oom_err);
+    fface_judgments_free(&j);
+    return rc;
+}
+
+/* ---- a complex context built with every option ---------------------------------------------- */
+
+static int op_complex_config(void *ctx)
+{
+    (void)ctx;
+    static const char *const basic[] = {"anger", "disgust", "fear", "joy", "sadness", "surprise", "neutral", NULL};
+    static const char *const from[] = {"anger", "disgust", "fear", "joy", "sadness", "surprise", "neutral"};
+    static const char *const wta[] = {"joy", "anger", "disgust", "fear", "sadness", "surprise", "neutral", NULL};
+    fface_complex_config cfg;
+    fface_complex_config_default(&cfg);
+    cfg.basic = basic;
+    cfg.basic_from = from;
+    cfg.basic_library = fx.lib;
+    cfg.wta_order = wta;
+    cfg.provenance = "--measure resemblance";
+    cfg.aggregation = FFACE_SFR_NOT_SHOWN_TIES;
+    cfg.fuzzifier = &fx.fz;
+    cfg.sim = &fx.sim;
+    cfg.felt_rules = src("rules/sfr_felt.fll");
+    cfg.compose_rules = src("rules/compose_greta2007.fll");
+    fface_complex *c;
+    int rc = fface_complex_load(fx.lib, &cfg, &c, &oom_err);
+    if (rc)
+        return rc;
+    fface_complex_workspace *ws = fface_complex_workspace_alloc(c);
+    fface_complex_result *res = fface_complex_result_alloc();
+    if (!ws || !res)
+        rc = FFACE_ENOMEM;
+    fface_complex_opts o;
+    fface_complex_opts_default(&o);
+    o.winner_take_all = 1;
+    o.threshold = 0.3;
+    fface_complex_profile pa, pb;
+    const fface_expr *joy = fface_library_find(fx.lib, "joy"), *sad = fface_library_find(fx.lib, "sadness");
+    if (!rc)
+        rc = fface_complex_profile_compute(c, joy, &o, ws, &pa, &oom_err);
+    if (!rc)
+        rc = fface_complex_profile_compute(c, sad, &o, ws, &pb, &oom_err);
+    if (!rc)
+        rc = fface_complex_masked_profiles(c, sad, &pb, joy, &pa, &o, ws, res, &oom_err);
+    FILE *fp = sink();
+    if (!rc)
+        rc = fface_complex_explain(c, res, fp);
+    fclose(fp);
+    fface_complex_result_free(res);
+    fface_complex_workspace_free(ws);
+    fface_complex_free(c);
+    return rc;
+}
+
+/* ---- a clustered heatmap -------------------------------------------------------------------- */
+
+static int op_heatmap_tree(void *ctx)
+{
+    struct cluster *c = ctx;
+    fface_cluster_merge tree[8];
+    int rc = fface_similarity_order(c->m, 1, c->rows, c->cols, tree, &oom_err);
+    static const char *const labels[9] = {"a", "b", "c", "d", "e", "f", "g", "h", "i"};
+    fface_plot_heatmap_data h = {.m = c->m, .row_labels = labels, .col_labels = labels, .rows = c->rows,
+                                 .cols = c->cols, .row_tree = tree, .lo = 0, .hi = 1};
+    fface_plot_opts po;
+    fface_plot_opts_default(&po);
+    po.terminal = FFACE_PLOT_TERM_SVG;
+    po.output = "heat.svg";
+    po.title = "clusters";
+    FILE *fp = sink();
+    if (!rc)
+        rc = fface_plot_heatmap(fp, &po, &h, &oom_err);
+    fclose(fp);
+    return rc;
+}
+
 #define CASE(fn) {#fn, NULL, op_##fn, NULL, 0}
 
 static void test_library(void **state)
@@ -795,12 +946,13 @@ static void test_similarity(void **state)
         oom_run(&cases[i], NULL);
     struct cluster c;
     oom_run(&(oom_case){"cluster", cluster_setup, op_cluster, cluster_teardown, 0}, &c);
+    oom_run(&(oom_case){"heatmap_tree", cluster_setup, op_heatmap_tree, cluster_teardown, 0}, &c);
 }
 
 static void test_complex(void **state)
 {
     (void)state;
-    static const oom_case cases[] = {CASE(complex_load), CASE(complex_ops)};
+    static const oom_case cases[] = {CASE(complex_load), CASE(complex_ops), CASE(complex_config)};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         oom_run(&cases[i], NULL);
 }
@@ -808,7 +960,7 @@ static void test_complex(void **state)
 static void test_rules(void **state)
 {
     (void)state;
-    static const oom_case cases[] = {CASE(engine_compose), CASE(engine_sfr), CASE(owa)};
+    static const oom_case cases[] = {CASE(engine_compose), CASE(engine_sfr), CASE(engine_kinds), CASE(owa)};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         oom_run(&cases[i], NULL);
 }
@@ -819,7 +971,7 @@ static void test_files(void **state)
     (void)state;
     static const oom_case cases[] = {CASE(fap), CASE(fap_stream), CASE(profile_default), CASE(profile_greta),
                                      CASE(judgments), CASE(stimuli), CASE(study), CASE(aucsv), CASE(plot),
-                                     CASE(greta)};
+                                     CASE(greta), CASE(big_file)};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         oom_run(&cases[i], NULL);
 }
@@ -853,6 +1005,19 @@ static int setup(void **state)
     fx.sim.fuzzifier = &fx.fz;
     fface_test_tmpfile(greta_aus, strlen(greta_aus), greta_aus_path, sizeof greta_aus_path);
     fface_test_tmpfile(greta_faces, strlen(greta_faces), greta_faces_path, sizeof greta_faces_path);
+    /* 100 KiB of comments before a few pairs */
+    size_t big = 100 << 10, used = 0;
+    char *text = malloc(big + sizeof pairs_csv);
+    assert_non_null(text);
+    while (used + 80 < big) {
+        memset(text + used, ' ', 79);
+        text[used] = '#';
+        text[used + 79] = '\n';
+        used += 80;
+    }
+    memcpy(text + used, pairs_csv, sizeof pairs_csv);
+    fface_test_tmpfile(text, strlen(text), big_path, sizeof big_path);
+    free(text);
     return 0;
 }
 
@@ -864,6 +1029,7 @@ static int teardown(void **state)
     fface_library_free(fx.lib);
     unlink(greta_aus_path);
     unlink(greta_faces_path);
+    unlink(big_path);
     return 0;
 }
 
