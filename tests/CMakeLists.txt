@@ -98,6 +98,9 @@ foreach(part ${FFACE_PARTS})
   endif()
   add_test(NAME unit.test_oom_${part} COMMAND test_oom_${part})
   fface_test_props(unit.test_oom_${part} unit)
+  # what libxml2 itself leaks when its own allocations fail (unit/oom/lsan.supp says which)
+  set_property(TEST unit.test_oom_${part} APPEND PROPERTY ENVIRONMENT
+               "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/unit/oom/lsan.supp")
 endforeach()
 
 # The shared library exports exactly what the public headers declare.

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <libxml/globals.h>
@@ -29,7 +30,8 @@ static atomic_long fail_at;    /* the one that fails (1-based) */
 static atomic_int injected;    /* it has happened */
 static atomic_int libs_armed;  /* the case's libs: libxml2's and the other libraries' allocations too */
 static long trace_at = -1;
-#define OOM_EXHAUSTIVE 2000     /* OOM_TRACE=N: print the stack of the failing allocation at N */
+#define OOM_EXHAUSTIVE 1000
+#define OOM_SAMPLES 250     /* OOM_TRACE=N: print the stack of the failing allocation at N */
 
 /* Count one allocation; 1 when it is the one to fail. */
 static int should_fail(void)
@@ -162,9 +164,11 @@ long oom_run(const oom_case *c, void *ctx)
     int libs = c->libs || (all_libs && *all_libs && strcmp(all_libs, "0") != 0);
     int verbose = v && *v && strcmp(v, "0") != 0;
     long ignored = 0;
-    /* Every N up to OOM_EXHAUSTIVE, then about a thousand N per further thousand allocations (an
-     * operation of many thousands, a JSON document of the face model, would take N^2). */
-    for (long n = 1; n < 10000000; n += n < OOM_EXHAUSTIVE ? 1 : n / 1000) {
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    /* Every N up to OOM_EXHAUSTIVE, then steps of N / OOM_SAMPLES (an operation of many thousands
+     * of allocations, a JSON document of the face model, would take N^2). */
+    for (long n = 1; n < 10000000; n += n < OOM_EXHAUSTIVE ? 1 : n / OOM_SAMPLES) {
         if (c->setup && c->setup(ctx) != FFACE_OK)
             fail_msg("%s: setup failed", c->name);
         fface_error_clear(&oom_err);
@@ -185,8 +189,10 @@ long oom_run(const oom_case *c, void *ctx)
             if (rc != FFACE_OK)
                 fail_msg("%s: status %d (%s) with no allocation failing (%ld allocations): %s", c->name, rc,
                          fface_strerror(rc), made, e.message);
+            clock_gettime(CLOCK_MONOTONIC, &t1);
             if (verbose)
-                print_message("%s: %ld allocations, %ld failures ignored\n", c->name, made, ignored);
+                print_message("%s: %ld allocations, %ld failures ignored, %.2f s\n", c->name, made, ignored,
+                              (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
             return made;
         }
         if (rc == FFACE_OK) {

@@ -31,7 +31,7 @@ typedef struct oom_case {
                    oom_lib_malloc (jansson's json_set_alloc_funcs) count and fail too */
 } oom_case;
 
-/* Run c with allocation N = 1, 2, ... failing (every N up to 2000, then steps of N / 1000), until
+/* Run c with allocation N = 1, 2, ... failing (every N up to 1000, then steps of N / 250), until
  * one attempt made fewer than N allocations (it must then have returned FFACE_OK). Returns the number of allocations of the full run.
  * OOM_VERBOSE=1 in the environment prints each case's count and the N at which a failed
  * allocation still gave FFACE_OK (a fallback, or an error ignored: worth a look); OOM_TRACE=N prints

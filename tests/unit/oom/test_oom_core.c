@@ -591,20 +591,21 @@ static char plain_csv[] = "frame,time,success,AU01,AU04,AU06,AU12,AU15\n"
                                 "5,0.5,1,0.0,0.0,0.6,0.8,0.1\n6,0.6,1,0.7,0.8,0.0,0.0,0.6\n"
                                 "7,0.7,1,0.7,0.8,0.0,0.0,0.6\n8,0.8,1,0.7,0.9,0.0,0.0,0.6\n";
 
-/* Frame t's face: the library's expression t / 3 (so episodes of 3 frames). */
+/* Frame t's face: the library's expression t / 3 (so episodes of 3 frames). The caller's code:
+ * its allocations are not injected. */
 static int frame_face(size_t t, fface_expr *e, void *user, fface_error *err)
 {
     (void)user;
     (void)err;
     const fface_expr *from = &fx.lib->expr[(t / 3) % fx.lib->n];
+    oom_pause();
     while (e->n)
         fface_expr_remove(e, e->v[0].fap);
-    for (size_t i = 0; i < from->n; i++) {
-        int rc = fface_expr_set_crisp(e, from->v[i].fap, from->v[i].value);
-        if (rc)
-            return rc;
-    }
-    return FFACE_OK;
+    int rc = FFACE_OK;
+    for (size_t i = 0; !rc && i < from->n; i++)
+        rc = fface_expr_set_crisp(e, from->v[i].fap, from->v[i].value);
+    oom_resume();
+    return rc;
 }
 
 static int op_aucsv(void *ctx)
