@@ -395,6 +395,74 @@ static int op_bml_write(void *ctx)
     return rc;
 }
 
+
+/* ---- wav files ------------------------------------------------------------------------------ */
+
+static char wav_path[256];
+
+static int op_wav(void *ctx)
+{
+    (void)ctx;
+    int rc = fface_speech_save_wav(fx.apml_sp[3], wav_path, &oom_err);
+    fface_wav_writer *w = NULL;
+    int rate;
+    if (!rc)
+        rc = fface_speech_sample_rate(&rate, &oom_err);
+    if (!rc)
+        rc = fface_wav_writer_open(wav_path, rate, &w, &oom_err);
+    if (!rc)
+        rc = fface_wav_writer_write(w, fx.apml_sp[3]->samples, fx.apml_sp[3]->nsamples, &oom_err);
+    int crc = fface_wav_writer_close(w, &oom_err);
+    return rc ? rc : crc;
+}
+
+/* ---- BML written, then read back (ff:keys) ---------------------------------------------------- */
+
+struct readback {
+    char *text;
+    size_t len;
+};
+
+static int readback_setup(void *ctx)
+{
+    struct readback *b = ctx;
+    struct bml_out o;
+    int rc = out_realised_setup(&o);
+    FILE *fp = rc ? NULL : open_memstream(&b->text, &b->len);
+    if (!rc)
+        rc = fp ? fface_bml_write(fp, &o.o, NULL) : FFACE_EIO;
+    if (fp)
+        fclose(fp);
+    out_teardown(&o);
+    return rc;
+}
+
+static void readback_teardown(void *ctx)
+{
+    struct readback *b = ctx;
+    free(b->text);
+    b->text = NULL;
+}
+
+static int op_bml_readback(void *ctx)
+{
+    struct readback *b = ctx;
+    fface_bml_doc *doc;
+    int rc = fface_bml_read_memory(b->text, b->len, "again.bml", &doc, &oom_err);
+    if (rc)
+        return rc;
+    fface_bml_opts bo;
+    fface_bml_opts_default(&bo);
+    bo.library = fx.lib;
+    bo.complex = fx.ctx;
+    bo.aus = fx.aus;
+    fface_bml_realised *r = NULL;
+    rc = fface_bml_realise(doc, doc->speech->nwords ? fx.bml_sp[0] : NULL, &bo, &r, &oom_err);
+    fface_bml_realised_free(r);
+    fface_bml_free(doc);
+    return rc;
+}
+
 #define CASE(fn) {#fn, NULL, op_##fn, NULL, 0}
 
 static void test_reading(void **state)
@@ -433,6 +501,14 @@ static void test_bml_write(void **state)
     struct bml_out b;
     oom_run(&(oom_case){"bml_write_plan", out_plan_setup, op_bml_write, out_teardown, 1}, &b);
     oom_run(&(oom_case){"bml_write_realised", out_realised_setup, op_bml_write, out_teardown, 1}, &b);
+    struct readback rb = {0};
+    oom_run(&(oom_case){"bml_readback", readback_setup, op_bml_readback, readback_teardown, 0}, &rb);
+}
+
+static void test_wav(void **state)
+{
+    (void)state;
+    oom_run(&(oom_case)CASE(wav), NULL);
 }
 
 static int fail_setup(const fface_error *err)
@@ -463,6 +539,7 @@ static int setup(void **state)
         if (rc)
             return fail_setup(&err);
     }
+    fface_test_tmpfile("", 0, wav_path, sizeof wav_path);
     fface_fml_doc *doc;
     if (fface_fml_load(example("regulation.fml"), &doc, &err))
         return fail_setup(&err);
@@ -486,6 +563,7 @@ static int teardown(void **state)
     fface_aulib_free(fx.aus);
     fface_library_free(fx.lib);
     fface_speech_shutdown();
+    unlink(wav_path);
     return 0;
 }
 
@@ -497,6 +575,7 @@ int main(void)
         cmocka_unit_test(test_apml),
         cmocka_unit_test(test_bml_fml),
         cmocka_unit_test(test_bml_write),
+        cmocka_unit_test(test_wav),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
