@@ -369,6 +369,7 @@ static int draw_all(cairo_t *cr, const fface_mesh_pose *pose, const fface_render
 int fface_renderer_alloc(const fface_mesh *face, const fface_render_opts *opts, fface_renderer **out,
                          fface_error *err)
 {
+    *out = NULL;
     int rc = fface_render_opts_check(opts, err);
     if (rc)
         return rc;
@@ -471,7 +472,7 @@ int fface_render_write(const fface_mesh_pose *pose, const fface_render_opts *opt
         int rc = fface_render_opts_check(opts, err);
         return rc ? rc : write_vector(pose, opts, ov, fmt, fp, err);
     }
-    fface_renderer *r;
+    fface_renderer *r = NULL;
     int rc = fface_renderer_alloc(pose->face, opts, &r, err);
     if (!rc)
         rc = fface_renderer_draw(r, pose, ov, err);

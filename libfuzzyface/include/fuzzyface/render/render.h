@@ -203,7 +203,7 @@ FFACE_API int fface_render_overlay_legend(fface_render_overlay *ov, const double
 typedef struct fface_renderer fface_renderer;
 
 /* A renderer of face at opts (copied; checked as fface_render_opts_check). face must outlive it.
- * FFACE_EINVAL, FFACE_ENOMEM. *out is the caller's (fface_renderer_free). */
+ * FFACE_EINVAL, FFACE_ENOMEM (*out NULL then). *out is the caller's (fface_renderer_free). */
 FFACE_API int fface_renderer_alloc(const fface_mesh *face, const fface_render_opts *opts, fface_renderer **out,
                          fface_error *err);
 FFACE_API void fface_renderer_free(fface_renderer *r);
