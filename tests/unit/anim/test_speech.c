@@ -533,7 +533,8 @@ static int dump(const fface_speech *sp, const int16_t *samples, const char *path
     if (!fp) return 1;
     fwrite(&sp->nsamples, sizeof sp->nsamples, 1, fp);
     fwrite(&sp->duration, sizeof sp->duration, 1, fp);
-    fwrite(samples, sizeof *samples, sp->nsamples, fp);
+    if (sp->nsamples)   /* samples is NULL when there are none: fwrite's pointer must not be */
+        fwrite(samples, sizeof *samples, sp->nsamples, fp);
     fwrite(sp->word_start, sizeof(double), sp->nwords, fp);
     fwrite(sp->word_end, sizeof(double), sp->nwords, fp);
     fwrite(sp->word_accent, sizeof(double), sp->nwords, fp);
