@@ -13,6 +13,7 @@
 #include "fuzzyface/anim/bml.h"
 #include "fuzzyface/anim/keyframes.h"
 #include "fuzzyface/au.h"
+#include "fuzzyface/complex.h"
 #include "fuzzyface/face.h"
 #include "fuzzyface/fap.h"
 #include "testutil.h"
@@ -525,6 +526,77 @@ static void test_write_au_names(void **state)
     fface_aulib_free(aus);
 }
 
+/* A face track of complex expressions, an expression written as AUs and an unknown name: the
+ * complex ones get the faceFacs of the AUs their areas show, marked by source (masked: both,
+ * fake: the fake's only, inhibited: the felt's only); unknown complex names and types get none. */
+static void test_write_complex(void **state)
+{
+    (void)state;
+    fface_library *lib;
+    fface_aulib *aus;
+    fface_complex *ctx;
+    fface_error err;
+    assert_int_equal(fface_library_load_bundled(&lib, &err), FFACE_OK);
+    assert_int_equal(fface_aulib_load_bundled(&aus, &err), FFACE_OK);
+    assert_int_equal(fface_complex_load(lib, NULL, &ctx, &err), FFACE_OK);
+    fface_library_fuzzify(lib, fface_complex_fuzzifier(ctx));
+    assert_true(fface_library_find(lib, "joy")->n_aus > 0);
+    static const char *const names[] = {"complex:masked(sadness,joy)", "complex:fake(joy)", "complex:inhibited(sadness)",
+                                        "complex:masked(sadness,nobody)", "complex:hidden(joy)", "joy", "nosuch"};
+    enum { N = sizeof names / sizeof *names };
+    fface_keytrack *tr = fface_keytrack_alloc(FFACE_NFAPS + 1);
+    unsigned char used[FFACE_NFAPS + 1] = {0};
+    used[31] = used[53] = used[59] = 1;
+    for (int o = 0; o < N; o++)
+        for (int k = 0; k < 3; k++) {
+            double v[FFACE_NFAPS + 1] = {0};
+            v[31] = v[53] = v[59] = k == 1 ? 40 : 0;
+            fface_key key = {.t = o * 1.0 + k * 0.3, .role = k == 1 ? FFACE_KEY_TARGET : FFACE_KEY_REST, .owner = o};
+            assert_int_equal(fface_keytrack_add(tr, &key, v), FFACE_OK);
+        }
+    assert_int_equal(fface_keytrack_prepare(tr), FFACE_OK);
+    fface_apml_doc speech = {0};
+    fface_bml_out o = {.id = "c", .speech = &speech, .duration = N, .face = tr, .face_used = used, .face_names = names,
+                       .nface = N, .library = lib, .aus = aus, .complex = ctx};
+    char *text = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&text, &len);
+    assert_int_equal(fface_bml_write(fp, &o, &err), FFACE_OK);
+    fclose(fp);
+    assert_non_null(strstr(text, "<ff:faceFap id=\"face1\" ff:expression=\"complex:masked(sadness,joy)\""));
+    assert_non_null(strstr(text, "<faceLexeme id=\"face7\" lexeme=\"nosuch\" amount=\"1\""));
+    /* which faceFacs each element got, by the ids' prefixes and sources */
+    int felt[N + 1] = {0}, fake[N + 1] = {0}, plain[N + 1] = {0};
+    for (const char *q = strstr(text, "<ext:faceFacs id=\"face"); q; q = strstr(q + 1, "<ext:faceFacs id=\"face")) {
+        int which = atoi(q + strlen("<ext:faceFacs id=\"face"));
+        assert_true(which >= 1 && which <= N);
+        const char *close = strchr(q, '>');
+        const char *src = strstr(q, "ff:source=\"");
+        if (!src || src > close)
+            plain[which]++;
+        else if (!strncmp(src, "ff:source=\"felt\"", 16))
+            felt[which]++;
+        else
+            fake[which]++;
+    }
+    assert_true(felt[1] > 0 && fake[1] > 0 && plain[1] == 0);   /* masked: both sources */
+    assert_true(felt[2] == 0 && fake[2] > 0);                    /* fake */
+    assert_true(felt[3] > 0 && fake[3] == 0);                    /* inhibited */
+    assert_int_equal(felt[4] + fake[4] + plain[4], 0);           /* an unknown expression */
+    assert_int_equal(felt[5] + fake[5] + plain[5], 0);           /* an unknown complex type */
+    assert_int_equal(plain[6], (int)fface_library_find(lib, "joy")->n_aus);
+    assert_int_equal(felt[7] + fake[7] + plain[7], 0);
+    /* read back: every element a behaviour */
+    fface_bml_doc *back = read_ok(text);
+    assert_true(back->n >= 7);
+    fface_bml_free(back);
+    free(text);
+    fface_keytrack_free(tr);
+    fface_complex_free(ctx);
+    fface_aulib_free(aus);
+    fface_library_free(lib);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -533,6 +605,7 @@ int main(void)
         cmocka_unit_test(test_realise_refusals),
         cmocka_unit_test(test_params_files),
         cmocka_unit_test(test_write_au_names),
+        cmocka_unit_test(test_write_complex),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
