@@ -597,6 +597,54 @@ static void test_write_complex(void **state)
     fface_library_free(lib);
 }
 
+/* A head track written as BML head lexemes: the axis of the largest rotation names it (a tilt by
+ * its movement's name), amount is the peak over 20000 clamped to [-1, 1], repetition the peaks of
+ * the axis' sign at half the peak or more (1 for a tilt, 1 without any). */
+static void test_write_head(void **state)
+{
+    (void)state;
+    static const char *const names[] = {"nod", "shake", "head_tilt_left", "still"};
+    /* per owner: 4 keys of (pitch, yaw, roll) */
+    static const double v[5][4][3] = {
+        {{0, 0, 0}, {30000, 100, 0}, {16000, 0, 0}, {0, 0, 0}},          /* NOD, 1.5 -> 1, two peaks */
+        {{0, 0, 0}, {0, -10000, 0}, {0, 2000, 0}, {0, 0, 0}},            /* SHAKE, -0.5, one peak */
+        {{0, 0, 0}, {0, 0, 9000}, {0, 0, 8000}, {0, 0, 0}},              /* TILT, 0.45, repetition 1 */
+        {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}},                    /* nothing: NOD 0 1 */
+        {{0, 0, 0}, {-40000, 0, 0}, {0, 0, 0}, {0, 0, 0}},               /* no name, -2 -> -1 */
+    };
+    static const int role[4] = {FFACE_KEY_REST, FFACE_KEY_TARGET, FFACE_KEY_TARGET, FFACE_KEY_REST};
+    fface_keytrack *tr = fface_keytrack_alloc(3);
+    for (int o = 0; o < 5; o++)
+        for (int k = 0; k < 4; k++) {
+            fface_key key = {.t = o + 0.25 * k, .role = o == 3 ? FFACE_KEY_REST : role[k], .owner = o};
+            assert_int_equal(fface_keytrack_add(tr, &key, v[o][k]), FFACE_OK);
+        }
+    assert_int_equal(fface_keytrack_prepare(tr), FFACE_OK);
+    fface_apml_doc speech = {0};
+    fface_bml_out o = {.id = "h", .speech = &speech, .duration = 5, .head = tr, .head_names = names, .nhead = 4};
+    char *text = NULL;
+    size_t len = 0;
+    fface_error err;
+    FILE *fp = open_memstream(&text, &len);
+    assert_int_equal(fface_bml_write(fp, &o, &err), FFACE_OK);
+    fclose(fp);
+    assert_non_null(strstr(text, "<head id=\"head1\" lexeme=\"NOD\" amount=\"1\" repetition=\"2\" start=\"0\" ready=\"0.25\" "
+                                 "relax=\"0.5\" end=\"0.75\""));
+    assert_non_null(strstr(text, "<head id=\"head2\" lexeme=\"SHAKE\" amount=\"-0.5\" repetition=\"1\""));
+    assert_non_null(strstr(text, "<head id=\"head3\" lexeme=\"TILT\" amount=\"0.45\" repetition=\"1\""));
+    /* all keys at rest: every sync point at the first key */
+    assert_non_null(strstr(text, "<head id=\"head4\" lexeme=\"NOD\" amount=\"0\" repetition=\"1\" start=\"3\" ready=\"3\" "
+                                 "relax=\"3\" end=\"3.75\""));
+    assert_non_null(strstr(text, "<head id=\"head5\" lexeme=\"NOD\" amount=\"-1\" repetition=\"1\""));
+    fface_bml_doc *back = read_ok(text);
+    assert_int_equal(back->n, 5);
+    assert_int_equal(back->items[0].nkeys, 4);
+    assert_close(back->items[0].keys[1].v[0], 30000, 0);
+    fface_bml_free(back);
+    free(text);
+    fface_keytrack_free(tr);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -606,6 +654,7 @@ int main(void)
         cmocka_unit_test(test_params_files),
         cmocka_unit_test(test_write_au_names),
         cmocka_unit_test(test_write_complex),
+        cmocka_unit_test(test_write_head),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
