@@ -367,12 +367,11 @@ static int measure_threshold(fface_complex *ctx, fface_error *err)
 static int load_areas(fface_complex *ctx, const fface_complex_config *cfg, fface_error *err)
 {
     const char *name = cfg->area_map ? cfg->area_map : "masking";
-    int rc = cfg->areas_path ? fface_areamap_load(cfg->areas_path, name, &ctx->map, err)
-                             : fface_areamap_load_bundled(name, &ctx->map, err);
-    if (!rc && (ctx->map.n_areas < 1 || ctx->map.n_areas > FFACE_MAX_AREAS))   /* area sets are uint32_t masks */
-        rc = fface_error_set(err, FFACE_ERANGE, cfg->areas_path, 0, 0, "area map '%s' has %d areas", name,
-                             ctx->map.n_areas);
-    return rc;
+    /* a map that loads has 1..FFACE_MAX_AREAS areas (the schema and the reader say so), and area sets
+     * are uint32_t masks */
+    _Static_assert(FFACE_MAX_AREAS <= 32, "area sets are 32-bit masks");
+    return cfg->areas_path ? fface_areamap_load(cfg->areas_path, name, &ctx->map, err)
+                           : fface_areamap_load_bundled(name, &ctx->map, err);
 }
 
 static int setup_fuzzifier(fface_complex *ctx, const fface_library *lib, const fface_complex_config *cfg,

@@ -643,6 +643,93 @@ static void test_rule_file_mismatches(void **state)
     fface_complex_config_default(&cfg);
     assert_int_equal(load_with_modified(fx, "rules/compose.fll", "fake", "posed", &cfg, &err), FFACE_EINVAL);
     assert_non_null(strstr(err.message, "no input variable 'fake'"));
+    /* a third input, and an output code outside 0..3 */
+    fface_complex_config_default(&cfg);
+    assert_int_equal(load_with_modified(fx, "rules/compose.fll", "OutputVariable: source",
+                                        "InputVariable: extra\n  range: 0 1\nOutputVariable: source", &cfg, &err),
+                     FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "must have exactly the inputs felt and fake (it has 3)"));
+    fface_complex_config_default(&cfg);
+    assert_int_equal(load_with_modified(fx, "rules/compose.fll", "undecided Constant 3.000", "undecided Constant 7.000",
+                                        &cfg, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "source 7 for felt"));
+    assert_non_null(strstr(err.message, "is not a code 0..3 (neutral, felt, fake, undecided)"));
+    fface_complex_config_default(&cfg);
+    /* a cell no rule covers: the output's default, NaN */
+    assert_int_equal(load_with_modified(fx, "rules/compose.fll", "rule: if felt is hidden and fake is hidden then source is neutral",
+                                        "# no rule here", &cfg, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "nan for felt -1, fake -1 is not a code 0..3"));
+}
+
+/* A composition without the undecided-to-felt step has no threshold: t cannot be moved, the file's
+ * own table is used as it is. */
+static void test_compose_without_threshold(void **state)
+{
+    fixture *fx = *state;
+    char src[1024], path[1024], tmp[1024];
+    snprintf(src, sizeof src, "%s", fface_test_src("rules/compose.fll", path, sizeof path));
+    char *text = read_file(src);
+    char *mod = replace_word(text, "then source is undecided", "then source is fake");
+    assert_non_null(fface_test_tmpfile(mod, strlen(mod), tmp, sizeof tmp));
+    fface_complex_config cfg;
+    fface_complex_config_default(&cfg);
+    cfg.compose_rules = tmp;
+    fface_complex *ctx = NULL;
+    fface_error err;
+    assert_int_equal(fface_complex_load(fx->lib, &cfg, &ctx, &err), FFACE_OK);
+    assert_true(isnan(fface_complex_compose_threshold(ctx)));
+    fface_complex_workspace *ws = fface_complex_workspace_alloc(ctx);
+    fface_complex_opts o = fx->opts;
+    assert_int_equal(fface_complex_masked(ctx, expr(fx, "sadness"), expr(fx, "joy"), &o, ws, fx->res, &err), FFACE_OK);
+    for (size_t a = 0; a < fx->res->n_areas; a++)
+        assert_int_not_equal(fx->res->area[a].rule_source, FFACE_SOURCE_UNDECIDED);
+    o.threshold = 0.3;
+    assert_int_equal(fface_complex_masked(ctx, expr(fx, "sadness"), expr(fx, "joy"), &o, ws, fx->res, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "has no threshold to move"));
+    assert_string_equal(err.file, tmp);
+    fface_complex_workspace_free(ws);
+    fface_complex_free(ctx);
+    unlink(tmp);
+    free(text);
+    free(mod);
+}
+
+/* Profiles handed to masked_profiles must come from the same options and context. */
+static void test_profiles_mismatch(void **state)
+{
+    fixture *fx = *state;
+    const fface_expr *sad = expr(fx, "sadness"), *joy = expr(fx, "joy");
+    fface_complex_profile pf, pg;
+    fface_error err;
+    assert_int_equal(fface_complex_profile_compute(fx->ctx, sad, &fx->opts, fx->ws, &pf, &err), FFACE_OK);
+    assert_int_equal(fface_complex_profile_compute(fx->ctx, joy, &fx->opts, fx->ws, &pg, &err), FFACE_OK);
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &pf, joy, &pg, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_OK);
+    fface_complex_opts w = fx->opts;
+    w.winner_take_all = 1;   /* the profiles are of the full vector */
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &pf, joy, &pg, &w, fx->ws, fx->res, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "profiles computed with other options or another context");
+    fface_complex_profile other = pg;
+    other.winner_take_all = 1;
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &pf, joy, &other, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_EINVAL);
+    other = pf;
+    other.n_basic = 3;
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &other, joy, &pg, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_EINVAL);
+    other = pg;
+    other.n_basic = 3;
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &pf, joy, &other, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_EINVAL);
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, NULL, &pf, joy, &pg, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_EINVAL);
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &pf, NULL, &pg, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_EINVAL);
+    assert_int_equal(fface_complex_masked_profiles(fx->ctx, sad, &pf, joy, NULL, &fx->opts, fx->ws, fx->res, &err),
+                     FFACE_EINVAL);
+    assert_string_equal(err.message, "NULL expression or profile");
+    assert_int_equal(fface_complex_profile_compute(NULL, sad, &fx->opts, fx->ws, &pf, &err), FFACE_EINVAL);
+    assert_int_equal(fface_complex_profile_compute(fx->ctx, sad, &fx->opts, NULL, &pf, &err), FFACE_EINVAL);
 }
 
 /* The basic set from another library, or played by expressions of other names (complex --basic). */
@@ -814,6 +901,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_explain, setup, teardown),
         cmocka_unit_test_setup_teardown(test_envelope_and_animation, setup, teardown),
         cmocka_unit_test_setup_teardown(test_rule_file_mismatches, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_compose_without_threshold, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_profiles_mismatch, setup, teardown),
         cmocka_unit_test_setup_teardown(test_load_errors, setup, teardown),
         cmocka_unit_test_setup_teardown(test_basic_library_and_names, setup, teardown),
         cmocka_unit_test_setup_teardown(test_call_errors, setup, teardown),
