@@ -762,6 +762,35 @@ static void test_lint(void **state)
     fface_engine_free(e);
 }
 
+/* Inputs read only by a Linear term are read; a zero coefficient reads nothing; disabled variables;
+ * an input without terms, or with an empty or reversed range, is not sampled for coverage. */
+static void test_lint_linear_and_disabled(void **state)
+{
+    (void)state;
+    fface_engine *e = parse("InputVariable: a\n  range: 0 1\n  term: lo Ramp 1 0\n"                      /* 1 */
+                            "InputVariable: b\n  range: 0 1\n"                                              /* 4 */
+                            "InputVariable: c\n  range: 1 1\n  term: t Ramp 0 1\n"                        /* 6 */
+                            "InputVariable: d\n  enabled: false\n  term: t Ramp 0 1\n"                     /* 9 */
+                            "OutputVariable: o\n  range: 0 10\n  defuzzifier: WeightedAverage\n"          /* 12 */
+                            "  term: f Linear 0 2 0 0 1\n"
+                            "OutputVariable: off\n  enabled: false\n  range: 0 1\n  defuzzifier: WeightedSum\n" /* 16 */
+                            "  term: k Constant 1\n"
+                            "RuleBlock: r\n  rule: if a is lo then o is f and off is k\n");
+    lint_log log = {"", 0};
+    fface_engine_lint(e, collect, &log);
+    const char *want[] = {"6:W:input 'c' is read by no rule", "9:W:input 'd' is disabled: rules read it as 0",
+                          "9:W:input 'd' is read by no rule", "16:W:output 'off' is disabled: it is never computed",
+                          "11:W:term 't' of 'd' is used by no rule"};
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
+        if (!strstr(log.text, want[i]))
+            fail_msg("missing '%s' in:\n%s", want[i], log.text);
+    /* b is read by the Linear term's coefficient 2; c's coefficient is 0; ranges not sampled */
+    assert_null(strstr(log.text, "input 'b' is read by no rule"));
+    assert_null(strstr(log.text, "input 'b': no term covers"));
+    assert_null(strstr(log.text, "input 'c': no term covers"));
+    fface_engine_free(e);
+}
+
 /* rules_tol_bound turns fuzzylite's tolerant x >= v and x <= v into plain comparisons: check
  * them against the tolerant tests themselves on every double within 40 ulps of v, v -+ macheps
  * and the bounds, and on the infinities and NaN, for parameters small, large and extreme. */
@@ -886,6 +915,7 @@ int main(void)
         cmocka_unit_test(test_write_fll_round_trip),
         cmocka_unit_test(test_fld),
         cmocka_unit_test(test_lint),
+        cmocka_unit_test(test_lint_linear_and_disabled),
         cmocka_unit_test(test_threshold_at_the_threshold),
         cmocka_unit_test(test_empty_rule_block),
     };
