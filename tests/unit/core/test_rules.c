@@ -695,6 +695,45 @@ static void test_fld(void **state)
     assert_string_equal(err.file, "data.fld");
     free(r);
     assert_int_equal(fface_engine_eval_fld(NULL, stdin, "x", stdout, 3, NULL, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fld(text, "0.1\n-inf\n", -1, &r, &err), -FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "value 1 ('a') is not a finite number"));
+    free(r);
+    /* each missing argument, a line longer than the reader takes, and a write error */
+    fface_engine *e = NULL;
+    assert_int_equal(fface_engine_parse(text, strlen(text), "t.fll", &e, &err), FFACE_OK);
+    fface_engine_workspace *ws = fface_engine_workspace_alloc(e);
+    assert_int_equal(fface_engine_eval_fld(e, NULL, "x", stdout, 3, ws, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_engine_eval_fld(e, stdin, "x", NULL, 3, ws, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_engine_eval_fld(e, stdin, NULL, stdout, 3, NULL, NULL, &err), FFACE_EINVAL);
+    assert_string_equal(err.file, "<fld>");
+    size_t n = 200000;
+    char *longline = malloc(n + 2);
+    memset(longline, '1', n);
+    longline[n] = '\n';
+    longline[n + 1] = '\0';
+    FILE *in = fmemopen(longline, n + 1, "r");
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *out = open_memstream(&buf, &len);
+    size_t rows = 9;
+    assert_int_equal(fface_engine_eval_fld(e, in, "long.fld", out, 3, ws, &rows, &err), FFACE_EPARSE);
+    assert_int_equal(rows, 0);
+    assert_int_equal(err.line, 1);
+    fclose(in);
+    fclose(out);
+    free(buf);
+    free(longline);
+    FILE *full = fopen("/dev/full", "w");
+    if (full) {
+        in = fmemopen((void *)"0.5\n", 4, "r");
+        setvbuf(full, NULL, _IONBF, 0);
+        assert_int_equal(fface_engine_eval_fld(e, in, "w.fld", full, 3, ws, NULL, &err), FFACE_EIO);
+        assert_string_equal(err.message, "write error");
+        fclose(in);
+        fclose(full);
+    }
+    fface_engine_workspace_free(ws);
+    fface_engine_free(e);
 }
 
 /* ---- lint --------------------------------------------------------------------------------- */
