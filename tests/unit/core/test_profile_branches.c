@@ -271,6 +271,100 @@ static void test_save_forms(void **state)
     free(q);
 }
 
+/* fface_profile_set's bounds, and what the profile builds (fuzzifier, similarity options, complex
+ * configuration) refusing what it cannot build. */
+static void test_set_and_build(void **state)
+{
+    (void)state;
+    fface_profile *p = new_profile();
+    fface_error err;
+    assert_int_equal(fface_profile_set(NULL, "seed", "1", &err), FFACE_EINVAL);
+    assert_int_equal(fface_profile_set(p, NULL, "1", &err), FFACE_EINVAL);
+    assert_int_equal(fface_profile_set(p, "seed", NULL, &err), FFACE_EINVAL);
+    /* numbers: empty, trailing text, not finite, out of range */
+    const char *bad_divisor[] = {"", "15x", "inf", "nan", "-1", "2e6"};
+    for (int i = 0; i < 6; i++) {
+        assert_int_equal(fface_profile_set(p, "divisor", bad_divisor[i], &err), FFACE_EINVAL);
+        assert_non_null(strstr(err.message, "is not a number in ["));
+    }
+    assert_true(p->divisor == 15);
+    /* area weights: no '=', no name, a name of 32 bytes, a bad weight, the same area twice, 17 areas */
+    const char *bad_weight[] = {"brows", "=2", "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa=1", "brows=x", "brows=-1"};
+    for (int i = 0; i < 5; i++)
+        assert_int_equal(fface_profile_set(p, "area-weight", bad_weight[i], &err), FFACE_EINVAL);
+    assert_int_equal(fface_profile_set(p, "area-weight", "brows=2", &err), FFACE_OK);
+    assert_int_equal(fface_profile_set(p, "area-weight", "brows=3", &err), FFACE_OK);
+    assert_int_equal(p->n_weights, 1);
+    assert_true(p->weight[0] == 3);
+    for (int k = 1; k < FFACE_MAX_AREAS; k++) {
+        char w[32];
+        snprintf(w, sizeof w, "a%d=1", k);
+        assert_int_equal(fface_profile_set(p, "area-weight", w, &err), FFACE_OK);
+    }
+    assert_int_equal(fface_profile_set(p, "area-weight", "one_more=1", &err), FFACE_ERANGE);
+    assert_string_equal(err.message, "more than 16 area weights");
+    /* tie orders: 17 names, a name of 64 bytes, a name twice */
+    assert_int_equal(fface_profile_set(p, "tie-order", "a b c d e f g h i j k l m n o p q", &err), FFACE_ERANGE);
+    char longname[80];
+    memset(longname, 'n', 64);
+    longname[64] = '\0';
+    assert_int_equal(fface_profile_set(p, "tie-order", longname, &err), FFACE_ERANGE);
+    assert_int_equal(fface_profile_set(p, "tie-order", "joy,anger joy", &err), FFACE_EDUP);
+    assert_string_equal(err.message, "tie-order: 'joy' given twice");
+    assert_int_equal(fface_profile_set(p, "tie-order", " joy,\tanger ", &err), FFACE_OK);
+    assert_int_equal(p->n_tie_order, 2);
+    assert_string_equal(p->tie_order[1], "anger");
+    /* a rules folder whose path is too long, or lacks a file */
+    char dir[1100];
+    memset(dir, 'd', sizeof dir - 1);
+    dir[0] = '/';
+    dir[sizeof dir - 1] = '\0';
+    assert_int_equal(fface_profile_set(p, "rules-dir", dir, &err), FFACE_ERANGE);
+    assert_int_equal(fface_profile_set(p, "rules-dir", "/nonexistent", &err), FFACE_EIO);
+    assert_non_null(strstr(err.message, "rules-dir: cannot open '/nonexistent/sfr_felt.fll'"));
+    /* the weights name an area the weight map lacks: the similarity options say which */
+    fface_fuzzifier fz;
+    fface_simopts so;
+    assert_int_equal(fface_profile_simopts(p, NULL, &so, &err), FFACE_ENOTFOUND);
+    assert_non_null(strstr(err.message, "area weight for 'a1': the map 'masking' has no such area"));
+    assert_int_equal(fface_profile_simopts(NULL, NULL, &so, &err), FFACE_EINVAL);
+    assert_int_equal(fface_profile_simopts(p, NULL, NULL, &err), FFACE_EINVAL);
+    /* the fuzzifier: "library" without libraries, with a NULL one, or an unknown ranges profile */
+    fface_profile_default(p);
+    assert_int_equal(fface_profile_fuzzifier(p, NULL, 0, &fz, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "cannot take the FAP ranges from the libraries loaded"));
+    const fface_library *none[1] = {NULL};
+    assert_int_equal(fface_profile_fuzzifier(p, none, 1, &fz, &err), FFACE_EINVAL);
+    assert_int_equal(fface_profile_fuzzifier(NULL, none, 1, &fz, &err), FFACE_EINVAL);
+    assert_int_equal(fface_profile_fuzzifier(p, none, 1, NULL, &err), FFACE_EINVAL);
+    snprintf(p->ranges, sizeof p->ranges, "nosuchranges");
+    assert_int_equal(fface_profile_fuzzifier(p, NULL, 0, &fz, &err), FFACE_ENOTFOUND);
+    snprintf(p->ranges, sizeof p->ranges, "greta2007");
+    p->integer_arithmetic = 1;
+    assert_int_equal(fface_profile_fuzzifier(p, NULL, 0, &fz, &err), FFACE_OK);
+    assert_int_equal(fz.integer_arithmetic, 1);
+    /* the complex configuration: given rule files, a tie order, and without cfg or opts */
+    snprintf(p->felt_rules, sizeof p->felt_rules, "/x/felt.fll");
+    p->n_tie_order = 1;
+    snprintf(p->tie_order[0], sizeof p->tie_order[0], "joy");
+    p->threshold = 0.3;
+    const char *ties[FFACE_COMPLEX_MAX_BASIC + 1];
+    fface_complex_config cfg;
+    fface_complex_opts co;
+    fface_profile_complex(p, &fz, &so, ties, &cfg, &co);
+    assert_string_equal(cfg.felt_rules, "/x/felt.fll");
+    assert_null(cfg.fake_rules);
+    assert_ptr_equal(cfg.wta_order, ties);
+    assert_string_equal(ties[0], "joy");
+    assert_null(ties[1]);
+    assert_true(co.threshold == 0.3);
+    fface_profile_complex(p, &fz, &so, NULL, &cfg, NULL);
+    assert_null(cfg.wta_order);
+    fface_profile_complex(p, &fz, &so, NULL, NULL, &co);
+    assert_true(co.threshold == 0.3);
+    free(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -279,6 +373,7 @@ int main(void)
         cmocka_unit_test(test_area_weighed_twice),
         cmocka_unit_test(test_load_names_and_paths),
         cmocka_unit_test(test_save_forms),
+        cmocka_unit_test(test_set_and_build),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
