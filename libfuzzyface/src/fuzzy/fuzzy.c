@@ -388,8 +388,8 @@ static int build_shape(const struct shape *sh, const double *v, int count, fface
         return fface_set_trapezoid(s, v[0], v[1], v[2], v[3], count == 5 ? v[4] : 1, err);
     case SHAPE_TRIANGLE:
         return fface_set_triangle(s, v[0], v[1], v[2], count == 4 ? v[3] : 1, err);
-    case SHAPE_RECTANGLE: /* a crisp interval, of the given height */
-        if (isfinite(v[0]) && isfinite(v[1]) && v[0] > v[1])
+    case SHAPE_RECTANGLE: /* a crisp interval, of the given height (parse_numbers took finite ones only) */
+        if (v[0] > v[1])
             return fface_error_set(err, FFACE_EINVAL, NULL, 0, 0,
                                    "rectangle needs a <= b, got %.17g %.17g", v[0], v[1]);
         return fface_set_trapezoid(s, v[0], v[0], v[1], v[1], count == 3 ? v[2] : 1, err);

@@ -192,6 +192,49 @@ static void test_parse_errors(void **state)
     expect_parse_error("Discrete 0 0 1 0", FFACE_EINVAL, 10, "empty set");
     expect_parse_error("Discrete 0 0 1 1 2 0 1.5", FFACE_EINVAL, 10, "height must be in (0, 1], got 1.5");
     expect_parse_error("Discrete 0 0 1 1 2 0 0", FFACE_EINVAL, 10, "height");
+    /* blanks of every kind separate */
+    fface_set s = parse_ok("\v Triangle\f0\r1\n2\t");
+    assert_true(s.n == 4 && s.p[1].x == 1 && s.p[2].x == 1 && s.p[3].x == 2);
+    expect_parse_error("Singleton +", FFACE_EPARSE, 11, "'+'");
+    expect_parse_error("Singleton 1e+", FFACE_EPARSE, 11, "'1e+'");
+    expect_parse_error("Singleton -.5e-1x", FFACE_EPARSE, 11, "'-.5e-1x'");
+    s = parse_ok("Singleton -.5e-1");
+    assert_true(s.p[0].x == -0.05);
+}
+
+/* The constructors on non-finite and out-of-order input; equality by points. */
+static void test_constructor_refusals(void **state)
+{
+    (void)state;
+    fface_set s, t;
+    fface_error err;
+    /* a non-finite parameter is the trapezoid's error, whichever constructor is called */
+    assert_int_equal(fface_set_triangle(&s, NAN, 0, 1, 1, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "trapezoid parameters must be finite");
+    assert_int_equal(fface_set_triangle(&s, 0, INFINITY, 1, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_set_triangle(&s, 0, 0.5, NAN, 1, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "trapezoid parameters must be finite");
+    assert_int_equal(fface_set_triangle(&s, 0, 2, 1, 1, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "triangle needs a <= b <= c"));
+    assert_int_equal(fface_set_triangle(&s, 1, 0, 2, 1, &err), FFACE_EINVAL);
+    assert_int_equal(fface_set_interval(&s, NAN, 1, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "trapezoid parameters must be finite");
+    assert_int_equal(fface_set_interval(&s, 0, -INFINITY, &err), FFACE_EINVAL);
+    assert_int_equal(fface_set_interval(&s, 2, 1, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "interval needs a <= b"));
+    assert_int_equal(fface_set_trapezoid(&s, 0, 1, 2, 3, NAN, &err), FFACE_EINVAL);
+    assert_int_equal(fface_set_singleton(&s, INFINITY, &err), FFACE_EINVAL);
+    /* equal: same points; a different abscissa or membership is another set */
+    assert_int_equal(fface_set_trapezoid(&s, 0, 1, 2, 3, 1, &err), FFACE_OK);
+    t = s;
+    assert_true(fface_set_equal(&s, &t));
+    t.p[2].x = 2.5;
+    assert_false(fface_set_equal(&s, &t));
+    t = s;
+    t.p[1].mu = 0.5;
+    assert_false(fface_set_equal(&s, &t));
+    assert_int_equal(fface_set_triangle(&t, 0, 1, 3, 1, &err), FFACE_OK);
+    assert_false(fface_set_equal(&s, &t));
 }
 
 static void expect_format(const char *text, const char *want)
@@ -507,6 +550,7 @@ int main(void)
         cmocka_unit_test(test_polyline_validation),
         cmocka_unit_test(test_parse_every_shape),
         cmocka_unit_test(test_parse_errors),
+        cmocka_unit_test(test_constructor_refusals),
         cmocka_unit_test(test_format_shortest_forms),
         cmocka_unit_test(test_format_round_trips_random_sets),
         cmocka_unit_test(test_membership_trapezoid),
