@@ -136,6 +136,10 @@ static void test_errors(void **state)
          2, "longer"},
         {"<areas><map name='x'>\n<area name='a' faps='1'/>", FFACE_EPARSE, 2, ""},
         {"<!DOCTYPE areas [<!ENTITY e 'x'>]>\n<areas/>", FFACE_EPARSE, 1, "entity"},
+        {"<areas><map name='x'>\n<area name='a' faps='0'/></map></areas>", FFACE_ERANGE, 2, "unknown FAP number '0'"},
+        {"<areas><map name='x'>\n<area name='a' faps='3 -31'/></map></areas>", FFACE_ERANGE, 2, "unknown FAP number '-31'"},
+        {"<areas><map name='x'>\n<area name='a' faps='99999999999999999999999'/></map></areas>", FFACE_ERANGE, 2,
+         "unknown FAP number '99999999999999999999999'"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
         assert_int_equal(load_text(bad[i].text, "x", &m, &err), bad[i].code);
