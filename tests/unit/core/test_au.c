@@ -221,6 +221,8 @@ static void test_errors(void **state)
                 FFACE_EDUP, 4, "FAP 31 given twice");
     check_error("<aus name='x'>\n<au name='AU1'>\n<fap num='2' value='1'/></au></aus>", FFACE_ERANGE, 3,
                 "FAP numbers are 3..68");
+    check_error("<aus name='x'>\n<au name='AU1'>\n<fap num='99999999999999999999' value='1'/></au></aus>", FFACE_ERANGE, 3,
+                "FAP numbers are 3..68");
     check_error("<aus name='x'>\n<au name='AU1'>\n<fap num='69' value='1'/></au></aus>", FFACE_ERANGE, 3,
                 "FAP numbers are 3..68");
     check_error("<aus name='x'>\n" FACE "<au name='AU51'>\n<fap num='49' mm='1'/></au></aus>", FFACE_EINVAL, 4,
