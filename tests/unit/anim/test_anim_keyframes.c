@@ -171,6 +171,35 @@ static void test_edit_and_errors(void **state)
     assert_int_equal(fface_keytrack_remove(tr, 1), FFACE_EINVAL);
     assert_int_equal(tr->n, 1);
     assert_close(tr->key[0].t, 3, 0);
+    /* NULL track, key or values; a NULL output; an infinite time; removal and values on NULL */
+    assert_int_equal(fface_keytrack_add(NULL, &k, &v), FFACE_EINVAL);
+    assert_int_equal(fface_keytrack_add(tr, NULL, &v), FFACE_EINVAL);
+    assert_int_equal(fface_keytrack_add(tr, &k, NULL), FFACE_EINVAL);
+    k.t = INFINITY;
+    assert_int_equal(fface_keytrack_add(tr, &k, &v), FFACE_EINVAL);
+    assert_int_equal(tr->n, 1);
+    assert_int_equal(fface_keytrack_prepare(tr), FFACE_OK);
+    assert_int_equal(fface_keytrack_eval(tr, 3, NULL, NULL), FFACE_EINVAL);
+    assert_int_equal(fface_keytrack_eval(NULL, 3, NULL, &out), FFACE_EINVAL);
+    assert_int_equal(fface_keytrack_eval(tr, NAN, NULL, &out), FFACE_EINVAL);
+    assert_int_equal(fface_keytrack_remove(NULL, 0), FFACE_EINVAL);
+    assert_null(fface_keytrack_values(NULL, 0));
+    assert_int_equal(fface_keytrack_prepare(NULL), FFACE_EINVAL);
+    /* two keys at the same time: the value steps there (a zero-length segment) */
+    fface_keytrack *step = fface_keytrack_alloc(1);
+    fface_key a = {.t = 0}, b = {.t = 1}, c = {.t = 1}, d = {.t = 2};
+    double va = 0, vb = 10, vc = 20, vd = 20;
+    assert_int_equal(fface_keytrack_add(step, &a, &va), FFACE_OK);
+    assert_int_equal(fface_keytrack_add(step, &b, &vb), FFACE_OK);
+    assert_int_equal(fface_keytrack_add(step, &c, &vc), FFACE_OK);
+    assert_int_equal(fface_keytrack_add(step, &d, &vd), FFACE_OK);
+    assert_int_equal(fface_keytrack_prepare(step), FFACE_OK);
+    size_t cursor = 99;   /* a hint past the end is ignored */
+    assert_int_equal(fface_keytrack_eval(step, 1.5, &cursor, &out), FFACE_OK);
+    assert_close(out, 20, 1e-12);
+    assert_int_equal(fface_keytrack_eval(step, 0.999999, NULL, &out), FFACE_OK);
+    assert_close(out, 10, 1e-3);
+    fface_keytrack_free(step);
     fface_keytrack_free(tr);
 }
 
