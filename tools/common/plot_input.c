@@ -27,16 +27,6 @@ static char *str_dup(const char *s)
     return d ? strcpy(d, s) : NULL;
 }
 
-static const char *const kinds[] = {"membership", "heatmap", "rules", "fap", "areas", "analysis"};
-
-int plot_kind_known(const char *kind)
-{
-    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
-        if (strcmp(kind, kinds[i]) == 0)
-            return 1;
-    return 0;
-}
-
 int plot_parse_faps(const char *text, int *faps, size_t *n)
 {
     unsigned char mask[FFACE_NFAPS + 1];
@@ -89,8 +79,8 @@ static const fface_expr *find_expr(const plot_input *in, const char *name, const
 
 static int load_membership(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 2, 3, "LIB EXPR [EXPR2]");
-    if (rc || (rc = load_library(pa, pa->args[0], in)) != CLI_OK)
+    int rc = load_library(pa, pa->args[0], in);
+    if (rc != CLI_OK)
         return rc;
     in->a = find_expr(in, pa->args[1], pa->args[0]);
     in->b = pa->nargs == 3 ? find_expr(in, pa->args[2], pa->args[0]) : NULL;
@@ -208,9 +198,7 @@ static int looks_like_xml(const char *path)
 
 static int load_heatmap(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 1, 1, "one MATRIX.csv or one library");
-    if (rc)
-        return rc;
+    int rc;
     const char *path = pa->args[0];
     if (looks_like_xml(path)) {
         if ((rc = load_library(pa, path, in)) != CLI_OK || (rc = library_matrix(pa, in)) != CLI_OK)
@@ -351,8 +339,8 @@ static int load_anims(const plot_args *pa, plot_input *in)
 
 static int load_fap(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 1, PLOT_MAX_FAP_FILES, "one to 8 .fap files");
-    if (rc || (rc = load_anims(pa, in)) != CLI_OK)
+    int rc = load_anims(pa, in);
+    if (rc != CLI_OK)
         return rc;
     int faps[FFACE_NFAPS];
     size_t n = pa->nfaps;
@@ -396,9 +384,6 @@ static int load_fap(const plot_args *pa, plot_input *in)
 
 static int load_rules(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 1, 1, "one FILE.fll");
-    if (rc)
-        return rc;
     fface_error err;
     fface_error_clear(&err);
     if (fface_engine_load(pa->args[0], &in->engine, &err) != FFACE_OK)
@@ -444,9 +429,6 @@ static void take_names(cxj_result *r, plot_input *in)
 
 static int load_areas(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 1, 1, "one RESULT.json");
-    if (rc)
-        return rc;
     const char *path = pa->args[0];
     cxj_result r;
     fface_error err;
@@ -460,7 +442,7 @@ static int load_areas(const plot_args *pa, plot_input *in)
     }
     in->areas = calloc(r.nareas, sizeof *in->areas);
     in->area_names = calloc(r.nareas, sizeof *in->area_names);
-    rc = in->areas && in->area_names ? CLI_OK : (cli_error("out of memory"), CLI_FAIL);
+    int rc = in->areas && in->area_names ? CLI_OK : (cli_error("out of memory"), CLI_FAIL);
     if (rc == CLI_OK)
         take_names(&r, in);
     for (size_t i = 0; rc == CLI_OK && i < r.nareas; i++)
@@ -556,9 +538,6 @@ static int analysis_intervals(plot_input *in, const size_t *pick, size_t n)
 
 static int load_analysis(const plot_args *pa, plot_input *in)
 {
-    int rc = nargs_ok(pa, 1, 1, "one RESULT.json");
-    if (rc)
-        return rc;
     fface_error err;
     fface_error_clear(&err);
     if (aj_load(pa->args[0], &in->analysis, &err) != FFACE_OK)
@@ -579,30 +558,45 @@ static int load_analysis(const plot_args *pa, plot_input *in)
 
 /* ---- Dispatch ---- */
 
+/* Each kind of plot: the operands it takes (how many, and as the usage error says them) and its
+ * reader. */
+static const struct kind_def {
+    const char *name;
+    plot_kind kind;
+    int lo, hi;
+    const char *operands;
+    int (*load)(const plot_args *, plot_input *);
+} kind_defs[] = {{"membership", PLOT_MEMBERSHIP, 2, 3, "LIB EXPR [EXPR2]", load_membership},
+                 {"heatmap", PLOT_HEATMAP, 1, 1, "one MATRIX.csv or one library", load_heatmap},
+                 {"fap", PLOT_FAP, 1, PLOT_MAX_FAP_FILES, "one to 8 .fap files", load_fap},
+                 {"rules", PLOT_RULES, 1, 1, "one FILE.fll", load_rules},
+                 {"analysis", PLOT_ANALYSIS, 1, 1, "one RESULT.json", load_analysis},
+                 {"areas", PLOT_AREAS, 1, 1, "one RESULT.json", load_areas}};
+
+static const struct kind_def *kind_def(const char *name)
+{
+    for (size_t i = 0; i < sizeof kind_defs / sizeof *kind_defs; i++)
+        if (strcmp(name, kind_defs[i].name) == 0)
+            return &kind_defs[i];
+    return NULL;
+}
+
+int plot_kind_known(const char *kind)
+{
+    return kind_def(kind) != NULL;
+}
+
 int plot_input_load(const plot_args *pa, plot_input *in)
 {
     memset(in, 0, sizeof *in);
     in->path = pa->nargs > 0 ? pa->args[0] : NULL;
-    int rc;
-    if (strcmp(pa->kind, "membership") == 0) {
-        in->kind = PLOT_MEMBERSHIP;
-        rc = load_membership(pa, in);
-    } else if (strcmp(pa->kind, "heatmap") == 0) {
-        in->kind = PLOT_HEATMAP;
-        rc = load_heatmap(pa, in);
-    } else if (strcmp(pa->kind, "fap") == 0) {
-        in->kind = PLOT_FAP;
-        rc = load_fap(pa, in);
-    } else if (strcmp(pa->kind, "rules") == 0) {
-        in->kind = PLOT_RULES;
-        rc = load_rules(pa, in);
-    } else if (strcmp(pa->kind, "analysis") == 0) {
-        in->kind = PLOT_ANALYSIS;
-        rc = load_analysis(pa, in);
-    } else {
-        in->kind = PLOT_AREAS;
-        rc = load_areas(pa, in);
-    }
+    const struct kind_def *k = kind_def(pa->kind);
+    if (!k)   /* plot checked the kind */
+        return cli_usage_error("plot", "unknown kind '%s'", pa->kind);
+    in->kind = k->kind;
+    int rc = nargs_ok(pa, k->lo, k->hi, k->operands);
+    if (rc == CLI_OK)
+        rc = k->load(pa, in);
     if (rc != CLI_OK)
         plot_input_free(in);
     return rc;
