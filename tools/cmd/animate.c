@@ -4,6 +4,8 @@
  * Every output is written to a temporary file and renamed only when all of them are complete.
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <getopt.h>
+#include <limits.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -74,7 +76,7 @@ typedef struct args {
     double fps;
     long seed, wpm;
     fface_expressivity expr;
-    int coarticulation, head, gaze, face, lips, voices;
+    bool no_coarticulation, no_head, no_gaze, no_face, no_lips, voices;
     cx_setup setup;   /* --profile, --set (through cx_parse_common) */
 } args;
 
@@ -85,23 +87,8 @@ static int parse_option(void *ctx, int c, const char *arg)
     switch (c) {
     case ':':
     case '?': return cli_bad_option("animate", c, arg);
-    case 'o': a->output = arg; break;
-    case OPT_WAV: a->wav = arg; break;
-    case OPT_TIMELINE: a->timeline = arg; break;
-    case OPT_VOICE: a->voice = arg; break;
-    case OPT_LIB: a->library = arg; break;
-    case OPT_RULES: a->rules = arg; break;
-    case OPT_NOCOART: a->coarticulation = 0; break;
-    case OPT_NOHEAD: a->head = 0; break;
-    case OPT_NOGAZE: a->gaze = 0; break;
-    case OPT_NOFACE: a->face = 0; break;
-    case OPT_NOLIPS: a->lips = 0; break;
-    case OPT_VOICES: a->voices = 1; break;
-    case OPT_FALLBACK: a->fallback = arg; break;
-    case OPT_BML: a->bml = arg; break;
     case CX_OPT_PROFILE:
     case CX_OPT_SET: return cx_parse_common("animate", c, arg, &a->setup);
-    case OPT_AUS: a->aus = arg; break;
     case OPT_FORMAT:
         if (animate_format_parse(arg, &a->format))
             return cli_usage_error("animate", "--input-format: '%s' is not apml, fml or bml", arg);
@@ -111,13 +98,8 @@ static int parse_option(void *ctx, int c, const char *arg)
             return cli_usage_error("animate", "--fps: '%s' is not a number in (0, 1000]", arg);
         break;
     case OPT_SEED:
-        if (!cli_parse_long(arg, &a->seed) || a->seed < 0)
-            return cli_usage_error("animate", "--seed: '%s' is not a non-negative integer", arg);
-        break;
-    case OPT_WPM:
-        if (!cli_parse_long(arg, &a->wpm) || a->wpm < 80 || a->wpm > 450)
-            return cli_usage_error("animate", "--wpm: '%s' is not an integer in 80..450", arg);
-        break;
+        return cli_long_option("animate", "--seed", arg, 0, LONG_MAX, "a non-negative integer", &a->seed);
+    case OPT_WPM: return cli_long_option("animate", "--wpm", arg, 80, 450, "an integer in 80..450", &a->wpm);
     case OPT_EXPR:
         if (fface_expressivity_parse(arg, &a->expr, &err))
             return cli_usage_error("animate", "--expressivity: column %ld: %s", err.column, err.message);
@@ -129,18 +111,18 @@ static int parse_option(void *ctx, int c, const char *arg)
 
 static int parse_args(int argc, char **argv, args *a)
 {
-    static const cli_opt opts[] = {
-        CLI_OPT("output", required_argument, 'o'), CLI_OPT("wav", required_argument, OPT_WAV),
-        CLI_OPT("timeline", required_argument, OPT_TIMELINE), CLI_OPT("fps", required_argument, OPT_FPS),
-        CLI_OPT("seed", required_argument, OPT_SEED), CLI_OPT("voice", required_argument, OPT_VOICE),
+    const cli_opt opts[] = {
+        CLI_VALUE("output", 'o', &a->output), CLI_VALUE("wav", OPT_WAV, &a->wav),
+        CLI_VALUE("timeline", OPT_TIMELINE, &a->timeline), CLI_OPT("fps", required_argument, OPT_FPS),
+        CLI_OPT("seed", required_argument, OPT_SEED), CLI_VALUE("voice", OPT_VOICE, &a->voice),
         CLI_OPT("wpm", required_argument, OPT_WPM), CLI_OPT("expressivity", required_argument, OPT_EXPR),
-        CLI_OPT("no-coarticulation", no_argument, OPT_NOCOART), CLI_OPT("no-head", no_argument, OPT_NOHEAD),
-        CLI_OPT("no-gaze", no_argument, OPT_NOGAZE), CLI_OPT("no-face", no_argument, OPT_NOFACE),
-        CLI_OPT("no-lips", no_argument, OPT_NOLIPS), CLI_OPT("library", required_argument, OPT_LIB),
-        CLI_OPT("rules", required_argument, OPT_RULES), CLI_OPT("voices", no_argument, OPT_VOICES),
-        CLI_OPT("input-format", required_argument, OPT_FORMAT),
-        CLI_OPT("fallback", required_argument, OPT_FALLBACK), CLI_OPT("bml", required_argument, OPT_BML),
-        CLI_OPT("aus", required_argument, OPT_AUS), CLI_OPT("profile", required_argument, CX_OPT_PROFILE),
+        CLI_FLAG("no-coarticulation", OPT_NOCOART, &a->no_coarticulation),
+        CLI_FLAG("no-head", OPT_NOHEAD, &a->no_head), CLI_FLAG("no-gaze", OPT_NOGAZE, &a->no_gaze),
+        CLI_FLAG("no-face", OPT_NOFACE, &a->no_face), CLI_FLAG("no-lips", OPT_NOLIPS, &a->no_lips),
+        CLI_VALUE("library", OPT_LIB, &a->library), CLI_VALUE("rules", OPT_RULES, &a->rules),
+        CLI_FLAG("voices", OPT_VOICES, &a->voices), CLI_OPT("input-format", required_argument, OPT_FORMAT),
+        CLI_VALUE("fallback", OPT_FALLBACK, &a->fallback), CLI_VALUE("bml", OPT_BML, &a->bml),
+        CLI_VALUE("aus", OPT_AUS, &a->aus), CLI_OPT("profile", required_argument, CX_OPT_PROFILE),
         CLI_OPT("set", required_argument, CX_OPT_SET), CLI_OPT("help", no_argument, 'h'), CLI_OPTS_END};
     memset(a, 0, sizeof *a);
     cx_setup_init(&a->setup);
@@ -148,7 +130,6 @@ static int parse_args(int argc, char **argv, args *a)
     a->seed = 1;
     a->wpm = 175;
     a->expr = fface_expressivity_neutral();
-    a->coarticulation = a->head = a->gaze = a->face = a->lips = 1;
     int rc = cli_options(argc, argv, ":o:h", opts, parse_option, a);
     if (rc) return rc;
     if (a->voices) return optind < argc ? cli_usage_error("animate", "--voices takes no input") : CLI_OK;
@@ -312,15 +293,15 @@ static int plan(const args *a, run *r, fface_error *err)
     po.library = r->cx.lib;
     po.complex = r->cx.ctx;
     po.complex_opts = r->cx.setup.opts;
-    po.coarticulation = a->coarticulation;
-    po.head = a->head;
-    po.gaze = a->gaze;
-    po.face = a->face;
-    po.consistency = a->head && a->gaze;
+    po.coarticulation = !a->no_coarticulation;
+    po.head = !a->no_head;
+    po.gaze = !a->no_gaze;
+    po.face = !a->no_face;
+    po.consistency = !a->no_head && !a->no_gaze;
     int rc = r->format == ANIMATE_BML ? FFACE_OK : fface_plan_compute(&r->cfs, &po, &r->plan, err);
     if (rc && !err->file[0] && err->line > 0)   /* an affect's error: its APML line, in our file */
         snprintf(err->file, sizeof err->file, "%s", a->input);
-    if (!rc && a->lips) rc = fface_lips_load(NULL, &r->lips, err);
+    if (!rc && !a->no_lips) rc = fface_lips_load(NULL, &r->lips, err);
     return rc;
 }
 

@@ -3,6 +3,7 @@
  * facial areas circled by source as in Figure 5 of the paper).
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <getopt.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -58,10 +59,8 @@ static int take_option(void *ctx, int c, const char *arg)
     args *a = ctx;
     switch (c) {
     case OPT_FRAME:
-        if (!cli_parse_long(arg, &a->frame) || a->frame < 0)
-            return cli_usage_error("render", "--frame: '%s' is not a frame number", arg);
         a->has_frame = true;
-        break;
+        return cli_long_option("render", "--frame", arg, 0, LONG_MAX, "a frame number", &a->frame);
     case ':':
     case '?': return cli_bad_option("render", c, arg);
     default: return rc_parse_common("render", c, arg, &a->setup);

@@ -82,10 +82,7 @@ static int take_option(void *ctx, int c, const char *arg)
         if (cli_profile_set_option("stimuli", &a->profile, arg) != CLI_OK)
             return CLI_USAGE;
         break;
-    case OPT_THREADS:
-        if (!cli_parse_long(arg, &a->threads) || a->threads < 1 || a->threads > 1024)
-            return cli_usage_error("stimuli", "--threads: '%s' is not a number in 1..1024", arg);
-        break;
+    case OPT_THREADS: return cli_long_option("stimuli", "--threads", arg, 1, 1024, "a number in 1..1024", &a->threads);
     case OPT_RENDER:
         if (parse_render(arg, a) != CLI_OK)
             return CLI_USAGE;

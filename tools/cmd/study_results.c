@@ -4,6 +4,7 @@
  * SPDX-License-Identifier: GPL-3.0-or-later */
 #include <errno.h>
 #include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -56,9 +57,7 @@ static int take_option(void *ctx, int c, const char *arg)
     args *a = ctx;
     switch (c) {
     case OPT_MAXFAILED:
-        if (!cli_parse_long(arg, &a->max_failed) || a->max_failed < 0)
-            return cli_usage_error("study results", "--max-failed: '%s' is not a count", arg);
-        break;
+        return cli_long_option("study results", "--max-failed", arg, 0, LONG_MAX, "a count", &a->max_failed);
     case OPT_LEVEL:
         if (!cli_parse_double(arg, &a->level) || !(a->level > 0 && a->level < 1))
             return cli_usage_error("study results", "--level: '%s' is not in (0, 1)", arg);

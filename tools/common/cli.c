@@ -414,6 +414,15 @@ bool cli_parse_long(const char *s, long *value)
     return true;
 }
 
+int cli_long_option(const char *cmd, const char *opt, const char *arg, long lo, long hi, const char *what, long *v)
+{
+    long n;
+    if (!cli_parse_long(arg, &n) || n < lo || n > hi)
+        return cli_usage_error(cmd, "%s: '%s' is not %s", opt, arg, what);
+    *v = n;
+    return CLI_OK;
+}
+
 /* Store option c when opts holds it as a plain option; false when it does not. */
 static bool store_plain(const cli_opt *opts, int c, const char *arg)
 {

@@ -88,6 +88,9 @@ char *cli_path_join(const char *dir, const char *name);
 /* Strict number parsing: the whole string must be a finite number. */
 bool cli_parse_double(const char *s, double *value);
 bool cli_parse_long(const char *s, long *value);
+/* The value arg of option opt ("--seed") as a whole number in lo..hi into *v: CLI_OK, or the usage
+ * error "OPT: 'ARG' is not WHAT" (what says the range: "an integer in 80..450") of cmd, CLI_USAGE. */
+int cli_long_option(const char *cmd, const char *opt, const char *arg, long lo, long hi, const char *what, long *v);
 
 /* What a command does with each option: c is what getopt_long returned for it (its short name or
  * val), arg its value (NULL when it has none). For an unknown option c is '?', for a missing value

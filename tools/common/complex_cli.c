@@ -74,8 +74,8 @@ int cx_parse_common(const char *cmd, int code, const char *arg, cx_setup *s)
             return cli_usage_error(cmd, "--undecided: '%s' is neither fake nor random", arg);
         return cli_profile_override(cmd, &s->profile, "undecided", arg);
     case CX_OPT_SEED:
-        if (!cli_parse_long(arg, &seed) || seed < 0 || seed > 4294967295L)
-            return cli_usage_error(cmd, "--seed: '%s' is not a non-negative integer", arg);
+        if (cli_long_option(cmd, "--seed", arg, 0, 4294967295L, "a non-negative integer", &seed) != CLI_OK)
+            return CLI_USAGE;
         return cli_profile_override(cmd, &s->profile, "seed", arg);
     case CX_OPT_THRESHOLD:
         if (number(cmd, "--threshold", arg, 0, 1, &t) != CLI_OK)
