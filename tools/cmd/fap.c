@@ -373,16 +373,11 @@ static int cmd_convert(int argc, char **argv)
 
 int fface_cmd_fap(int argc, char **argv)
 {
-    int status;
-    const char *action = cli_action("fap", argc, argv, "info, validate or convert", &status);
-    if (!action)
+    static const char *const names[] = {"info", "validate", "convert", NULL};
+    static int (*const run[])(int, char **) = {cmd_info, cmd_validate, cmd_convert};
+    size_t i;
+    int status = cli_action("fap", argc, argv, names, &i);
+    if (status != CLI_OK)
         return status == CLI_HELP ? usage() : status;
-    static const struct {
-        const char *name;
-        int (*run)(int, char **);
-    } actions[] = {{"info", cmd_info}, {"validate", cmd_validate}, {"convert", cmd_convert}};
-    for (size_t i = 0; i < sizeof actions / sizeof *actions; i++)
-        if (strcmp(action, actions[i].name) == 0)
-            return actions[i].run(argc - 1, argv + 1);
-    return cli_usage_error("fap", "unknown action '%s' (info, validate or convert)", action);
+    return run[i](argc - 1, argv + 1);
 }

@@ -472,25 +472,16 @@ static int cmd_engine(int argc, char **argv, options *o, const char *action)
 
 int fface_cmd_rules(int argc, char **argv)
 {
-    int status;
-    const char *action = cli_action("rules", argc, argv, "check, eval, explain or export", &status);
-    if (!action)
-        return status == CLI_HELP ? usage() : status;
-    static const char *const actions[] = {"check", "eval", "explain", "export"};
+    static const char *const actions[] = {"check", "eval", "explain", "export", NULL};
+    size_t a;
+    int rc = cli_action("rules", argc, argv, actions, &a);
+    if (rc != CLI_OK)
+        return rc == CLI_HELP ? usage() : rc;
     char cmd[32];
-    for (size_t a = 0; a < sizeof actions / sizeof actions[0]; a++) {
-        if (strcmp(action, actions[a]) != 0)
-            continue;
-        snprintf(cmd, sizeof cmd, "rules %s", action);
-        options o = {.cmd = cmd, .decimals = -1, .precision = 6};
-        int rc = parse_options(argc - 1, argv + 1, &o);
-        if (rc == CLI_HELP)
-            return usage();
-        if (rc != CLI_OK)
-            return rc;
-        if (a == 0)
-            return cmd_check(argc - 1, argv + 1, &o);
-        return cmd_engine(argc - 1, argv + 1, &o, action);
-    }
-    return cli_usage_error("rules", "unknown action '%s' (check, eval, explain or export)", action);
+    snprintf(cmd, sizeof cmd, "rules %s", actions[a]);
+    options o = {.cmd = cmd, .decimals = -1, .precision = 6};
+    rc = parse_options(argc - 1, argv + 1, &o);
+    if (rc != CLI_OK)
+        return rc == CLI_HELP ? usage() : rc;
+    return a == 0 ? cmd_check(argc - 1, argv + 1, &o) : cmd_engine(argc - 1, argv + 1, &o, actions[a]);
 }

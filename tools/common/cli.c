@@ -481,19 +481,31 @@ int cli_one_input_to_dir(const char *cmd, int argc, char **argv, const char *wha
     return CLI_OK;
 }
 
-const char *cli_action(const char *cmd, int argc, char **argv, const char *actions, int *status)
+/* The names for a message: "a, b or c". */
+static void name_list(const char *const names[], char *buf, size_t size)
 {
-    if (argc < 2) {
-        *status = cli_usage_error(cmd, "expected an action: %s", actions);
-        return NULL;
+    size_t len = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; names[i] && len < size; i++) {
+        const char *sep = i == 0 ? "" : names[i + 1] ? ", " : " or ";
+        int n = snprintf(buf + len, size - len, "%s%s", sep, names[i]);
+        len += n > 0 ? (size_t)n : 0;
     }
+}
+
+int cli_action(const char *cmd, int argc, char **argv, const char *const actions[], size_t *index)
+{
+    char list[256];
+    name_list(actions, list, sizeof list);
+    if (argc < 2)
+        return cli_usage_error(cmd, "expected an action: %s", list);
     const char *action = argv[1];
-    if (strcmp(action, "-h") == 0 || strcmp(action, "--help") == 0 || strcmp(action, "help") == 0) {
-        *status = CLI_HELP;
-        return NULL;
-    }
-    *status = CLI_OK;
-    return action;
+    if (strcmp(action, "-h") == 0 || strcmp(action, "--help") == 0 || strcmp(action, "help") == 0)
+        return CLI_HELP;
+    for (*index = 0; actions[*index]; ++*index)
+        if (strcmp(action, actions[*index]) == 0)
+            return CLI_OK;
+    return cli_usage_error(cmd, "unknown action '%s' (%s)", action, list);
 }
 
 bool cli_wants_help(int argc, char **argv)

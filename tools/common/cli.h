@@ -130,10 +130,10 @@ int cli_bad_option(const char *cmd, int c, const char *word);
 int cli_one_input_to_dir(const char *cmd, int argc, char **argv, const char *what, const char *output,
                          const char **arg);
 
-/* The action a command with actions was given (argv[1]; actions is their list for the message,
- * "info, validate or convert"). NULL with *status CLI_USAGE (message printed) when there is none,
- * NULL with *status CLI_HELP when it asks for the help (-h, --help or help). */
-const char *cli_action(const char *cmd, int argc, char **argv, const char *actions, int *status);
+/* The action a command with actions was given (argv[1]), as its index in actions (their names, ending
+ * with NULL) into *index: CLI_OK; CLI_USAGE (message printed) when there is none or it is not one of
+ * them; CLI_HELP when it asks for the help (-h, --help or help). */
+int cli_action(const char *cmd, int argc, char **argv, const char *const actions[], size_t *index);
 
 /* The shared failure flag of a parallel loop, read atomically (under OpenMP), for the loop to
  * skip what is left once an iteration failed. */
