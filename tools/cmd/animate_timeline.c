@@ -75,25 +75,29 @@ static void jw_member(jw *w, const char *key, json_t *v)
     jw_value(w, v);
 }
 
-static void words_json(jw *w, const fface_apml_doc *doc, const fface_speech *sp)
+/* An array of n elements, element(from, i) making the i-th (NULL: out of memory). */
+static void jw_array(jw *w, const void *from, size_t n, json_t *(*element)(const void *from, size_t i))
 {
     jw_open(w, '[');
-    for (size_t i = 0; i < doc->nwords; i++) {
+    for (size_t i = 0; i < n; i++) {
         jw_next(w);
-        jw_value(w, json_pack("{s:s, s:f, s:f, s:f}", "text", doc->words[i].text, "start", sp->word_start[i], "end",
-                              sp->word_end[i], "accent", sp->word_accent[i]));
+        jw_value(w, element(from, i));
     }
     jw_close(w, ']');
 }
 
-static void phonemes_json(jw *w, const fface_speech *sp)
+static json_t *word_json(const void *from, size_t i)
 {
-    jw_open(w, '[');
-    for (size_t i = 0; i < sp->nphonemes; i++) {
-        jw_next(w);
-        jw_value(w, json_pack("[s, f, f]", sp->phonemes[i].name, sp->phonemes[i].start, sp->phonemes[i].end));
-    }
-    jw_close(w, ']');
+    const animate_timeline *t = from;
+    const fface_speech *sp = t->speech;
+    return json_pack("{s:s, s:f, s:f, s:f}", "text", t->doc->words[i].text, "start", sp->word_start[i], "end",
+                     sp->word_end[i], "accent", sp->word_accent[i]);
+}
+
+static json_t *phoneme_json(const void *from, size_t i)
+{
+    const fface_phoneme *ph = &((const fface_speech *)from)->phonemes[i];
+    return json_pack("[s, f, f]", ph->name, ph->start, ph->end);
 }
 
 static json_t *expressivity_json(const fface_expressivity *e)
@@ -102,8 +106,9 @@ static json_t *expressivity_json(const fface_expressivity *e)
                      "PWR", e->pwr, "REP", e->rep);
 }
 
-static json_t *function_json(const fface_cf *cf)
+static json_t *function_json(const void *from, size_t i)
 {
+    const fface_cf *cf = &((const fface_cf_list *)from)->items[i];
     json_t *o = json_pack("{s:s, s:s, s:f, s:f, s:I, s:i, s:o}", "kind", fface_cf_kind_name(cf->kind), "type", cf->type,
                           "start", cf->start, "end", cf->end, "line", (json_int_t)cf->line, "depth", cf->depth,
                           "expressivity", expressivity_json(&cf->expr));
@@ -115,16 +120,6 @@ static json_t *function_json(const fface_cf *cf)
         if (cf->adjectival[0]) json_object_set_new(o, "adjectival", json_string(cf->adjectival));
     }
     return o;
-}
-
-static void functions_json(jw *w, const fface_cf_list *cfs)
-{
-    jw_open(w, '[');
-    for (size_t i = 0; i < cfs->n; i++) {
-        jw_next(w);
-        jw_value(w, function_json(&cfs->items[i]));
-    }
-    jw_close(w, ']');
 }
 
 static const char *role_name(int role)
@@ -153,32 +148,41 @@ static void keys_json(jw *w, const fface_keytrack *tr, const int *faps, const in
     jw_close(w, ']');
 }
 
+/* The members a head and a face plan both end with: their keys, then what the coarticulation and
+ * the OAC threshold dropped. */
+static void plan_keys_json(jw *w, const fface_keytrack *tr, const int *faps, const int *slots, size_t nfaps,
+                           size_t deleted, size_t dropped_oac)
+{
+    jw_key(w, "keys");
+    keys_json(w, tr, faps, slots, nfaps);
+    jw_member(w, "deleted_by_coarticulation", json_integer((json_int_t)deleted));
+    jw_member(w, "dropped_oac", json_integer((json_int_t)dropped_oac));
+}
+
+static json_t *move_json(const void *from, size_t i)
+{
+    const fface_head_move *m = &((const fface_head_plan *)from)->move[i];
+    return json_pack("{s:s, s:I, s:I, s:f, s:f, s:f, s:i, s:f, s:f, s:b, s:b}", "movement", m->movement, "function",
+                     (json_int_t)m->cf, "line", (json_int_t)m->line, "start", m->start, "end", m->end, "activation",
+                     m->activation, "cycles", m->cycles, "amplitude", m->amplitude, "speed", m->speed, "joined_prev",
+                     m->joined_prev, "joined_next", m->joined_next);
+}
+
 static void head_json(jw *w, const fface_head_plan *h)
 {
     jw_open(w, '{');
     jw_key(w, "moves");
-    jw_open(w, '[');
-    for (size_t i = 0; i < h->n; i++) {
-        const fface_head_move *m = &h->move[i];
-        jw_next(w);
-        jw_value(w, json_pack("{s:s, s:I, s:I, s:f, s:f, s:f, s:i, s:f, s:f, s:b, s:b}", "movement", m->movement,
-                              "function", (json_int_t)m->cf, "line", (json_int_t)m->line, "start", m->start, "end",
-                              m->end, "activation", m->activation, "cycles", m->cycles, "amplitude", m->amplitude,
-                              "speed", m->speed, "joined_prev", m->joined_prev, "joined_next", m->joined_next));
-    }
-    jw_close(w, ']');
+    jw_array(w, h, h->n, move_json);
     static const int faps[3] = {48, 49, 50}, slots[3] = {0, 1, 2};
-    jw_key(w, "keys");
-    keys_json(w, h->track, faps, slots, 3);
-    jw_member(w, "deleted_by_coarticulation", json_integer((json_int_t)h->deleted));
-    jw_member(w, "dropped_oac", json_integer((json_int_t)h->dropped_oac));
+    plan_keys_json(w, h->track, faps, slots, 3, h->deleted, h->dropped_oac);
     jw_member(w, "dropped_overlap", json_integer((json_int_t)h->dropped_overlap));
     jw_member(w, "corrected", json_integer((json_int_t)h->corrected));
     jw_close(w, '}');
 }
 
-static json_t *interval_json(const fface_gaze_interval *iv)
+static json_t *interval_json(const void *from, size_t i)
 {
+    const fface_gaze_interval *iv = &((const fface_gaze_plan *)from)->iv[i];
     json_t *o = json_pack("{s:s, s:f, s:f}", "state", iv->state == FFACE_GAZE_LOOKAT ? "LookAt" : "LookAway", "start",
                           iv->start, "end", iv->end);
     if (o && iv->state != FFACE_GAZE_LOOKAT) {
@@ -190,39 +194,25 @@ static json_t *interval_json(const fface_gaze_interval *iv)
     return o;
 }
 
-static void gaze_json(jw *w, const fface_gaze_plan *g)
+static json_t *show_json(const void *from, size_t i)
 {
-    jw_open(w, '[');
-    for (size_t i = 0; i < g->n; i++) {
-        jw_next(w);
-        jw_value(w, interval_json(&g->iv[i]));
-    }
-    jw_close(w, ']');
+    const fface_affect_show *s = &((const fface_affect_plan *)from)->show[i];
+    return json_pack("{s:s, s:I, s:I, s:f, s:f, s:f, s:f, s:f, s:f, s:f, s:b, s:b}", "affect", s->name, "function",
+                     (json_int_t)s->cf, "line", (json_int_t)s->line, "start", s->start, "attack", s->attack, "decay",
+                     s->decay, "sustain", s->sustain, "release", s->release, "activation", s->activation, "amplitude",
+                     s->amplitude, "joined_prev", s->joined_prev, "joined_next", s->joined_next);
 }
 
 static void face_json(jw *w, const fface_affect_plan *f)
 {
     jw_open(w, '{');
     jw_key(w, "expressions");
-    jw_open(w, '[');
-    for (size_t i = 0; i < f->n; i++) {
-        const fface_affect_show *s = &f->show[i];
-        jw_next(w);
-        jw_value(w, json_pack("{s:s, s:I, s:I, s:f, s:f, s:f, s:f, s:f, s:f, s:f, s:b, s:b}", "affect", s->name,
-                              "function", (json_int_t)s->cf, "line", (json_int_t)s->line, "start", s->start, "attack",
-                              s->attack, "decay", s->decay, "sustain", s->sustain, "release", s->release, "activation",
-                              s->activation, "amplitude", s->amplitude, "joined_prev", s->joined_prev, "joined_next",
-                              s->joined_next));
-    }
-    jw_close(w, ']');
+    jw_array(w, f, f->n, show_json);
     int faps[FFACE_NFAPS];
     size_t n = 0;
     for (int k = 1; k <= FFACE_NFAPS; k++)
         if (f->used[k]) faps[n++] = k;
-    jw_key(w, "keys");
-    keys_json(w, f->track, faps, faps, n);
-    jw_member(w, "deleted_by_coarticulation", json_integer((json_int_t)f->deleted));
-    jw_member(w, "dropped_oac", json_integer((json_int_t)f->dropped_oac));
+    plan_keys_json(w, f->track, faps, faps, n, f->deleted, f->dropped_oac);
     jw_member(w, "dropped_empty", json_integer((json_int_t)f->dropped_empty));
     jw_close(w, '}');
 }
@@ -241,16 +231,16 @@ int animate_timeline_write(FILE *fp, const animate_timeline *t)
     jw_member(&w, "seed", json_integer((json_int_t)t->seed));
     jw_member(&w, "sample_rate", json_integer(t->speech->rate));
     jw_key(&w, "words");
-    words_json(&w, t->doc, t->speech);
+    jw_array(&w, t, t->doc->nwords, word_json);
     jw_key(&w, "phonemes");
-    phonemes_json(&w, t->speech);
+    jw_array(&w, t->speech, t->speech->nphonemes, phoneme_json);
     jw_key(&w, "functions");
-    functions_json(&w, t->cfs);
+    jw_array(&w, t->cfs, t->cfs->n, function_json);
     jw_key(&w, "head");
     if (p && p->head) head_json(&w, p->head);
     else jw_value(&w, json_null());
     jw_key(&w, "gaze");
-    if (p && p->gaze) gaze_json(&w, p->gaze);
+    if (p && p->gaze) jw_array(&w, p->gaze, p->gaze->n, interval_json);
     else jw_value(&w, json_null());
     jw_key(&w, "face");
     if (p && p->face) face_json(&w, p->face);
