@@ -126,9 +126,12 @@ static int table_open(table *t, const char *dir, const char *name)
 {
     t->path = cli_path_join(dir, name);
     t->fp = t->path ? fopen(t->path, "w") : NULL;
-    if (!t->fp)
-        cli_error("%s: cannot create: %s", t->path ? t->path : dir, strerror(errno));
-    return t->fp ? CLI_OK : CLI_FAIL;
+    if (t->fp)
+        return CLI_OK;
+    cli_error("%s: cannot create: %s", t->path ? t->path : dir, strerror(errno));
+    free(t->path);
+    t->path = NULL;
+    return CLI_FAIL;
 }
 
 static int table_close(table *t)
@@ -158,56 +161,62 @@ static void label_header(FILE *fp, const char *lead, const fface_study *s, const
     fputs(tail, fp);
 }
 
+/* A row's count n, then its count of each label of s. */
+static void label_counts(FILE *fp, size_t n, const size_t *count, const fface_study *s)
+{
+    fprintf(fp, "%zu", n);
+    for (size_t l = 0; l < s->n_labels; l++)
+        fprintf(fp, ",%zu", count[l]);
+}
+
 static void num(FILE *fp, double v, const char *sep)
 {
     isfinite(v) ? fprintf(fp, "%.6g%s", v, sep) : fprintf(fp, "%s", sep);
 }
 
-static int write_participants(const char *dir, fface_study_responses *const *r, int n, size_t max_failed)
+/* What the tables are made of. */
+typedef struct results {
+    const args *a;
+    fface_study_responses *const *r;   /* one per file of a */
+    const fface_study_tally *ty;
+} results;
+
+static void participant_rows(FILE *fp, const results *res)
 {
-    table t;
-    if (table_open(&t, dir, "participants.csv"))
-        return CLI_FAIL;
-    fputs("file,participant,order,trials,failed_checks,kept\n", t.fp);
-    for (int i = 0; i < n; i++) {
-        put(t.fp, r[i]->path, ",");
-        put(t.fp, r[i]->participant, ",");
-        fprintf(t.fp, "%zu,%zu,%zu,%s\n", r[i]->order, r[i]->n, r[i]->failed_checks,
+    fface_study_responses *const *r = res->r;
+    size_t max_failed = (size_t)res->a->max_failed;
+    fputs("file,participant,order,trials,failed_checks,kept\n", fp);
+    for (int i = 0; i < res->a->nfiles; i++) {
+        put(fp, r[i]->path, ",");
+        put(fp, r[i]->participant, ",");
+        fprintf(fp, "%zu,%zu,%zu,%s\n", r[i]->order, r[i]->n, r[i]->failed_checks,
                 r[i]->failed_checks > max_failed ? "no" : "yes");
     }
-    return table_close(&t);
 }
 
-static int write_labels(const char *dir, const fface_study_tally *ty)
+static void label_rows(FILE *fp, const results *res)
 {
+    const fface_study_tally *ty = res->ty;
     const fface_study *s = ty->study;
-    table t;
-    if (table_open(&t, dir, "labels.csv"))
-        return CLI_FAIL;
-    label_header(t.fp, "stimulus,expected,n", s, ",agreement\n");
+    label_header(fp, "stimulus,expected,n", s, ",agreement\n");
     for (size_t k = 0; k < ty->n_targets; k++) {
         const fface_study_target *g = &ty->targets[k];
         if (g->task != FFACE_TASK_LABEL)
             continue;
-        put(t.fp, g->trial->stimulus, ",");
-        put(t.fp, g->trial->expected, ",");
-        fprintf(t.fp, "%zu", g->n);
-        for (size_t l = 0; l < s->n_labels; l++)
-            fprintf(t.fp, ",%zu", g->label_count[l]);
-        fputc(',', t.fp);
-        num(t.fp, g->n ? (double)g->label_count[fface_study_label_index(s, g->trial->expected)] / (double)g->n : NAN, "\n");
+        put(fp, g->trial->stimulus, ",");
+        put(fp, g->trial->expected, ",");
+        label_counts(fp, g->n, g->label_count, s);
+        fputc(',', fp);
+        num(fp, g->n ? (double)g->label_count[fface_study_label_index(s, g->trial->expected)] / (double)g->n : NAN, "\n");
     }
-    return table_close(&t);
 }
 
 /* Rows: the labels some stimulus expects, in label order; columns: every label. */
-static int write_confusion(const char *dir, const fface_study_tally *ty)
+static void confusion_rows(FILE *fp, const results *res)
 {
+    const fface_study_tally *ty = res->ty;
     const fface_study *s = ty->study;
-    table t;
-    if (table_open(&t, dir, "confusion.csv"))
-        return CLI_FAIL;
-    label_header(t.fp, "expected,n", s, "\n");
+    label_header(fp, "expected,n", s, "\n");
     for (size_t row = 0; row < s->n_labels; row++) {
         size_t count[FFACE_STUDY_MAX_LABELS] = {0}, n = 0;
         int any = 0;
@@ -222,12 +231,10 @@ static int write_confusion(const char *dir, const fface_study_tally *ty)
         }
         if (!any)
             continue;
-        fprintf(t.fp, "%s,%zu", s->labels[row], n);
-        for (size_t l = 0; l < s->n_labels; l++)
-            fprintf(t.fp, ",%zu", count[l]);
-        fputc('\n', t.fp);
+        fprintf(fp, "%s,", s->labels[row]);
+        label_counts(fp, n, count, s);
+        fputc('\n', fp);
     }
-    return table_close(&t);
 }
 
 static void feltfake_row(FILE *fp, const char *stimulus, const char *truth, size_t n, size_t correct, double conf_sum,
@@ -244,26 +251,24 @@ static void feltfake_row(FILE *fp, const char *stimulus, const char *truth, size
     num(fp, n ? conf_sum / (double)n : NAN, "\n");
 }
 
-static int write_feltfake(const char *dir, const fface_study_tally *ty, double level)
+static void feltfake_rows(FILE *fp, const results *res)
 {
-    table t;
-    if (table_open(&t, dir, "feltfake.csv"))
-        return CLI_FAIL;
-    fprintf(t.fp, "stimulus,truth,n,correct,accuracy,ci_low,ci_high,mean_confidence\n");
+    const fface_study_tally *ty = res->ty;
+    double level = res->a->level;
+    fprintf(fp, "stimulus,truth,n,correct,accuracy,ci_low,ci_high,mean_confidence\n");
     size_t n = 0, correct = 0;
     double conf = 0;
     for (size_t k = 0; k < ty->n_targets; k++) {
         const fface_study_target *g = &ty->targets[k];
         if (g->task != FFACE_TASK_FELTFAKE)
             continue;
-        feltfake_row(t.fp, g->trial->stimulus, g->trial->expected, g->n, g->correct, g->sum, level);
+        feltfake_row(fp, g->trial->stimulus, g->trial->expected, g->n, g->correct, g->sum, level);
         n += g->n;
         correct += g->correct;
         conf += g->sum;
     }
     if (n)
-        feltfake_row(t.fp, "all", "", n, correct, conf, level);
-    return table_close(&t);
+        feltfake_row(fp, "all", "", n, correct, conf, level);
 }
 
 /* The largest answer of a rating trial: the scale's top, or the slider's. */
@@ -272,12 +277,11 @@ static double scale_top(const fface_study_trial *t)
     return t->slider ? FFACE_STUDY_SLIDER_MAX : FFACE_STUDY_SCALE_POINTS;
 }
 
-static int write_ratings(const char *dir, const fface_study_tally *ty, double level)
+static void rating_rows(FILE *fp, const results *res)
 {
-    table t;
-    if (table_open(&t, dir, "ratings.csv"))
-        return CLI_FAIL;
-    fputs("task,a,b,scale,n,mean,sd,ci_low,ci_high\n", t.fp);
+    const fface_study_tally *ty = res->ty;
+    double level = res->a->level;
+    fputs("task,a,b,scale,n,mean,sd,ci_low,ci_high\n", fp);
     for (size_t k = 0; k < ty->n_targets; k++) {
         const fface_study_target *g = &ty->targets[k];
         if (g->task != FFACE_TASK_SIMILARITY && g->task != FFACE_TASK_NATURALNESS)
@@ -286,50 +290,49 @@ static int write_ratings(const char *dir, const fface_study_tally *ty, double le
         double var = g->n > 1 ? (g->sumsq - (double)g->n * mean * mean) / (double)(g->n - 1) : NAN;
         double sd = var > 0 ? sqrt(var) : g->n > 1 ? 0.0 : NAN, lo = NAN, hi = NAN;
         fface_study_mean_ci(g->n, mean, sd, level, &lo, &hi);
-        fprintf(t.fp, "%s,", fface_task_name(g->task));
-        put(t.fp, g->trial->stimulus, ",");
-        put(t.fp, g->trial->stimulus_b, ",");
-        fprintf(t.fp, "%s,%zu,", g->trial->slider ? "0-100" : "1-7", g->n);
-        num(t.fp, mean, ",");
-        num(t.fp, sd, ",");
-        num(t.fp, lo, ",");
-        num(t.fp, hi, "\n");
+        fprintf(fp, "%s,", fface_task_name(g->task));
+        put(fp, g->trial->stimulus, ",");
+        put(fp, g->trial->stimulus_b, ",");
+        fprintf(fp, "%s,%zu,", g->trial->slider ? "0-100" : "1-7", g->n);
+        num(fp, mean, ",");
+        num(fp, sd, ",");
+        num(fp, lo, ",");
+        num(fp, hi, "\n");
     }
-    return table_close(&t);
+}
+
+/* Whether similarity targets g and h show the same pair, either way round. */
+static bool same_pair(const fface_study_target *g, const fface_study_target *h)
+{
+    const char *a = g->trial->stimulus, *b = g->trial->stimulus_b;
+    return h->task == FFACE_TASK_SIMILARITY && ((!strcmp(h->trial->stimulus, a) && !strcmp(h->trial->stimulus_b, b)) ||
+                                                (!strcmp(h->trial->stimulus, b) && !strcmp(h->trial->stimulus_b, a)));
 }
 
 /* similarity.csv for `fuzzyface fit`: one line per unordered pair, the mean of its ratings over
  * every trial that showed it (either way round), scaled to [0, 1]. */
-static int write_judgments(const char *dir, const fface_study_tally *ty)
+static void judgment_rows(FILE *fp, const results *res)
 {
+    const fface_study_tally *ty = res->ty;
     const fface_study *s = ty->study;
-    table t;
-    if (table_open(&t, dir, "similarity.csv"))
-        return CLI_FAIL;
-    fprintf(t.fp, "# source: %s\n# citation: perception study '%s' (fingerprint %s), %zu participants; "
+    fprintf(fp, "# source: %s\n# citation: perception study '%s' (fingerprint %s), %zu participants; "
                   "written by fuzzyface study results\n",
             s->name, s->name, s->fingerprint, ty->participants);
-    fputs("a,b,similarity\n", t.fp);
+    fputs("a,b,similarity\n", fp);
     for (size_t k = 0; k < ty->n_targets; k++) {
         const fface_study_target *g = &ty->targets[k];
         if (g->task != FFACE_TASK_SIMILARITY)
             continue;
         int first = 1;   /* the pair's first target: later ones (b,a or another trial) are folded in */
-        for (size_t j = 0; j < k && first; j++) {
-            const fface_study_target *h = &ty->targets[j];
-            first = !(h->task == FFACE_TASK_SIMILARITY &&
-                      ((!strcmp(h->trial->stimulus, g->trial->stimulus) && !strcmp(h->trial->stimulus_b, g->trial->stimulus_b)) ||
-                       (!strcmp(h->trial->stimulus, g->trial->stimulus_b) && !strcmp(h->trial->stimulus_b, g->trial->stimulus))));
-        }
+        for (size_t j = 0; j < k && first; j++)
+            first = !same_pair(g, &ty->targets[j]);
         if (!first)
             continue;
         double sum = 0;
         size_t n = 0;
         for (size_t j = k; j < ty->n_targets; j++) {
             const fface_study_target *h = &ty->targets[j];
-            if (h->task == FFACE_TASK_SIMILARITY &&
-                ((!strcmp(h->trial->stimulus, g->trial->stimulus) && !strcmp(h->trial->stimulus_b, g->trial->stimulus_b)) ||
-                 (!strcmp(h->trial->stimulus, g->trial->stimulus_b) && !strcmp(h->trial->stimulus_b, g->trial->stimulus)))) {
+            if (same_pair(g, h)) {
                 double bottom = h->trial->slider ? 0 : 1;   /* each rating scaled to [0, 1] on its own scale */
                 sum += (h->sum - (double)h->n * bottom) / (scale_top(h->trial) - bottom);
                 n += h->n;
@@ -337,11 +340,10 @@ static int write_judgments(const char *dir, const fface_study_tally *ty)
         }
         if (!n)
             continue;
-        put(t.fp, g->trial->stimulus, ",");
-        put(t.fp, g->trial->stimulus_b, ",");
-        fprintf(t.fp, "%.17g\n", sum / (double)n);
+        put(fp, g->trial->stimulus, ",");
+        put(fp, g->trial->stimulus_b, ",");
+        fprintf(fp, "%.17g\n", sum / (double)n);
     }
-    return table_close(&t);
 }
 
 /* library.xml: each stimulus's expression (DIR/stimuli/ID.xml) under its stimulus id. */
@@ -405,23 +407,25 @@ static int read_files(const fface_study *s, const args *a, fface_study_responses
     return CLI_OK;
 }
 
-static int write_all(const char *dir, const char *sdir, const fface_study *s, const args *a,
-                     fface_study_responses *const *r, const fface_study_tally *ty)
+/* The tables, in the order they are written, then the library. */
+static int write_all(const char *dir, const char *sdir, const fface_study *s, const results *res)
 {
-    int rc = write_participants(dir, r, a->nfiles, (size_t)a->max_failed);
-    if (rc == CLI_OK)
-        rc = write_labels(dir, ty);
-    if (rc == CLI_OK)
-        rc = write_confusion(dir, ty);
-    if (rc == CLI_OK)
-        rc = write_feltfake(dir, ty, a->level);
-    if (rc == CLI_OK)
-        rc = write_ratings(dir, ty, a->level);
-    if (rc == CLI_OK)
-        rc = write_judgments(dir, ty);
-    if (rc == CLI_OK)
-        rc = write_library(dir, sdir, s);
-    return rc;
+    static const struct {
+        const char *name;
+        void (*rows)(FILE *fp, const results *res);   /* the header and the rows */
+    } tables[] = {{"participants.csv", participant_rows}, {"labels.csv", label_rows},
+                  {"confusion.csv", confusion_rows},       {"feltfake.csv", feltfake_rows},
+                  {"ratings.csv", rating_rows},            {"similarity.csv", judgment_rows}};
+    int rc = CLI_OK;
+    for (size_t i = 0; rc == CLI_OK && i < sizeof tables / sizeof *tables; i++) {
+        table t;
+        rc = table_open(&t, dir, tables[i].name);
+        if (rc == CLI_OK) {
+            tables[i].rows(t.fp, res);
+            rc = table_close(&t);
+        }
+    }
+    return rc == CLI_OK ? write_library(dir, sdir, s) : rc;
 }
 
 int fface_cmd_study_results(int argc, char **argv)
@@ -453,7 +457,7 @@ int fface_cmd_study_results(int argc, char **argv)
     if (rc == CLI_OK)
         rc = sf_tree_open(&out, a.output, a.force, "participants.csv", NULL);
     if (rc == CLI_OK)
-        rc = write_all(out.tmp, sdir, s, &a, r, ty);
+        rc = write_all(out.tmp, sdir, s, &(results){&a, r, ty});
     if (rc == CLI_OK)
         rc = cli_dir_commit(&out);
     else
