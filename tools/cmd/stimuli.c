@@ -396,10 +396,7 @@ int fface_cmd_stimuli(int argc, char **argv)
         if (rc == CLI_OK)
             rc = generate(spec, &s, out.tmp, &a, face ? &draw : NULL, rows);
         fface_mesh_free(face);
-        if (rc == CLI_OK)
-            rc = cli_dir_commit(&out);
-        else
-            cli_dir_abort(&out);
+        rc = cli_dir_finish(&out, rc);
         if (rc == CLI_OK && !a.quiet)
             fprintf(stderr, "%zu stimuli written to %s\n", spec->n, a.output);
         free(rows);

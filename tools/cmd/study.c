@@ -447,14 +447,8 @@ static int fill(const fface_study *s, const args *a, const char *modules, const 
     return rc;
 }
 
-int fface_cmd_study(int argc, char **argv)
+static int make_study(int argc, char **argv)
 {
-    if (argc >= 2 && strcmp(argv[1], "results") == 0)
-        return fface_cmd_study_results(argc - 1, argv + 1);
-    if (cli_wants_help(argc, argv)) {
-        fputs(usage_text, stdout);
-        return CLI_OK;
-    }
     args a;
     int rc = parse_args(argc, argv, &a);
     if (rc != CLI_OK)
@@ -471,14 +465,22 @@ int fface_cmd_study(int argc, char **argv)
         rc = sf_tree_open(&out, a.output, a.force, "study-data.js", "data");
     if (rc == CLI_OK)
         rc = fill(s, &a, modules, out.tmp);
-    if (rc == CLI_OK)
-        rc = cli_dir_commit(&out);
-    else
-        cli_dir_abort(&out);
+    rc = cli_dir_finish(&out, rc);
     if (rc == CLI_OK && !a.quiet)
         fprintf(stderr, "study '%s' (%zu trials, %zu orders, fingerprint %s) written to %s\n", s->name, s->n_trials,
                 s->n_orders, s->fingerprint, a.output);
     free(modules);
     fface_study_free(s);
     return rc;
+}
+
+/* The help of `study` and of `study results` printed here, the one place that tells them apart. */
+int fface_cmd_study(int argc, char **argv)
+{
+    bool results = argc >= 2 && strcmp(argv[1], "results") == 0;
+    if (cli_wants_help(argc - results, argv + results)) {
+        fputs(results ? study_results_usage : usage_text, stdout);
+        return CLI_OK;
+    }
+    return results ? fface_cmd_study_results(argc - 1, argv + 1) : make_study(argc, argv);
 }

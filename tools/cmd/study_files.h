@@ -20,6 +20,8 @@ int sf_copy(const char *from, const char *to);
 /* mkdir dir/name; the new path (caller frees) or NULL (message printed). */
 char *sf_mkdir(const char *dir, const char *name);
 
+/* `study results`, argv[0] being "results"; fface_cmd_study prints its --help. */
 int fface_cmd_study_results(int argc, char **argv);
+extern const char study_results_usage[];
 
 #endif

@@ -15,7 +15,7 @@
 #include "fuzzyface/plot.h"
 #include "fuzzyface/study.h"
 
-static const char usage_text[] =
+const char study_results_usage[] =
     "Usage: fuzzyface study results FILE.csv... -o OUT [--study DIR] [--max-failed N] [--level L] [--force]\n"
     "Check the participants' CSV files (one per participant, as the experiment saved them) against the\n"
     "study in DIR (default: the folder above the first file's folder, i.e. DIR/data/*.csv), drop the\n"
@@ -430,10 +430,6 @@ static int write_all(const char *dir, const char *sdir, const fface_study *s, co
 
 int fface_cmd_study_results(int argc, char **argv)
 {
-    if (cli_wants_help(argc, argv)) {
-        fputs(usage_text, stdout);
-        return CLI_OK;
-    }
     args a;
     int rc = parse_args(argc, argv, &a);
     if (rc != CLI_OK)
@@ -458,10 +454,7 @@ int fface_cmd_study_results(int argc, char **argv)
         rc = sf_tree_open(&out, a.output, a.force, "participants.csv", NULL);
     if (rc == CLI_OK)
         rc = write_all(out.tmp, sdir, s, &(results){&a, r, ty});
-    if (rc == CLI_OK)
-        rc = cli_dir_commit(&out);
-    else
-        cli_dir_abort(&out);
+    rc = cli_dir_finish(&out, rc);
     if (rc == CLI_OK)
         fprintf(stderr, "%zu participants counted, %zu dropped (failed attention checks); results in %s\n", ty->participants,
                 ty->dropped, a.output);

@@ -379,6 +379,14 @@ int cli_dir_commit(cli_dir *dir)
     return rc;
 }
 
+int cli_dir_finish(cli_dir *dir, int status)
+{
+    if (status == CLI_OK)
+        return cli_dir_commit(dir);
+    cli_dir_abort(dir);
+    return status;
+}
+
 void cli_dir_abort(cli_dir *dir)
 {
     if (dir->tmp)

@@ -81,6 +81,9 @@ typedef struct cli_dir {
 int cli_dir_open(cli_dir *dir, const char *path, bool force);
 int cli_dir_commit(cli_dir *dir);
 void cli_dir_abort(cli_dir *dir);
+/* The end of a folder's making: committed when status (how the filling went) is CLI_OK, else
+ * aborted; the final status. */
+int cli_dir_finish(cli_dir *dir, int status);
 
 /* "dir/name", newly allocated (caller frees); NULL when out of memory. */
 char *cli_path_join(const char *dir, const char *name);

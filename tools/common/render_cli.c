@@ -284,10 +284,7 @@ int rc_write_frames(const rc_setup *s, const fface_mesh *face, const fface_fap_a
     int rc = cli_dir_open(&dir, dir_arg, force);
     if (rc == CLI_OK)
         rc = render_frames_into(s, face, anim, dir.tmp, w);
-    if (rc == CLI_OK)
-        return cli_dir_commit(&dir);
-    cli_dir_abort(&dir);
-    return rc;
+    return cli_dir_finish(&dir, rc);
 }
 
 /* ---- video ---- */
