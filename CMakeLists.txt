@@ -23,6 +23,8 @@ option(FFACE_BUILD_TOOLS  "Build the fuzzyface command (jansson; needs anim and 
 if(FFACE_BUILD_TOOLS AND NOT (FFACE_BUILD_ANIM AND FFACE_BUILD_RENDER))
   message(FATAL_ERROR "FFACE_BUILD_TOOLS needs FFACE_BUILD_ANIM and FFACE_BUILD_RENDER (the command animates and renders)")
 endif()
+option(FFACE_TOOL_STATIC_DEPS "Link the fuzzyface command against the static archives of GSL, jansson and libxml2 \
+(with its zlib and liblzma; ICU loaded when first used) when they are installed: a shorter start-up" ON)
 option(FFACE_PYTHON   "Build the Python bindings (shared libfuzzyface, Debian's python3-cffi and python3-numpy)" ON)
 set(FFACE_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The python3 of the bindings (Debian's, not the first on PATH)")
 

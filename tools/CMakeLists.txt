@@ -27,7 +27,67 @@ target_link_libraries(fuzzyface-media PRIVATE fuzzyface fuzzyface-anim fuzzyface
 add_executable(fuzzyface-cli main.c $<TARGET_OBJECTS:fuzzyface-tool-objects>)
 set_target_properties(fuzzyface-cli PROPERTIES OUTPUT_NAME fuzzyface)
 target_compile_definitions(fuzzyface-cli PRIVATE FFACE_TOOL_CORE=1)
-target_link_libraries(fuzzyface-cli PRIVATE fuzzyface PkgConfig::JANSSON Threads::Threads fface_flags)
+
+# FFACE_TOOL_STATIC_DEPS: `fuzzyface` links the static archives of GSL, jansson and libxml2 (and of
+# the libraries libxml2's pkg-config --static names, ICU excepted) instead of their shared
+# libraries. Each shared library costs its loading, relocation and initialisation at every start
+# (15 of them: `fuzzyface --version` took 4.5 ms of CPU, 2.4 ms with the archives); the archives
+# bring only the objects the command uses. ICU (libxml2's converters for encodings iconv does not
+# know: libicuuc, libicudata, libstdc++, libgcc_s) is opened when first needed (common/icu_lazy.c).
+# Without every archive (or ICU's headers, when libxml2 needs ICU) the shared libraries are linked.
+set(FFACE_TOOL_STATIC_LIBS "")
+if(FFACE_TOOL_STATIC_DEPS)
+  pkg_check_modules(FFACE_XML2_PC QUIET libxml-2.0)
+  set(fface_static_names gsl gslcblas jansson)
+  set(fface_icu_lazy FALSE)
+  foreach(n ${FFACE_XML2_PC_STATIC_LIBRARIES})
+    if(n MATCHES "^icu")
+      set(fface_icu_lazy TRUE)
+    elseif(NOT n MATCHES "^(m|dl|pthread)$")
+      list(APPEND fface_static_names ${n})
+    endif()
+  endforeach()
+  if(NOT FFACE_XML2_PC_FOUND)
+    list(APPEND fface_static_names xml2)
+  endif()
+  set(fface_static_ok TRUE)
+  foreach(n ${fface_static_names})
+    find_library(FFACE_STATIC_${n} NAMES lib${n}.a)
+    if(FFACE_STATIC_${n})
+      list(APPEND FFACE_TOOL_STATIC_LIBS ${FFACE_STATIC_${n}})
+    else()
+      set(fface_static_ok FALSE)
+      message(STATUS "fuzzyface: no lib${n}.a, the command links the shared libraries")
+    endif()
+  endforeach()
+  if(fface_icu_lazy)
+    find_path(FFACE_ICU_INCLUDE_DIR unicode/ucnv.h)
+    if(NOT FFACE_ICU_INCLUDE_DIR)
+      set(fface_static_ok FALSE)
+      message(STATUS "fuzzyface: libxml2 needs ICU and its headers are missing, the command links the shared libraries")
+    endif()
+  endif()
+  if(NOT fface_static_ok)
+    set(FFACE_TOOL_STATIC_LIBS "")
+  endif()
+endif()
+if(FFACE_TOOL_STATIC_LIBS)
+  # the core's archive by its file: the target would bring its shared GSL and libxml2 along
+  add_dependencies(fuzzyface-cli fuzzyface)
+  set_target_properties(fuzzyface-cli PROPERTIES LINK_DEPENDS "$<TARGET_FILE:fuzzyface>")
+  target_include_directories(fuzzyface-cli PRIVATE $<TARGET_PROPERTY:fuzzyface,INTERFACE_INCLUDE_DIRECTORIES>
+                             ${GSL_INCLUDE_DIRS})
+  target_link_libraries(fuzzyface-cli PRIVATE $<TARGET_FILE:fuzzyface> ${FFACE_TOOL_STATIC_LIBS} m
+                        ${CMAKE_DL_LIBS} Threads::Threads fface_flags)
+  if(fface_icu_lazy)
+    target_sources(fuzzyface-cli PRIVATE common/icu_lazy.c)
+    target_include_directories(fuzzyface-cli PRIVATE ${FFACE_ICU_INCLUDE_DIR})
+  endif()
+  message(STATUS "fuzzyface: static archives ${FFACE_TOOL_STATIC_LIBS} (ICU when first used: ${fface_icu_lazy})")
+else()
+  target_link_libraries(fuzzyface-cli PRIVATE fuzzyface PkgConfig::JANSSON Threads::Threads fface_flags)
+endif()
+set(FFACE_TOOL_ICU_LAZY ${fface_icu_lazy} PARENT_SCOPE)
 add_dependencies(fuzzyface-cli fuzzyface-media)   # whoever builds the command gets both programs
 foreach(t fuzzyface-cli fuzzyface-media)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -39,6 +39,12 @@ expect_stdout '^31 +raise_l_i_eyebrow +F1 brows +crisp +Trapezoid 67 89 111 133$
 expect_stdout '^3 +open_jaw +F7 upper_lip +crisp +Trapezoid -60.5 -33.5 -6.5 20.5$'
 expect_status 0 "$FF" library show "$WORK/crisp.xml" brow --divisor 10
 expect_stdout 'Trapezoid 85 95 105 115$'
+
+# An encoding only ICU knows (iconv does not: ICU's name of windows-1252), converted by libxml2
+# through ICU, which `fuzzyface` may load only then (tools/common/icu_lazy.c): 0xe9 is e-acute.
+printf '<?xml version="1.0" encoding="ibm-5348_P100-1997"?>\n<library name="cp">\n  <expression name="brow\351"><fap num="31" value="100"/></expression>\n</library>\n' >"$WORK/icu.xml"
+expect_status 0 "$FF" library list "$WORK/icu.xml" && expect_stdout $'^brow\xc3\xa9 +1 FAPs'
+
 expect_status 1 "$FF" library show "$WORK/crisp.xml" brow --ranges "$WORK/none.csv" && expect_stderr 'none.csv: cannot open'
 # Sets are shown in FLL term syntax, each as `sets` reads it back: a triangle, a lower height, a
 # polyline (Discrete pairs).
