@@ -368,13 +368,27 @@ static void say(const char *s)
     (void)ignored;
 }
 
+/* The normal exit's request to the waiting thread: a real-time signal sent to that thread alone
+ * (pthread_kill; sigwaitinfo tells it from the same signal sent by another process, which is
+ * ignored: the kernel sets si_pid to the sender's, and a process may not forge a non-negative
+ * si_code for another). Not a cancellation: pthread_cancel unwinds the thread with libgcc_s, which glibc opens
+ * for it (dlopen and the unwind were about a fifth of `fuzzyface --version`'s CPU time). */
+#define STOP_SIGNAL SIGRTMAX
+
 static void *cleanup_thread(void *unused)
 {
     (void)unused;
-    int sig = 0;
-    while (sigwait(&caught, &sig) != 0)
-        ;
-    pthread_setcancelstate(PTHREAD_CANCEL_DISABLE, NULL);
+    int sig;
+    for (;;) {
+        siginfo_t info;
+        sig = sigwaitinfo(&caught, &info);   /* -1: interrupted, wait again */
+        if (sig == STOP_SIGNAL) {
+            if (info.si_pid == getpid() && (info.si_code == SI_TKILL || info.si_code == SI_USER))
+                return NULL;
+        } else if (sig > 0) {
+            break;
+        }
+    }
     pthread_mutex_lock(&lock);   /* for good: _exit follows */
     stop_children();
     for (size_t i = 0; i < nchildren; i++)   /* reap them: we are their parent until _exit */
@@ -387,13 +401,13 @@ static void *cleanup_thread(void *unused)
     _exit(128 + sig);
 }
 
-/* At a normal exit: stop the waiting thread (sigwait is a cancellation point) and free the registry.
- * A cleanup already under way has disabled cancellation: the join then waits for its _exit. */
+/* At a normal exit: stop the waiting thread and free the registry. A cleanup already under way
+ * never returns: the join then waits for its _exit. */
 static void stop_cleaner(void)
 {
     if (!started)
         return;
-    pthread_cancel(cleaner);
+    pthread_kill(cleaner, STOP_SIGNAL);
     pthread_join(cleaner, NULL);
     started = false;
     for (size_t i = 0; i < ntemps; i++)
@@ -411,6 +425,7 @@ int cli_temp_init(void)
         return 0;
     current_umask();   /* read while there is one thread */
     sigemptyset(&caught);
+    sigaddset(&caught, STOP_SIGNAL);
     for (size_t i = 0; i < sizeof handled / sizeof handled[0]; i++) {
         struct sigaction sa;
         if (sigaction(handled[i], NULL, &sa) == 0 && sa.sa_handler != SIG_IGN)
