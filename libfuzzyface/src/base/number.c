@@ -26,12 +26,14 @@ static const uint64_t pow10_u64[20] = {1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 1
  * %.Pg's text is D with its exponent. strtod reads that text back to a exactly when D 10^(17-P) is
  * within half an ulp of X, i.e. |D 10^(17-P) 2^S - 4m 10^Q| <= 2 10^Q (10^Q below a power of two,
  * whose lower neighbour is nearer), the bound itself included when m is even (strtod rounds ties
- * to even). Every product stays below 2^126. */
+ * to even). Every product stays below 2^126. That interval, LO < k 2^S < HI for the 17-digit
+ * integer k = D 10^(17-P), is lo < k <= hi with lo = floor(LO / 2^S) and hi = floor((HI - 1) / 2^S):
+ * two 64-bit comparisons a candidate. */
 typedef struct exact_digits {
     uint64_t n17;   /* N: floor(a 10^Q), 17 digits */
     u128 rest;      /* r: 4m 10^Q mod 2^S */
-    u128 above;     /* the largest distance (scaled by 2^S) accepted above X */
-    u128 below;     /* and below */
+    uint64_t lo;    /* the 17-digit integers that read back to a: lo < k <= hi */
+    uint64_t hi;
     int shift;      /* S */
     int exp10;      /* E */
 } exact_digits;
@@ -73,42 +75,42 @@ static int exact_digits_of(double a, exact_digits *d)
     }
     d->n17 = q;
     d->rest = scaled & ((((u128)1) << S) - 1);
-    d->above = 2 * p10;
-    d->below = m == (1ULL << 52) ? p10 : 2 * p10;
-    if ((m & 1) == 0) {   /* the bounds are accepted: strictly below bound + 1 */
-        d->above++;
-        d->below++;
-    }
+    /* the largest distances (scaled by 2^S) accepted above X and below it; when m is even the
+     * bounds themselves are: strictly below bound + 1 */
+    u128 above = 2 * p10 + ((m & 1) == 0), below = (m == (1ULL << 52) ? p10 : 2 * p10) + ((m & 1) == 0);
+    d->lo = (uint64_t)((scaled - below) >> S);
+    d->hi = (uint64_t)((scaled + above - 1) >> S);
     d->shift = S;
     d->exp10 = E;
     return 1;
 }
 
-/* The P-digit rounding (P = 15, 16, 17) of the exact digits: *digits <= 10^P (10^P when nines
- * rounded up), scaled to 17 digits. Returns 1 when that decimal reads back to a. */
-static inline int round_digits(const exact_digits *d, int P, uint64_t *digits)
+/* Whether the 17-digit decimal k (D 10^(17-P)) reads back to a. */
+static inline int reads_back(const exact_digits *d, uint64_t k)
 {
-    uint64_t n = d->n17, dd, unit;
-    int up;
-    if (P == 17) {
-        u128 h = ((u128)1) << (d->shift - 1);
-        unit = 1;
-        dd = n;
-        up = d->rest > h || (d->rest == h && (dd & 1));
-    } else {
-        unit = P == 16 ? 10 : 100;
-        uint64_t half = unit / 2;
-        dd = P == 16 ? n / 10 : n / 100;   /* constant divisors: the compiler multiplies */
-        uint64_t r = n - dd * unit;
-        up = r > half || (r == half && (d->rest != 0 || (dd & 1)));
-    }
-    dd += (uint64_t)up;
-    *digits = dd;
-    /* distance of D 10^(17-P) from X, times 2^S: k 2^S - rest with k = D 10^(17-P) - N */
-    uint64_t scaled_d = dd * unit;
-    if (scaled_d > n)
-        return (((u128)(scaled_d - n)) << d->shift) - d->rest < d->above;
-    return (((u128)(n - scaled_d)) << d->shift) + d->rest < d->below;
+    return k > d->lo && k <= d->hi;
+}
+
+/* The P-digit rounding of X (P = 17 - log10 unit: unit 100 or 10), half to even on the exact
+ * value, as D 10^(17-P) (10^17 when nines rounded up). */
+static inline uint64_t round_at(const exact_digits *d, uint64_t unit)
+{
+    uint64_t n = d->n17, dd = n / unit, r = n - dd * unit, half = unit / 2;   /* constant divisors */
+    uint64_t up = (r > half) | ((r == half) & ((d->rest != 0) | (dd & 1)));
+    return (dd + up) * unit;
+}
+
+/* The first of the 15-, 16- and 17-digit roundings that reads back (17 digits always do), as
+ * D 10^(17-P), and its P. All three are computed and the choice made without a branch: which one
+ * reads back is data, unpredictable (a fifth, three fifths and a fifth on engine outputs). */
+static inline uint64_t first_reading_back(const exact_digits *d, int *P)
+{
+    u128 h = ((u128)1) << (d->shift - 1);
+    uint64_t k17 = d->n17 + (uint64_t)(d->rest > h || (d->rest == h && (d->n17 & 1)));
+    uint64_t k15 = round_at(d, 100), k16 = round_at(d, 10);
+    int ok15 = reads_back(d, k15), ok16 = reads_back(d, k16);
+    *P = ok15 ? 15 : ok16 ? 16 : 17;
+    return ok15 ? k15 : ok16 ? k16 : k17;
 }
 
 static const char two_digits[201] =
@@ -193,17 +195,9 @@ static int exact_form_fast(double x, char *out)
     exact_digits d;
     if (!exact_digits_of(fabs(x), &d))
         return -1;
-    uint64_t v;
-    int P = 15;
-    if (!round_digits(&d, 15, &v)) {
-        P = 16;
-        if (!round_digits(&d, 16, &v)) {
-            P = 17;
-            round_digits(&d, 17, &v);   /* 17 digits always read back */
-        }
-    }
-    uint64_t unit = P == 15 ? 100 : P == 16 ? 10 : 1;
-    return layout_g(x < 0, v * unit, P, d.exp10, out);
+    int P;
+    uint64_t k = first_reading_back(&d, &P);
+    return layout_g(x < 0, k, P, d.exp10, out);
 }
 
 /* tmp (length len) into buf as snprintf would copy it: cut to n - 1 bytes, always terminated. */

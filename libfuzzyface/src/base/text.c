@@ -32,9 +32,9 @@ static int is_binary_byte(int c)
 /* The index of the first binary byte of s[0..n), or n. */
 static size_t first_binary(const char *s, size_t n)
 {
-    unsigned bad = 0;
+    unsigned char bad = 0;   /* a byte: the loop vectorizes without widening */
     for (size_t i = 0; i < n; i++)   /* no branch a byte: lines are text, almost always */
-        bad |= (unsigned char)s[i] < 0x20 || (unsigned char)s[i] == 0x7f;
+        bad |= (unsigned char)((unsigned char)s[i] < 0x20) | (unsigned char)((unsigned char)s[i] == 0x7f);
     if (!bad)
         return n;
     for (size_t i = 0; i < n; i++)

@@ -53,7 +53,10 @@ static void put_exact(fld_row *r, double x)
     if (r->slot_row[k] == r->row && r->mag[k] == a) {
         if (sign)
             *dst = '-';
-        memcpy(dst + sign, r->text + r->off[k], r->n[k]);
+        /* a fixed 32 bytes (an exact form takes at most 24; the batch has FLD_NUMBER_ROOM free and
+         * the text's buffer as much after it): moves inlined, not a call; memmove, as the copy may
+         * overlap its source (the value just before) */
+        memmove(dst + sign, r->text + r->off[k], 32);
         r->len += sign + r->n[k];
         return;
     }
@@ -141,11 +144,10 @@ static int eval_row(const fface_engine *e, const double *values, double *outputs
     return FFACE_OK;
 }
 
-static int process_line(const fface_engine *e, char *line, long lineno, const char *name, double *values,
-                        double *outputs, int decimals, fld_row *row, fface_engine_workspace *ws, size_t *rows,
-                        fface_error *err)
+static int process_line(const fface_engine *e, char *line, size_t len, long lineno, const char *name,
+                        double *values, double *outputs, int decimals, fld_row *row, fface_engine_workspace *ws,
+                        size_t *rows, fface_error *err)
 {
-    size_t len = strlen(line);
     while (len > 0 && isspace((unsigned char)line[len - 1]))
         line[--len] = '\0';
     char *s = line;
@@ -209,7 +211,8 @@ int fface_engine_eval_fld(const fface_engine *e, FILE *in, const char *in_name, 
     base_lr_init(&lr, in, name);
     int rc = FFACE_OK, got;
     while (!rc && (got = base_lr_next(&lr, err)) == 1)
-        rc = process_line(e, lr.buf, lr.line, name, values, values + e->ninputs, decimals, &row, ws, &count, err);
+        rc = process_line(e, lr.buf, lr.len, lr.line, name, values, values + e->ninputs, decimals, &row, ws, &count,
+                          err);
     if (!rc && got != 0)   /* an error code of the reader (never 1: that is "a line") */
         rc = got;
     flush_rows(&row);   /* the rows before an error too, as they were written before batching */

@@ -190,6 +190,31 @@ static void test_fast_path_is_the_definition_random(void **state)
     gsl_rng_free(rng);
 }
 
+/* Two million doubles of the printf-free path's range (1e-4 <= |x| < 2^53: random 52-bit
+ * fractions at every binary exponent from 2^-14 to 2^52, both signs) against the definition: the
+ * 15-, 16- and 17-digit roundings and their read-back intervals, all computed without branches. */
+static void test_fast_path_millions(void **state)
+{
+    (void)state;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 20261225);
+    for (int i = 0; i < 2000000; i++) {
+        uint64_t frac = (((uint64_t)gsl_rng_get(rng) << 32) ^ (uint64_t)gsl_rng_get(rng)) & ((1ULL << 52) - 1);
+        uint64_t exp = 1023 - 14 + (uint64_t)gsl_rng_uniform_int(rng, 67);
+        if (i % 8 == 0)
+            frac &= ~0ULL << gsl_rng_uniform_int(rng, 53);   /* short mantissas: ties and short forms */
+        uint64_t bits = (exp << 52) | frac | ((uint64_t)(i & 1) << 63);
+        double x;
+        memcpy(&x, &bits, sizeof x);
+        char fast[64], slow[64];
+        int lf = fface_number_format(x, 0, fast, sizeof fast);
+        int ls = by_definition(x, slow, sizeof slow);
+        if (lf != ls || strcmp(fast, slow) != 0)
+            fail_msg("%a (%.17g): formatted %s (%d), by definition %s (%d)", x, x, fast, lf, slow, ls);
+    }
+    gsl_rng_free(rng);
+}
+
 /* Cut like snprintf at every buffer size, on both paths. */
 static void test_fast_path_truncates(void **state)
 {
@@ -311,6 +336,7 @@ int main(void)
         cmocka_unit_test(test_truncates_like_snprintf),
         cmocka_unit_test(test_fast_path_is_the_definition_fixed),
         cmocka_unit_test(test_fast_path_is_the_definition_random),
+        cmocka_unit_test(test_fast_path_millions),
         cmocka_unit_test(test_fast_path_truncates),
         cmocka_unit_test(test_strtod_fixed),
         cmocka_unit_test(test_strtod_random),
