@@ -287,6 +287,45 @@ static double correct_quotient(uint64_t M, int q, double c)
     return 0;
 }
 
+/* 1/10^q in 64 bits: R = ceil(2^(63+k) / 10^q) (2^63 <= R < 2^64) with k the bit length of 10^q. */
+static const struct {
+    uint64_t r;
+    int k;
+} recip10[20] = {
+    {0, 0}, {0xcccccccccccccccdULL, 4}, {0xa3d70a3d70a3d70bULL, 7}, {0x83126e978d4fdf3cULL, 10},
+    {0xd1b71758e219652cULL, 14}, {0xa7c5ac471b478424ULL, 17}, {0x8637bd05af6c69b6ULL, 20},
+    {0xd6bf94d5e57a42bdULL, 24}, {0xabcc77118461cefdULL, 27}, {0x89705f4136b4a598ULL, 30},
+    {0xdbe6fecebdedd5bfULL, 34}, {0xafebff0bcb24aaffULL, 37}, {0x8cbccc096f5088ccULL, 40},
+    {0xe12e13424bb40e14ULL, 44}, {0xb424dc35095cd810ULL, 47}, {0x901d7cf73ab0acdaULL, 50},
+    {0xe69594bec44de15cULL, 54}, {0xb877aa3236a4b44aULL, 57}, {0x9392ee8e921d5d08ULL, 60},
+    {0xec1e4a7db69561a6ULL, 64}};
+
+/* M / 10^q correctly rounded (M > 0, 1 <= q <= 19) from one 64 x 64 product, or 0 when the product
+ * cannot tell. With M shifted to 64 bits (M' = M 2^z), Z = M' R = T + err where T = M' 2^(63+k) / 10^q
+ * exactly and 0 <= err < M' < 2^64; Z is in [2^126, 2^128), shifted by s (0 or 1) to [2^127, 2^128)
+ * (err then below 2^65). The double's 53 bits are Z's top ones (bits 75..127); the 75 bits below,
+ * L, decide the rounding: T's are L - err. Of L only the top 11 bits w (Z's high word) are looked at:
+ * 2 <= w < 0x400 means 2^65 <= L < half (2^74): rounds down, nothing borrowed from the 53 bits;
+ * w > 0x402 means L > half + 2^65: rounds up; the rest (w < 2, or 0x400 to 0x402: a tie, or too near
+ * one; about 1 in 200) is left to the exact comparison. */
+static double quotient_by_reciprocal(uint64_t M, int q)
+{
+    int z = __builtin_clzll(M);
+    u128 prod = (u128)(M << z) * recip10[q].r;
+    uint64_t hi = (uint64_t)(prod >> 64), lo = (uint64_t)prod;
+    int s = (int)(1 - (hi >> 63));
+    hi = (hi << s) | ((lo >> 63) & (uint64_t)s);
+    uint64_t w = hi & 0x7ff;
+    if (w < 2 || w - 0x400 <= 2)
+        return 0;
+    uint64_t sig = (hi >> 11) + (w > 0x402);   /* 2^53 after the carry: the next binade, as the bits add up */
+    int F = 12 - z - recip10[q].k - s;   /* the value is sig 2^F: a normal double here */
+    uint64_t bits = ((uint64_t)(F + 52 + 1023) << 52) + (sig - (1ULL << 52));
+    double v;
+    memcpy(&v, &bits, sizeof v);
+    return v;
+}
+
 /* The digits of s from *pp on: the significand M (at most 19 significant digits, else -1 is
  * returned), the count q of digits after the point, whether any digit was seen; *pp moves past
  * them. Leading zeros are skipped first so the digit loops only multiply and add. */
@@ -371,7 +410,8 @@ double base_strtod(const char *s, char **end)
         v = (double)(m * pow10_u64[-q]);
     } else if (m < (1ULL << 53) && q <= 22) {
         v = (double)m / pow10_exact[q];
-    } else if (q <= 19 && (v = correct_quotient(m, q, (double)m / pow10_exact[q])) != 0) {
+    } else if (q <= 19 && ((v = quotient_by_reciprocal(m, q)) != 0 ||
+                           (v = correct_quotient(m, q, (double)m / pow10_exact[q])) != 0)) {
         /* v set */
     } else {
         return strtod(s, end);

@@ -327,6 +327,44 @@ static void test_strtod_random(void **state)
     gsl_rng_free(rng);
 }
 
+/* Two million decimals of base_strtod's product path (M / 10^q from M's 64-bit product with 1/10^q,
+ * M >= 2^53 or q > 22, q <= 19) against strtod: random doubles printed with 17 and 16 digits at
+ * magnitudes 1e-19 to 1e19, and random digit strings of 16 to 19 significant digits with 1 to 19
+ * of them after the point; every value of q, near ties included (digit strings ending in 5, 50). */
+static void test_strtod_millions(void **state)
+{
+    (void)state;
+    gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+    gsl_rng_set(rng, 1225);
+    char buf[64];
+    for (int i = 0; i < 500000; i++) {
+        double y = gsl_rng_uniform_pos(rng) * pow(10, (double)gsl_rng_uniform_int(rng, 38) - 19);
+        snprintf(buf, sizeof buf, "%.17g", y);
+        check_parse(buf);
+        snprintf(buf, sizeof buf, "%.16g", -y);
+        check_parse(buf);
+        int len = 16 + (int)gsl_rng_uniform_int(rng, 4);     /* significant digits */
+        int after = 1 + (int)gsl_rng_uniform_int(rng, 19);  /* digits after the point */
+        int o = 0;
+        if (after >= len) {   /* 0.000ddd */
+            buf[o++] = '0';
+            buf[o++] = '.';
+            for (int k = 0; k < after - len; k++)
+                buf[o++] = '0';
+        }
+        for (int k = 0; k < len; k++) {
+            if (after < len && k == len - after)
+                buf[o++] = '.';
+            buf[o++] = (char)(k == 0 ? '1' + gsl_rng_uniform_int(rng, 9) : '0' + gsl_rng_uniform_int(rng, 10));
+        }
+        buf[o] = '\0';
+        check_parse(buf);
+        buf[o - 1] = '5';   /* last digit 5: nearer the midpoints */
+        check_parse(buf);
+    }
+    gsl_rng_free(rng);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -340,6 +378,7 @@ int main(void)
         cmocka_unit_test(test_fast_path_truncates),
         cmocka_unit_test(test_strtod_fixed),
         cmocka_unit_test(test_strtod_random),
+        cmocka_unit_test(test_strtod_millions),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
