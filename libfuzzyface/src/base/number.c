@@ -225,6 +225,12 @@ static int exact_form_printf(double x, char *buf, size_t n)
     return snprintf(buf, n, "%.17g", x);
 }
 
+int base_number_exact(double x, char *out)
+{
+    int len = exact_form_fast(x, out);
+    return len >= 0 ? len : exact_form_printf(x, out, BASE_NUMBER_EXACT_ROOM);
+}
+
 int fface_number_format(double x, int precision, char *buf, size_t n)
 {
     if (isnan(x))

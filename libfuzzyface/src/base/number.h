@@ -9,4 +9,10 @@
  * space, overflow, underflow). */
 double base_strtod(const char *s, char **end);
 
+/* fface_number_format(x, 0, out, BASE_NUMBER_EXACT_ROOM) for a finite x other than 0 (the exact
+ * form in place, without the checks of nan, inf, 0, the precision and the size): for the writers of
+ * many numbers (FLD rows). */
+#define BASE_NUMBER_EXACT_ROOM 40
+int base_number_exact(double x, char *out);
+
 #endif

@@ -37,8 +37,10 @@ typedef struct fld_row {
     size_t off[FLD_MEMO], n[FLD_MEMO];   /* the unsigned text of mag within text */
 } fld_row;
 
-/* Append x's exact form to r. */
-static void put_exact(fld_row *r, double x)
+/* Append x's exact form to r; look it up in the row's memo when lookup is set (the outputs: the
+ * inputs, met first, are only stored, as they seldom repeat one another). The tests of a lookup
+ * and the sign are combined without branches: which slot holds what, and the sign, are data. */
+static void put_exact(fld_row *r, double x, int lookup)
 {
     char *dst = r->text + r->len;
     double a = fabs(x);
@@ -50,9 +52,8 @@ static void put_exact(fld_row *r, double x)
     memcpy(&b, &a, sizeof b);
     size_t k = (size_t)((b ^ (b >> 17) ^ (b >> 35)) & (FLD_MEMO - 1));
     size_t sign = x < 0;
-    if (r->slot_row[k] == r->row && r->mag[k] == a) {
-        if (sign)
-            *dst = '-';
+    if (lookup & (r->slot_row[k] == r->row) & (r->mag[k] == a)) {
+        *dst = '-';   /* written over when there is no sign */
         /* a fixed 32 bytes (an exact form takes at most 24; the batch has FLD_NUMBER_ROOM free and
          * the text's buffer as much after it): moves inlined, not a call; memmove, as the copy may
          * overlap its source (the value just before) */
@@ -60,7 +61,7 @@ static void put_exact(fld_row *r, double x)
         r->len += sign + r->n[k];
         return;
     }
-    size_t len = (size_t)fface_number_format(x, 0, dst, FLD_NUMBER_ROOM);
+    size_t len = (size_t)base_number_exact(x, dst);   /* a finite x other than 0 */
     r->slot_row[k] = r->row;
     r->mag[k] = a;
     r->off[k] = r->len + sign;
@@ -76,11 +77,11 @@ static void flush_rows(fld_row *r)
     r->len = 0;
 }
 
-/* Append x and a separator to r (FLD_NUMBER_ROOM + 1 bytes free). */
-static void put_value(fld_row *r, double x, int decimals, char sep)
+/* Append x and a separator to r (FLD_NUMBER_ROOM + 1 bytes free); lookup: put_exact's. */
+static void put_value(fld_row *r, double x, int decimals, char sep, int lookup)
 {
     if (decimals < 0) {
-        put_exact(r, x);
+        put_exact(r, x, lookup);
     } else {
         rules_format_fixed(x, decimals, r->text + r->len, FLD_NUMBER_ROOM);
         size_t len = strlen(r->text + r->len);
@@ -134,9 +135,9 @@ static int eval_row(const fface_engine *e, const double *values, double *outputs
     size_t total = e->ninputs + e->noutputs, start = r->len;
     r->row++;
     for (size_t i = 0; i < e->ninputs; i++)
-        put_value(r, values[i], decimals, i + 1 < total ? ' ' : '\n');
+        put_value(r, values[i], decimals, i + 1 < total ? ' ' : '\n', 0);
     for (size_t j = 0; j < e->noutputs; j++)
-        put_value(r, outputs[j], decimals, e->ninputs + j + 1 < total ? ' ' : '\n');
+        put_value(r, outputs[j], decimals, e->ninputs + j + 1 < total ? ' ' : '\n', 1);
     if (r->len == start)
         r->text[r->len++] = '\n';
     if (r->len > FLD_BATCH)

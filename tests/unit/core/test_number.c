@@ -128,6 +128,12 @@ static void check_definition(double x)
     fface_number_format(x, 0, small, sizeof small - 1);
     if (strcmp(small, slow) != 0)
         fail_msg("%.17g: %s through a small buffer, %s by definition", x, small, slow);
+    if (isfinite(x) && x != 0) {   /* the FLD writer's entry: the same text, without the checks */
+        char exact[BASE_NUMBER_EXACT_ROOM];
+        int le = base_number_exact(x, exact);
+        if (le != ls || strcmp(exact, slow) != 0)
+            fail_msg("%.17g: base_number_exact %s (%d), by definition %s (%d)", x, exact, le, slow, ls);
+    }
 }
 
 static void check_with_neighbours(double x)
