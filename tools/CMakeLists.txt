@@ -1,7 +1,7 @@
 # The `fuzzyface` command: main.c dispatches (commands.def) to one thin file per subcommand in cmd/;
 # common/ holds what several subcommands share. Two programs come out of these sources: `fuzzyface`
-# with the core's commands, linked against the core's libraries only (its start-up loads about 15
-# shared libraries), and fuzzyface-media with every command, linked against the media libraries
+# with the core's commands, linked against the core's libraries only (their static archives when
+# installed, FFACE_TOOL_STATIC_DEPS below: its start-up loads 5 shared libraries), and fuzzyface-media with every command, linked against the media libraries
 # too (espeak-ng, libsndfile, cairo and theirs: 57), which `fuzzyface` runs for the commands marked
 # FFACE_COMMAND_MEDIA (common/media.h).
 set(FFACE_TOOL_CORE_SOURCES

@@ -56,11 +56,11 @@ for sig in INT TERM; do
   env --default-signal=INT "$FF" stimuli "$WORK/big.xml" -o "$WORK/batch" --force --quiet --threads 2 \
     2>"$WORK/bg.err" & pid=$!
   wait_for "$WORK/batch.tmp*/*.fap" 3 || fail "SIG$sig: the batch did not start"
-  if [ $sig = INT ]; then   # SIGRTMAX, the cleanup thread's stop at a normal exit, from another process: ignored
-    kill -s RTMAX "$pid"
+  if [ $sig = INT ]; then   # SIGRTMAX-1, the cleanup thread's stop at a normal exit, from another process: ignored
+    kill -s RTMAX-1 "$pid"
     sleep 0.3
     checks=$((checks + 1))
-    kill -0 "$pid" 2>/dev/null || fail "SIGRTMAX from another process ended the run"
+    kill -0 "$pid" 2>/dev/null || fail "SIGRTMAX-1 from another process ended the run"
   fi
   interrupted $sig "$want"
   no_temporaries "$WORK"

@@ -371,9 +371,11 @@ static void say(const char *s)
 /* The normal exit's request to the waiting thread: a real-time signal sent to that thread alone
  * (pthread_kill; sigwaitinfo tells it from the same signal sent by another process, which is
  * ignored: the kernel sets si_pid to the sender's, and a process may not forge a non-negative
- * si_code for another). Not a cancellation: pthread_cancel unwinds the thread with libgcc_s, which glibc opens
- * for it (dlopen and the unwind were about a fifth of `fuzzyface --version`'s CPU time). */
-#define STOP_SIGNAL SIGRTMAX
+ * si_code for another). Not a cancellation: pthread_cancel unwinds the thread with libgcc_s,
+ * which glibc opens for it (dlopen and the unwind were about a fifth of `fuzzyface --version`'s
+ * CPU time); it remains the fallback when the signal is not taken within a second. SIGRTMAX - 1:
+ * valgrind keeps SIGRTMAX for itself. */
+#define STOP_SIGNAL (SIGRTMAX - 1)
 
 static void *cleanup_thread(void *unused)
 {
@@ -389,6 +391,7 @@ static void *cleanup_thread(void *unused)
             break;
         }
     }
+    pthread_setcancelstate(PTHREAD_CANCEL_DISABLE, NULL);   /* the fallback's cancellation waits */
     pthread_mutex_lock(&lock);   /* for good: _exit follows */
     stop_children();
     for (size_t i = 0; i < nchildren; i++)   /* reap them: we are their parent until _exit */
@@ -402,13 +405,18 @@ static void *cleanup_thread(void *unused)
 }
 
 /* At a normal exit: stop the waiting thread and free the registry. A cleanup already under way
- * never returns: the join then waits for its _exit. */
+ * never returns, and has disabled cancellation: the join then waits for its _exit. */
 static void stop_cleaner(void)
 {
     if (!started)
         return;
-    pthread_kill(cleaner, STOP_SIGNAL);
-    pthread_join(cleaner, NULL);
+    struct timespec deadline;
+    clock_gettime(CLOCK_REALTIME, &deadline);
+    deadline.tv_sec += 1;
+    if (pthread_kill(cleaner, STOP_SIGNAL) != 0 || pthread_timedjoin_np(cleaner, NULL, &deadline) != 0) {
+        pthread_cancel(cleaner);   /* the signal not taken (a tool keeping it): sigwaitinfo is a cancellation point */
+        pthread_join(cleaner, NULL);
+    }
     started = false;
     for (size_t i = 0; i < ntemps; i++)
         free(temps[i].path);

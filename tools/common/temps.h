@@ -4,9 +4,10 @@
  * Design. cli_temp_init (first thing in main, before any other thread exists) blocks the three
  * signals in the calling thread, so in every thread made afterwards (OpenMP's pool inherits the
  * mask), and starts one thread that waits for them with sigwaitinfo (a normal exit stops it with a
- * signal of its own, SIGRTMAX sent to that thread; the same signal from another process is ignored).
- * The cleanup therefore runs in an ordinary thread, not in a signal handler: it may walk and remove a
- * folder tree (nftw), which a handler could not do safely. On a signal it takes the registry's lock for good (no temporary can be
+ * signal of its own, SIGRTMAX - 1 sent to that thread; the same signal from another process is
+ * ignored). The cleanup therefore runs in an ordinary thread, not in a signal handler: it may walk
+ * and remove a folder tree (nftw), which a handler could not do safely. On a signal it takes the
+ * registry's lock for good (no temporary can be
  * made, renamed into place or forgotten after that), sends SIGTERM to the registered children and
  * waits up to 3 s for each (then SIGKILL), removes the registered files and folders, and ends the
  * process with _exit(128 + signal): 130 for SIGINT, 143 for SIGTERM, 129 for SIGHUP.
