@@ -245,7 +245,7 @@ static int bml_doc(size_t i)
     bo.library = fx.lib;
     bo.complex = fx.ctx;
     bo.complex_opts = fx.copts;
-    bo.aus = i ? NULL : fx.aus;
+    bo.aus = fx.aus;
     fface_bml_realised *r = NULL;
     rc = fface_bml_realise(doc, doc->speech->nwords ? fx.bml_sp[i] : NULL, &bo, &r, &oom_err);
     fface_fap_anim *anim = NULL;
