@@ -30,6 +30,7 @@ static atomic_long fail_at;    /* the one that fails (1-based) */
 static atomic_int injected;    /* it has happened */
 static atomic_int libs_armed;  /* the case's libs: libxml2's and the other libraries' allocations too */
 static long trace_at = -1;
+static int persistent;         /* OOM_PERSISTENT=1: every allocation from the Nth on fails */
 #define OOM_EXHAUSTIVE 1000
 #define OOM_SAMPLES 250     /* OOM_TRACE=N: print the stack of the failing allocation at N */
 
@@ -38,8 +39,8 @@ static int should_fail(void)
 {
     if (!atomic_load(&armed))
         return 0;
-    long k = atomic_fetch_add(&counter, 1) + 1;
-    if (k != atomic_load(&fail_at))
+    long k = atomic_fetch_add(&counter, 1) + 1, at = atomic_load(&fail_at);
+    if (k != at && !(persistent && k > at))
         return 0;
     atomic_store(&injected, 1);
     if (k == trace_at) {
@@ -157,6 +158,8 @@ long oom_run(const oom_case *c, void *ctx)
         xmlSetGenericErrorFunc(NULL, quiet);
         const char *t = getenv("OOM_TRACE");
         trace_at = t && *t ? atol(t) : -1;
+        const char *p = getenv("OOM_PERSISTENT");
+        persistent = p && *p && strcmp(p, "0") != 0;
         void *warm[1];
         backtrace(warm, 1);   /* loads what backtrace needs before any allocation fails */
     }
