@@ -463,6 +463,54 @@ static int op_bml_readback(void *ctx)
     return rc;
 }
 
+
+/* ---- a speech of pauses only; streams a few frames at a time -------------------------------- */
+
+static const char pauses_apml[] = "<?xml version=\"1.0\"?>\n<apml><performative type=\"inform\"><rheme>"
+                                  "<pause sec=\"0.3\"/></rheme></performative></apml>\n";
+
+static int op_silence(void *ctx)
+{
+    (void)ctx;
+    fface_apml_doc *doc;
+    oom_pause();
+    assert_int_equal(fface_apml_read_memory(pauses_apml, strlen(pauses_apml), "pauses.apml", &doc, NULL), FFACE_OK);
+    oom_resume();
+    fface_speech *sp = NULL;
+    int rc = fface_speech_synthesize(doc, NULL, &sp, &oom_err);
+    if (!rc)
+        rc = fface_bml_pad_speech(sp, 1.0, &oom_err);
+    fface_speech_free(sp);
+    fface_apml_free(doc);
+    return rc;
+}
+
+static int op_stream(void *ctx)
+{
+    (void)ctx;
+    fface_cf_list cfs = {0};
+    int rc = fface_speech_time(fx.apml[3], fx.apml_sp[3], NULL, &cfs, &oom_err);
+    fface_plan_opts po;
+    fface_plan_opts_default(&po);
+    po.library = fx.lib;
+    fface_plan *plan = NULL;
+    if (!rc)
+        rc = fface_plan_compute(&cfs, &po, &plan, &oom_err);
+    fface_anim_source as = {.plan = plan, .lips = fx.lips, .phonemes = fx.apml_sp[3]->phonemes,
+                            .nphonemes = fx.apml_sp[3]->nphonemes};
+    fface_anim_stream *st = NULL;
+    if (!rc)
+        rc = fface_anim_stream_open(&as, 16, &st, &oom_err);
+    const fface_fap_frame *frames;
+    size_t n = 1;
+    while (!rc && n)
+        rc = fface_anim_stream_next(st, &frames, &n, &oom_err);
+    fface_anim_stream_free(st);
+    fface_plan_free(plan);
+    fface_cf_list_clear(&cfs);
+    return rc;
+}
+
 #define CASE(fn) {#fn, NULL, op_##fn, NULL, 0}
 
 static void test_reading(void **state)
@@ -509,6 +557,8 @@ static void test_wav(void **state)
 {
     (void)state;
     oom_run(&(oom_case)CASE(wav), NULL);
+    oom_run(&(oom_case)CASE(silence), NULL);
+    oom_run(&(oom_case)CASE(stream), NULL);
 }
 
 static int fail_setup(const fface_error *err)

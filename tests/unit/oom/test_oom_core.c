@@ -928,6 +928,44 @@ static int op_heatmap_tree(void *ctx)
     return rc;
 }
 
+
+/* ---- loaders from files, savers to files ---------------------------------------------------- */
+
+static char plain_path[256], matrix_path[256], fap_out_path[256];
+
+static int op_files(void *ctx)
+{
+    (void)ctx;
+    fface_simopts so = fx.sim;
+    int rc = fface_simopts_load_unused(&so, src("datasets/unused-faps.txt"), &oom_err);
+    fface_aucsv_opts ao;
+    fface_aucsv_opts_default(&ao);
+    fface_au_series *series = NULL;
+    if (!rc)
+        rc = fface_aucsv_load(plain_path, &ao, &series, &oom_err);
+    fface_au_series_free(series);
+    fface_plot_matrix *m = NULL;
+    if (!rc)
+        rc = fface_plot_matrix_load(matrix_path, &m, &oom_err);
+    fface_plot_matrix_free(m);
+    fface_fap_anim *a = NULL;
+    if (!rc)
+        rc = fface_fap_anim_load(src("datasets/examples/visemes.fap"), &a, &oom_err);
+    if (!rc)
+        rc = fface_fap_anim_save(a, fap_out_path, &oom_err);
+    fface_fap_anim_free(a);
+    double value[FFACE_NFAPS + 1];
+    fface_au_act acts[3] = {{"AU6", 0.5, FFACE_SIDE_BOTH}, {"AU12", 1, FFACE_SIDE_LEFT}, {"AU99", 1, FFACE_SIDE_BOTH}};
+    fface_au_opts uo;
+    fface_au_opts_default(&uo);
+    size_t missing;
+    if (!rc)
+        rc = fface_au_combine_known(fx.aus, acts, 3, &uo, value, &missing);
+    if (!rc)
+        rc = fface_au_combine(fx.aus, acts, 2, &uo, value, NULL);
+    return rc;
+}
+
 #define CASE(fn) {#fn, NULL, op_##fn, NULL, 0}
 
 static void test_library(void **state)
@@ -972,7 +1010,7 @@ static void test_files(void **state)
     (void)state;
     static const oom_case cases[] = {CASE(fap), CASE(fap_stream), CASE(profile_default), CASE(profile_greta),
                                      CASE(judgments), CASE(stimuli), CASE(study), CASE(aucsv), CASE(plot),
-                                     CASE(greta), CASE(big_file)};
+                                     CASE(greta), CASE(big_file), CASE(files)};
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++)
         oom_run(&cases[i], NULL);
 }
@@ -1019,6 +1057,9 @@ static int setup(void **state)
     memcpy(text + used, pairs_csv, sizeof pairs_csv);
     fface_test_tmpfile(text, strlen(text), big_path, sizeof big_path);
     free(text);
+    fface_test_tmpfile(plain_csv, strlen(plain_csv), plain_path, sizeof plain_path);
+    fface_test_tmpfile(matrix_csv, strlen(matrix_csv), matrix_path, sizeof matrix_path);
+    fface_test_tmpfile("", 0, fap_out_path, sizeof fap_out_path);
     return 0;
 }
 
@@ -1031,6 +1072,9 @@ static int teardown(void **state)
     unlink(greta_aus_path);
     unlink(greta_faces_path);
     unlink(big_path);
+    unlink(plain_path);
+    unlink(matrix_path);
+    unlink(fap_out_path);
     return 0;
 }
 
