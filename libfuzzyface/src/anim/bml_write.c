@@ -51,9 +51,33 @@ static void end(writer *w)
     if (xmlTextWriterEndElement(w->w) < 0) w->failed = 1;
 }
 
+/* Text content, escaped here as xmlTextWriterWriteString escapes it (xmlEncodeSpecialChars: < > & "
+ * and CR) and written raw: libxml2 2.9's xmlTextWriterWriteString drops the text and reports
+ * success when its copy cannot be allocated, which would leave words out of the BML unnoticed. */
 static void text(writer *w, const char *s)
 {
-    if (xmlTextWriterWriteString(w->w, (const xmlChar *)s) < 0) w->failed = 1;
+    size_t n = 0;
+    for (const char *p = s; *p; p++) n += *p == '<' || *p == '>' ? 4 : *p == '&' || *p == '\r' ? 5 : *p == '"' ? 6 : 1;
+    char *e = malloc(n + 1);
+    if (!e) {
+        w->failed = 1;
+        return;
+    }
+    char *q = e;
+    for (const char *p = s; *p; p++) {
+        const char *rep = *p == '<' ? "&lt;" : *p == '>' ? "&gt;" : *p == '&' ? "&amp;" : *p == '"' ? "&quot;"
+                        : *p == '\r' ? "&#13;" : NULL;
+        if (rep) {
+            size_t k = strlen(rep);
+            memcpy(q, rep, k);
+            q += k;
+        } else {
+            *q++ = *p;
+        }
+    }
+    *q = '\0';
+    if (xmlTextWriterWriteRaw(w->w, (const xmlChar *)e) < 0) w->failed = 1;
+    free(e);
 }
 
 /* A growable string for ff:keys. */
@@ -498,8 +522,9 @@ int fface_bml_write(FILE *fp, const fface_bml_out *o, fface_error *err)
     xmlTextWriterSetIndent(w.w, 1);
     xmlTextWriterSetIndentString(w.w, (const xmlChar *)"  ");
     if (xmlTextWriterStartDocument(w.w, NULL, "UTF-8", NULL) < 0) w.failed = 1;
-    xmlTextWriterWriteComment(w.w, (const xmlChar *)" BML 1.0 written by fuzzyface animate (docs/animate-input.md). "
-                                                    "ff: attributes carry the exact keyframes; other realisers may ignore them. ");
+    if (xmlTextWriterWriteComment(w.w, (const xmlChar *)" BML 1.0 written by fuzzyface animate (docs/animate-input.md). "
+                                                    "ff: attributes carry the exact keyframes; other realisers may ignore them. ") < 0)
+        w.failed = 1;
     start(&w, "bml");
     attr(&w, "xmlns", FFACE_BML_NS);
     attr(&w, "xmlns:ext", FFACE_BML_EXT_NS);

@@ -30,6 +30,7 @@ static atomic_long fail_at;    /* the one that fails (1-based) */
 static atomic_int injected;    /* it has happened */
 static atomic_int libs_armed;  /* the case's libs: libxml2's and the other libraries' allocations too */
 static long trace_at = -1;
+static atomic_int tracing;     /* OOM_TRACE applies to this case (OOM_TRACE_CASE, default all) */
 static int persistent;         /* OOM_PERSISTENT=1: every allocation from the Nth on fails */
 #define OOM_EXHAUSTIVE 1000
 #define OOM_SAMPLES 250     /* OOM_TRACE=N: print the stack of the failing allocation at N */
@@ -43,7 +44,7 @@ static int should_fail(void)
     if (k != at && !(persistent && k > at))
         return 0;
     atomic_store(&injected, 1);
-    if (k == trace_at) {
+    if (k == trace_at && atomic_load(&tracing)) {
         void *frames[32];
         int n = backtrace(frames, 32);
         fprintf(stderr, "oom: allocation %ld fails here:\n", k);
@@ -163,7 +164,8 @@ long oom_run(const oom_case *c, void *ctx)
         void *warm[1];
         backtrace(warm, 1);   /* loads what backtrace needs before any allocation fails */
     }
-    const char *v = getenv("OOM_VERBOSE"), *all_libs = getenv("OOM_LIBS");
+    const char *v = getenv("OOM_VERBOSE"), *all_libs = getenv("OOM_LIBS"), *tc = getenv("OOM_TRACE_CASE");
+    atomic_store(&tracing, !tc || !*tc || strcmp(tc, c->name) == 0);
     int libs = c->libs || (all_libs && *all_libs && strcmp(all_libs, "0") != 0);
     int verbose = v && *v && strcmp(v, "0") != 0;
     long ignored = 0;

@@ -35,7 +35,8 @@ typedef struct oom_case {
  * one attempt made fewer than N allocations (it must then have returned FFACE_OK). Returns the number of allocations of the full run.
  * OOM_VERBOSE=1 in the environment prints each case's count and the N at which a failed
  * allocation still gave FFACE_OK (a fallback, or an error ignored: worth a look); OOM_TRACE=N prints
- * the stack of allocation N of each case (addr2line -e PROGRAM turns the offsets into lines);
+ * the stack of allocation N of each case, or of case OOM_TRACE_CASE only (addr2line -e PROGRAM
+ * turns the offsets into lines);
  * OOM_LIBS=1 sets libs in every case; OOM_PERSISTENT=1 makes every allocation from the Nth on fail
  * (as after memory ran out for good: error paths that allocate fail too). */
 long oom_run(const oom_case *c, void *ctx);
