@@ -281,11 +281,13 @@ def player_study(browser, shots):
             b.click_only_button()
         elif state["part"] == "rating":
             b.wait_media()
-            # the face plays: its mouth moves between two looks 0.6 s apart
-            d0 = b.js("return [...document.querySelectorAll('.ff-player path')].map(p => p.getAttribute('d')).join()")
-            time.sleep(0.6)
-            d1 = b.js("return [...document.querySelectorAll('.ff-player path')].map(p => p.getAttribute('d')).join()")
-            if d0 == d1:
+            # the face plays: its mouth moves away from its first look (polled: on a loaded machine
+            # the browser may draw no new frame for a while, so a fixed 0.6 s wait was flaky)
+            look = "return [...document.querySelectorAll('.ff-player path')].map(p => p.getAttribute('d')).join()"
+            d0 = b.js(look)
+            try:
+                b.wait(lambda: b.js(look) != d0, "the face to move")
+            except AssertionError:
                 fail("the face player does not play (%s)" % state["trial"])
             b.shot_once(shots, "player-face")
             b.click_button(PLAYER_ANSWERS[state["trial"]])
