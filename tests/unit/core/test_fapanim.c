@@ -55,6 +55,34 @@ static void test_save_and_load(void **state)
     unlink(path);
     assert_int_equal(fface_fap_anim_save(a, "/nonexistent/dir/x.fap", &err), FFACE_EIO);
     assert_string_equal(err.file, "/nonexistent/dir/x.fap");
+    /* a device that takes nothing: the error names the path; without an error report too */
+    if (access("/dev/full", W_OK) == 0) {
+        fface_error_clear(&err);
+        assert_int_equal(fface_fap_anim_save(a, "/dev/full", &err), FFACE_EIO);
+        assert_string_equal(err.file, "/dev/full");
+        assert_int_equal(fface_fap_anim_save(a, "/dev/full", NULL), FFACE_EIO);
+    }
+    /* frame numbers must increase */
+    a->frames[1].number = 0;
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&buf, &len);
+    assert_int_equal(fface_fap_anim_write(a, fp, &err), FFACE_EINVAL);
+    fclose(fp);
+    free(buf);
+    a->frames[1].number = 1;
+    /* an animation whose own rate is not a rate cannot be resampled */
+    fface_fap_anim *r;
+    a->header.fps = NAN;
+    assert_int_equal(fface_fap_anim_resample(a, 25, &r, &err), FFACE_ERANGE);
+    assert_null(r);
+    assert_non_null(strstr(err.message, "cannot resample from nan to 25 fps"));
+    fface_fap_anim_free(a);
+    assert_null(fface_fap_anim_alloc("x", 0, 2));
+    assert_null(fface_fap_anim_alloc("x", 25, -1));
+    a = fface_fap_anim_alloc(NULL, 25, 0);
+    assert_non_null(a);
+    assert_string_equal(a->header.name, "");
     fface_fap_anim_free(a);
 }
 
