@@ -777,9 +777,51 @@ static void test_rules(void **state)
     }
 }
 
+/* Ranges that are only half given or a single point, a variable without terms, a Discrete term
+ * (its x values are corners), corners outside the range, an unnamed engine with a title. */
+static void test_rules_ranges(void **state)
+{
+    (void)state;
+    const char text[] = "InputVariable: pt\n  range: 2 2\n  term: d Discrete 1 0 2 1 3 0\n"
+                        "InputVariable: none\n  range: 0 1\n"
+                        "InputVariable: wide\n  range: 0 1\n  term: t Triangle -5 0.5 7\n"
+                        "InputVariable: bare\n  term: g Gaussian 0.5 0.1\n"
+                        "OutputVariable: y\n  range: 0 1\n  defuzzifier: WeightedAverage\n  term: c Constant 0.3\n"
+                        "RuleBlock: b\n  conjunction: Minimum\n  rule: if pt is d and wide is t and bare is g then y is c\n";
+    fface_engine *e = NULL;
+    fface_error err;
+    if (fface_engine_parse(text, strlen(text), "r.fll", &e, &err))
+        fail_msg("%ld:%ld: %s", err.line, err.column, err.message);
+    struct script sc;
+    fface_plot_opts o;
+    fface_plot_opts_default(&o);
+    o.title = "mine";
+    assert_int_equal(fface_plot_rules(script_open(&sc), &o, e, 3, &err), FFACE_OK);
+    char *out = script_close(&sc);
+    assert_non_null(strstr(out, "title 'mine'"));
+    assert_null(strstr(out, "(unnamed)"));
+    /* range 2..2 is a point: widened by 1 on each side, 1..3; the Discrete's x values are corners */
+    assert_non_null(strstr(out, "$v1t1 << EOD\n1 0\n1.0002 0.0002\n1.9998 0.9998\n2 1\n2.0002 0.9998\n"));
+    assert_non_null(strstr(out, "set title 'input pt'\nset xrange [0.92:3.08]\n"));
+    /* the triangle's corners -5 and 7 are outside [0, 1]: only its apex 0.5 is added */
+    assert_non_null(strstr(out, "$v3t1 << EOD\n0 0.9090909091\n0.4999 0.9999818182\n0.5 1\n0.5001 0.9999846154\n"));
+    /* a variable without terms: an empty panel */
+    assert_non_null(strstr(out, "set title 'input none'\nset xrange [-0.04:1.04]\nplot NaN notitle"));
+    /* no range at all: the hull of the Gaussian's numbers, 0.1..0.5 */
+    assert_non_null(strstr(out, "$v4t1 << EOD\n0.1 0.0003354626279\n0.3 0.1353352832\n0.5 1\nEOD\n"));
+    free(out);
+    o.title = NULL;
+    assert_int_equal(fface_plot_rules(script_open(&sc), &o, e, 3, &err), FFACE_OK);
+    out = script_close(&sc);
+    assert_non_null(strstr(out, "'Terms of the rule base (unnamed)'"));
+    free(out);
+    fface_engine_free(e);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rules_ranges),
         cmocka_unit_test(test_opts_and_terminals),
         cmocka_unit_test(test_header_lines),
         cmocka_unit_test(test_set_rows_two_trapezoids),
