@@ -127,6 +127,36 @@ static void test_renames_and_keep(void **state)
     o.n_renames = 1;
     assert_int_equal(parse(confusion, &o, &j, &err), FFACE_ENOTFOUND);
     assert_int_equal(j.n, 2);
+    /* renames with nothing before or after '=' are malformed too */
+    const char *empty_from[] = {"=B"}, *empty_to[] = {"A="};
+    o.renames = empty_from;
+    assert_int_equal(parse(confusion, &o, &j, &err), FFACE_ENOTFOUND);
+    assert_non_null(strstr(err.message, "a rename must be FROM=TO"));
+    o.renames = empty_to;
+    assert_int_equal(parse(confusion, &o, &j, &err), FFACE_ENOTFOUND);
+    assert_int_equal(j.n, 2);
+    /* names of 64 bytes (the limit is 63), in a pair file and as a matrix column */
+    char longname[80], text[400];
+    memset(longname, 'q', 64);
+    longname[64] = '\0';
+    fface_jopts_default(&o);
+    snprintf(text, sizeof text, "a,b,similarity\nA,%s,1\nA,B,2\n", longname);
+    assert_int_equal(parse(text, &o, &j, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "is too long"));
+    assert_int_equal(err.line, 2);
+    snprintf(text, sizeof text, "x,A,%s\nA,1,0\n", longname);
+    assert_int_equal(parse(text, &o, &j, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "column name 'qqqq"));
+    assert_int_equal(parse("x,A,\nA,1,0\n", &o, &j, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "an empty column name"));
+    assert_int_equal(parse("a,b,similarity\n,B,1\n", &o, &j, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "an empty expression name"));
+    /* blanks around cells and comment lines are skipped; a NULL name is "(judgments)" */
+    assert_int_equal(parse("a,b,similarity\n# a comment\n  A , B ,\t1\n\t\nA,C,2\nB,C,3\n", &o, &j, &err), FFACE_OK);
+    assert_close(pair_value(&j.sources[2], "A", "B"), 1, 0);
+    assert_int_equal(fface_judgments_parse("x", 1, NULL, NULL, &j, &err), FFACE_EPARSE);
+    assert_string_equal(err.file, "(judgments)");
+    assert_int_equal(fface_judgments_parse(NULL, 0, "e.csv", NULL, NULL, &err), FFACE_EINVAL);
     fface_judgments_free(&j);
 }
 
