@@ -172,6 +172,18 @@ static void test_canonical(void **state)
     assert_int_equal(fface__au_canonical("AU", out), -1);
     assert_int_equal(fface__au_canonical("BU1", out), -1);
     assert_int_equal(fface__au_canonical(NULL, out), -1);
+    assert_int_equal(fface__au_canonical("AU1234", out), -1);   /* four digits */
+    assert_int_equal(fface__au_canonical("AU0005", out), 0);    /* leading zeros do not count */
+    assert_string_equal(out, "AU5");
+    assert_int_equal(fface__au_canonical("A", out), -1);
+    assert_int_equal(fface__au_canonical("AUx", out), -1);
+    assert_int_equal(fface__au_canonical("AU4?", out), -1);
+    /* the accessors on no library and past the end */
+    assert_null(fface_aulib_au_name(NULL, 0));
+    assert_null(fface_aulib_au_label(NULL, 0));
+    assert_int_equal(fface_aulib_faps(NULL, 0, NULL, NULL, 0), 0);
+    assert_int_equal(fface_aulib_count(NULL), 0);
+    assert_int_equal(fface_aulib_find(NULL, "AU1"), -1);
 }
 
 static void test_load_bundled(void **state)
