@@ -311,6 +311,9 @@ static void test_mix_lips(void **state)
     assert_close(a->frames[1].value[3], 40, 0);
     assert_int_equal(fface_fap_frame_count_active(&a->frames[0]), 0);
     assert_int_equal(fface_plan_mix_lips_anim(a, c, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_mix_lips_anim(NULL, b, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_mix_lips_anim(a, NULL, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "mix lips: the animations must have as many frames");
     fface_fap_anim_free(a);
     fface_fap_anim_free(b);
     fface_fap_anim_free(c);
@@ -408,7 +411,48 @@ static void test_errors(void **state)
     fface_fap_anim_free(a);
     a = fface_fap_anim_alloc("x", 30, p->nframes);
     assert_int_equal(fface_plan_sample(p, a, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_sample(p, NULL, &err), FFACE_EINVAL);
+    assert_int_equal(fface_plan_sample(NULL, a, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "plan sample: the animation must have 0 frames at 0 fps");
     fface_fap_anim_free(a);
+    fface_plan_free(p);
+    /* the remaining bounds: fps above the maximum, negative and infinite durations, every threshold,
+     * items promised but absent */
+    o.fps = 1e9;
+    assert_int_equal(fface_plan_compute(&l, &o, &p, &err), FFACE_EINVAL);
+    o.fps = 25;
+    const double durations[] = {-1, INFINITY, NAN};
+    for (int i = 0; i < 3; i++) {
+        l.duration = durations[i];
+        assert_int_equal(fface_plan_compute(&l, &o, &p, &err), FFACE_EINVAL);
+        assert_non_null(strstr(err.message, "is negative or too long"));
+    }
+    l.duration = 7.3;
+    double *th[] = {&o.face_threshold, &o.thx, &o.thz};
+    for (int i = 0; i < 3; i++) {
+        double keep = *th[i];
+        *th[i] = INFINITY;
+        assert_int_equal(fface_plan_compute(&l, &o, &p, &err), FFACE_EINVAL);
+        assert_string_equal(err.message, "plan: thresholds must be finite and >= 0");
+        *th[i] = keep;
+    }
+    fface_cf *items = l.items;
+    l.items = NULL;
+    assert_int_equal(fface_plan_compute(&l, &o, &p, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "plan: no function list");
+    l.items = items;
+    /* the consistency pass alone loads the gaze model it needs; explicit thresholds are kept */
+    fface_plan_opts_default(&d);
+    d.library = fx->lib;
+    d.gaze = 0;
+    d.thx = 1000;
+    d.thy = 2000;
+    d.thz = 3000;
+    assert_int_equal(fface_plan_compute(&l, &d, &p, &err), FFACE_OK);
+    assert_null(p->gaze);
+    assert_close(p->th[0], 1000, 0);
+    assert_close(p->th[1], 2000, 0);
+    assert_close(p->th[2], 3000, 0);
     fface_plan_free(p);
     fface_plan_free(NULL);
     fface_cf_list_clear(&l);
