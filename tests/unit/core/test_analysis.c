@@ -438,6 +438,23 @@ static void test_clues(void **state)
              "brows present %.2f, lower_eyelids present %.2f (consistent with a felt joy)", a->episode[0].peak,
              brows, full);
     assert_string_equal(line, expect);
+    /* a short buffer keeps the line's start; a NULL or empty buffer is left alone */
+    char shortbuf[30];
+    assert_ptr_equal(fface_analysis_describe(a, s, ctx, &a->episode[0], shortbuf, sizeof shortbuf), shortbuf);
+    assert_memory_equal(shortbuf, expect, sizeof shortbuf - 1);
+    assert_int_equal(strlen(shortbuf), sizeof shortbuf - 1);
+    char one[1] = {'x'};
+    assert_ptr_equal(fface_analysis_describe(a, s, ctx, &a->episode[0], one, 0), one);
+    assert_int_equal(one[0], 'x');
+    assert_null(fface_analysis_describe(a, s, ctx, &a->episode[0], NULL, 10));
+    /* each argument of the clues */
+    fface_complex_opts co;
+    fface_complex_opts_default(&co);
+    assert_int_equal(fface_analysis_clues(a, NULL, &so, &co, joy_face, &jf, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_clues(a, ctx, NULL, &co, joy_face, &jf, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_clues(a, ctx, &so, NULL, joy_face, &jf, &err), FFACE_EINVAL);
+    assert_int_equal(fface_analysis_clues(a, ctx, &so, &co, NULL, &jf, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "clues: invalid arguments");
     fface_analysis_free(a);
 
     /* The same smile without the orbicularis oculi signal (FAPs 21 22 41 42). */
