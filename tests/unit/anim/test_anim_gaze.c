@@ -71,6 +71,14 @@ static void test_default_model(void **state)
     assert_int_equal(fface_gaze_model_region(m, cf), fface_gaze_region_parse("up-left"));
     cf = cf_add(&l, FFACE_CF_AFFECT, "joy", 0, 1);
     assert_int_equal(fface_gaze_model_region(m, cf), -1);
+    /* no model, context or function */
+    assert_close(fface_gaze_model_p_lookat(NULL, &c), -1, 0);
+    assert_close(fface_gaze_model_p_lookat(m, NULL), -1, 0);
+    assert_int_equal(fface_gaze_model_cpt_line(NULL, &c), 0);
+    assert_int_equal(fface_gaze_model_cpt_line(m, NULL), 0);
+    assert_int_equal(fface_gaze_model_region(NULL, cf), -1);
+    assert_int_equal(fface_gaze_model_region(m, NULL), -1);
+    assert_int_equal(fface_gaze_plan_find(NULL, 0, NULL), -1);
     fface_cf_list_clear(&l);
     fface_gaze_model_free(m);
     fface_gaze_model_free(NULL);
@@ -130,6 +138,9 @@ static void test_model_errors(void **state)
     expect_error(CPT_HEADER "*,*,*,*,*,half,0.5\n", FFACE_EPARSE, 3, "p_lookat");
     expect_error(CPT_HEADER "*,*,*,*,*,0.5,-\n", FFACE_EPARSE, 3, "p_lookaway");
     expect_error(CPT_HEADER "*,*,*,*,*,1.5,-0.5\n", FFACE_ERANGE, 3, "[0, 1]");
+    expect_error(CPT_HEADER "*,*,*,*,*,-0.5,1.5\n", FFACE_ERANGE, 3, "probabilities must lie in [0, 1]");
+    expect_error(CPT_HEADER "*,*,*,*,*,0.5,1.5\n", FFACE_ERANGE, 3, "[0, 1]");
+    expect_error(CPT_HEADER "*,*,*,*,*,0.5,-0.5\n", FFACE_ERANGE, 3, "[0, 1]");
     expect_error(CPT_HEADER "*,*,*,*,*,0.5,0.6\n", FFACE_EINVAL, 3, "sums to 1.1");
     expect_error(CPT_HEADER "speaker,*,*,*,*,0.5,0.5\nspeaker,*,*,*,*,0.4,0.6\n", FFACE_EDUP, 4, "as line 3");
     expect_error("[regions]\nkind,type,region\naffect,sadness\n", FFACE_EPARSE, 3, "expected 3 fields");
