@@ -778,6 +778,20 @@ static void test_fapset_parse(void **state)
     }
     assert_int_equal(fface_fapset_parse("3 x4", NULL, mask, &err), FFACE_EPARSE);
     assert_non_null(strstr(err.message, "'x4'"));
+    /* a number ends at any separator: tab, return, comma, newline, comment, end */
+    assert_int_equal(fface_fapset_parse("3\t4\r\n5,6#x\n7-8\t9-10\r11-12,13-14#y\n15", NULL, mask, &err), FFACE_OK);
+    for (int k = 1; k <= FFACE_NFAPS; k++)
+        assert_int_equal(mask[k], k >= 3 && k <= 15);
+    /* a token cut to 40 characters in the message; a range whose end is no number */
+    char junk[80];
+    memset(junk, 'j', 60);
+    junk[60] = '\0';
+    junk[0] = '3';
+    assert_int_equal(fface_fapset_parse(junk, NULL, mask, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "found '3jjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjjj'"));
+    assert_int_equal(fface_fapset_parse("5-x", NULL, mask, &err), FFACE_EPARSE);
+    assert_non_null(strstr(err.message, "found '5-x'"));
+    assert_int_equal(fface_fapset_parse(NULL, NULL, mask, &err), FFACE_OK);
 }
 
 /* The shipped list and the built-in default are the same 27 FAPs of MODEL.md §3. */
