@@ -391,6 +391,11 @@ static void test_truncation(void **state)
     assert_close(fface_similarity_truncate(823.0 / 1980, 4), 0.4156, 0);   /* 0.41565..., not 0.4157 */
     assert_close(fface_similarity_truncate(0.99999, 4), 0.9999, 0);
     assert_close(fface_similarity_truncate(1.0, 4), 1.0, 0);
+    assert_close(fface_similarity_truncate(0.123456, 0), 0.123456, 0);    /* no decimals: as it is */
+    assert_true(isnan(fface_similarity_truncate(NAN, 4)));
+    assert_close(fface_similarity_round(0.123456, -1), 0.123456, 0);
+    assert_true(isinf(fface_similarity_round(INFINITY, 2)));
+    assert_close(fface_similarity_round(-0.125, 2), -0.13, 1e-15);         /* halves away from zero */
     assert_close(fface_similarity_truncate(0.123456, 2), 0.12, 0);
     assert_close(fface_similarity_truncate(0.123456, 0), 0.123456, 0);
     fface_expr a, b;
@@ -645,6 +650,25 @@ static void test_matrix_stops_and_fails(void **state)
     o.fuzzifier = &f->fz;
     assert_int_equal(fface_similarity_matrix(rows, NLIB, rows, NLIB, &o, NULL, 1, NULL, &c, &err), FFACE_EINVAL);
     assert_int_equal(fface_similarity_matrix(NULL, 3, rows, NLIB, &o, NULL, 1, collect_row, &c, &err), FFACE_EINVAL);
+    assert_int_equal(fface_similarity_matrix(rows, NLIB, NULL, 2, &o, NULL, 1, collect_row, &c, &err), FFACE_EINVAL);
+    assert_int_equal(fface_similarity_matrix(rows, NLIB, rows, NLIB, NULL, NULL, 1, collect_row, &c, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "similarity matrix: NULL argument");
+    /* an area map of more areas than any can hold, or fewer than none */
+    fface_areamap big;
+    hand_map(&big);
+    big.n_areas = FFACE_MAX_AREAS + 1;
+    assert_int_equal(fface_similarity_matrix(rows, NLIB, rows, NLIB, &o, &big, 1, collect_row, &c, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "area map with 17 areas");
+    big.n_areas = -1;
+    assert_int_equal(fface_similarity_matrix(rows, NLIB, rows, NLIB, &o, &big, 1, collect_row, &c, &err), FFACE_EINVAL);
+    double per[FFACE_MAX_AREAS];
+    fface_sim_workspace *ws = fface_sim_workspace_alloc();
+    assert_int_equal(fface_similarity_areas(rows[0], rows[1], &o, &big, ws, per), FFACE_EINVAL);
+    assert_int_equal(fface_similarity_areas(rows[0], rows[1], &o, NULL, ws, per), FFACE_EINVAL);
+    assert_int_equal(fface_similarity_areas(rows[0], rows[1], &o, NULL, NULL, per), FFACE_EINVAL);
+    hand_map(&big);
+    assert_int_equal(fface_similarity_areas(rows[0], rows[1], &o, &big, ws, NULL), FFACE_EINVAL);
+    fface_sim_workspace_free(ws);
     /* An empty matrix calls nothing and succeeds. */
     assert_int_equal(fface_similarity_matrix(NULL, 0, rows, NLIB, &o, NULL, 0, collect_row, &c, &err), FFACE_OK);
 }
