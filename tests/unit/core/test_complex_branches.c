@@ -233,6 +233,28 @@ static void test_explain_types(void **state)
     free(t);
 }
 
+/* Undecided areas are explained with their policy: fake by policy, or drawn with the seed. */
+static void test_explain_undecided(void **state)
+{
+    fixture *fx = *state;
+    const fface_expr *felt = expr(fx, "disappointment"), *fake = expr(fx, "contempt");
+    fface_complex_opts o = fx->opts;
+    o.threshold = 0.95;   /* almost every degree in the middle band */
+    assert_int_equal(fface_complex_masked(fx->ctx, felt, fake, &o, fx->ws, fx->res, NULL), FFACE_OK);
+    char *t = explain(fx);
+    assert_non_null(strstr(t, ": undecided, fake by policy)"));
+    assert_non_null(strstr(t, "undecided areas: fake; threshold t = 0.95\n"));
+    assert_non_null(strstr(t, "(felt unclear, fake unclear"));
+    free(t);
+    o.undecided = FFACE_UNDECIDED_RANDOM;
+    o.seed = 5;
+    assert_int_equal(fface_complex_masked(fx->ctx, felt, fake, &o, fx->ws, fx->res, NULL), FFACE_OK);
+    t = explain(fx);
+    assert_non_null(strstr(t, ": undecided, drawn)"));
+    assert_non_null(strstr(t, "undecided areas: seeded draw (seed 5)"));
+    free(t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -241,6 +263,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_config_refusals, setup, teardown),
         cmocka_unit_test_setup_teardown(test_threshold_refusals, setup, teardown),
         cmocka_unit_test_setup_teardown(test_explain_types, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_explain_undecided, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
