@@ -554,6 +554,29 @@ static void test_writer_io_error(void **state)
     assert_int_equal(fface_fap_writer_open(fp, "x", 25, 0, &w, &err), FFACE_EIO);
     assert_null(w);
     fclose(fp);
+    /* fewer frames than the header announced: closing says so */
+    char *buf = NULL;
+    size_t len = 0;
+    fp = open_memstream(&buf, &len);
+    assert_int_equal(fface_fap_writer_open(fp, NULL, 25, 2, &w, &err), FFACE_OK);
+    fflush(fp);
+    assert_string_equal(buf, "2.1 25 2\n");   /* no name: none written */
+    fface_fap_frame f;
+    fface_fap_frame_clear(&f);
+    f.number = 0;
+    assert_int_equal(fface_fap_writer_frame(w, &f, &err), FFACE_OK);
+    assert_int_equal(fface_fap_writer_close(w, &err), FFACE_EINVAL);   /* 1 of the 2 announced */
+    assert_non_null(strstr(err.message, "the header announces 2 frames but 1 were written"));
+    fclose(fp);
+    free(buf);
+    /* refusals: no stream, rates out of range, a negative count, a name with a line break */
+    assert_int_equal(fface_fap_writer_open(NULL, "x", 25, 0, &w, &err), FFACE_EINVAL);
+    assert_int_equal(fface_fap_writer_open(stdout, "x", 0, 0, &w, &err), FFACE_EINVAL);
+    assert_int_equal(fface_fap_writer_open(stdout, "x", 2000, 0, &w, &err), FFACE_EINVAL);
+    assert_int_equal(fface_fap_writer_open(stdout, "x", 25, -1, &w, &err), FFACE_EINVAL);
+    assert_non_null(strstr(err.message, "a .fap stream needs fps in [0.001, 1000]"));
+    assert_int_equal(fface_fap_writer_open(stdout, "a\rb", 25, 0, &w, &err), FFACE_EINVAL);
+    assert_string_equal(err.message, "a .fap name cannot hold a line break");
 }
 
 /* ---- round trips ---- */
