@@ -297,6 +297,23 @@ static void test_convention_and_flags(void **state)
     assert_int_equal(fface_fill_flags(&ca, &cb, FFACE_FILL_ON), FFACE_FILL_LIPS);
     assert_int_equal(fface_fill_flags(&cb, &ca, FFACE_FILL_ON), FFACE_FILL_RIGHT | FFACE_FILL_LIPS);
     assert_int_equal(fface_fill_flags(&ca, &cb, FFACE_FILL_OFF), 0);
+    /* the other two directions, by hand-made conventions: inner-only lips, right-only sides */
+    fface_convention inner_right = {1u, 2u}, outer_left = {2u, 1u}, both = {3u, 3u};
+    assert_int_equal(fface_fill_flags(&inner_right, &both, FFACE_FILL_AUTO), FFACE_FILL_OUTER | FFACE_FILL_LEFT);
+    assert_int_equal(fface_fill_flags(&outer_left, &both, FFACE_FILL_AUTO), FFACE_FILL_INNER | FFACE_FILL_RIGHT);
+    assert_int_equal(fface_fill_flags(&inner_right, &inner_right, FFACE_FILL_AUTO), 0);
+    assert_int_equal(fface_fill_flags(NULL, &both, FFACE_FILL_ON), 0);
+    assert_int_equal(fface_fill_flags(&both, NULL, FFACE_FILL_ON), 0);
+    assert_string_equal(fface_convention_format(&inner_right, buf, sizeof buf), "lips=inner sides=right");
+    char keep[4] = "abc";
+    assert_ptr_equal(fface_convention_format(&both, keep, 0), keep);   /* no room: untouched */
+    assert_string_equal(keep, "abc");
+    assert_null(fface_convention_format(&both, NULL, 8));
+    /* the sources of each direction */
+    assert_int_equal(fface_fill_source(55, FFACE_FILL_OUTER), 55 - 47);
+    assert_int_equal(fface_fill_source(31, FFACE_FILL_LEFT), 32);
+    assert_int_equal(fface_fill_source(32, FFACE_FILL_LEFT), 0);     /* 32 is a right FAP */
+    assert_int_equal(fface_fill_source(3, FFACE_FILL_SIDES), 0);     /* the jaw has no partner */
     size_t added = 0;
     assert_int_equal(fface_library_fill(a, FFACE_FILL_INNER, &added), FFACE_OK);
     assert_int_equal(added, 2);   /* 6 <- 53, 7 <- 54 (4 is carried, as 0) */
