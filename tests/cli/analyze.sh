@@ -188,9 +188,7 @@ else
 fi
 
 # ---- valgrind: no leak or memory error, on success and on failure ----
-cache="$FFACE_BUILD/CMakeCache.txt"
-if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
-  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
+if vg_usable; then
   expect_status 0 "${VG[@]}" "$FF" analyze "${AUS[@]}" -q -j 1 "$SMILE" -f json -o vg.json --fap vg.fap
   expect_status 0 "${VG[@]}" "$FF" analyze "${AUS[@]}" -q -j 1 "$SMILE" --expression vg -o vg.xml
   expect_status 1 "${VG[@]}" "$FF" analyze "${AUS[@]}" -q -j 1 nan.csv -o never.csv

@@ -168,9 +168,7 @@ expect_status 2 "$FF" animate "$EX/masked.apml" -o "$WORK/keep.fap" --wav "$WORK
 expect_stderr "is named for two outputs"
 
 # ---- valgrind: no leak or memory error on success and on a failure ----
-cache="${FFACE_BUILD:-}/CMakeCache.txt"
-if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
-  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
+if vg_usable; then
   expect_status 0 "${VG[@]}" "$FF_MEDIA" animate "$EX/masked.apml" -o "$WORK/vg.fap" --wav "$WORK/vg.wav" --timeline "$WORK/vg.json"
   expect_status 1 "${VG[@]}" "$FF_MEDIA" animate "$DATA/unknown-complex.apml" -o "$WORK/vg2.fap"
 else

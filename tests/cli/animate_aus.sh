@@ -123,9 +123,8 @@ if bad or len(faps) < 10:
 PYEOF
 
 # ---- valgrind: our example, no leak or memory error ----
-cache="${FFACE_BUILD:-}/CMakeCache.txt"
-if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
-  expect_status 0 valgrind --leak-check=full --error-exitcode=99 -q "$FF_MEDIA" animate "$EX/facs.bml" -o "$WORK/vg.fap" \
+if vg_usable; then
+  expect_status 0 "${VG[@]}" "$FF_MEDIA" animate "$EX/facs.bml" -o "$WORK/vg.fap" \
     --wav "$WORK/vg.wav" --bml "$WORK/vg.bml" --timeline "$WORK/vg.json"
 else
   echo "skipped the valgrind check: valgrind absent or an instrumented build"

@@ -122,9 +122,7 @@ expect_status 0 sh -c "\"$FF\" fap convert - --from fap -o - --to csv <$EX/visem
 golden fap-convert-visemes.csv
 
 # ---- valgrind: no leaks or memory errors, on success and on the error paths ----
-cache="${FFACE_BUILD:-/nonexistent}/CMakeCache.txt"
-if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
-  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
+if vg_usable; then
   expect_status 0 "${VG[@]}" "$FF" fap info $EX/smile.fap && golden fap-info-smile.txt
   expect_status 1 "${VG[@]}" "$FF" fap info "$B/few.fap"
   expect_status 1 "${VG[@]}" "$FF" fap validate "$B/binary.fap" "$B/truncated.fap"

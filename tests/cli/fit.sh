@@ -193,9 +193,7 @@ expect_status 2 "$FF" fit "$FER" --bogus
 expect_status 0 "$FF" fit --help && expect_stdout '^Exit status: 0 success, 1 bad input'
 
 # ---- valgrind: no leak or memory error, on success and on failure ----
-cache="$FFACE_BUILD/CMakeCache.txt"
-if command -v valgrind >/dev/null && ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "$cache" 2>/dev/null; then
-  VG=(valgrind --leak-check=full --error-exitcode=99 -q)
+if vg_usable; then
   expect_status 0 "${VG[@]}" "$FF" fit "$FER" --expressions anger,disgust,fear,joy,surprise -o "$WORK/vg.xml" --restarts 1 --max-iter 40 \
     --cv all --judgments "$DATA/judgments-confusion.csv" --rename happy=joy --predictions "$WORK/vg.csv" --quiet
   expect_status 1 "${VG[@]}" "$FF" fit "$DATA/judgments-unknown.csv" -o "$WORK/never.xml"

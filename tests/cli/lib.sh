@@ -16,6 +16,16 @@ checks=0
 
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
+# The leak and memory-error checks: valgrind, when installed and the build is not instrumented
+# (sanitizers, fuzzing). Definite and possible leaks fail (99); tests/valgrind.supp suppresses only
+# what libgomp's thread pool keeps by design (its threads' TLS, alive until exit), nothing of ours.
+vg_usable() {
+  command -v valgrind >/dev/null &&
+    ! grep -Eq "^FFACE_(SANITIZE|FUZZ):BOOL=ON" "${FFACE_BUILD:-/nonexistent}/CMakeCache.txt" 2>/dev/null
+}
+VG=(valgrind --leak-check=full --errors-for-leak-kinds=definite,possible
+    --suppressions="$SRC/tests/valgrind.supp" --error-exitcode=99 -q)
+
 # expect_status STATUS CMD... : run CMD, stdout to $WORK/out, stderr to $WORK/err
 expect_status() {
   local want=$1; shift

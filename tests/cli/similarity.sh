@@ -163,4 +163,14 @@ v = {(r[0], c): float(x) for r in rows[1:] for c, x in zip(names, r[1:])}
 assert all(v[(a, a)] == 1 for a in names)
 assert all(abs(v[(a, b)] - v[(b, a)]) < 2e-6 and 0 <= v[(a, b)] <= 1 for a in names for b in names)
 EOF
+
+# ---- valgrind: no leak or memory error with the thread pool (tests/valgrind.supp: libgomp's own) ----
+if vg_usable; then
+  expect_status 0 "${VG[@]}" "$FF" similarity --threads 2 -o "$WORK/vg.csv"
+  expect_status 0 "$FF" similarity --threads 1 -o "$WORK/vg1.csv"
+  expect_status 0 cmp "$WORK/vg.csv" "$WORK/vg1.csv"
+  expect_status 1 "${VG[@]}" "$FF" similarity "$WORK/missing.xml" --threads 2 -o "$WORK/vg-missing.csv"
+else
+  echo "skipped the valgrind checks: valgrind absent or an instrumented build"
+fi
 finish

@@ -71,4 +71,13 @@ expect_status 2 "$FF" stimuli "$SPEC"
 expect_status 2 "$FF" stimuli -o "$WORK/x"
 expect_status 2 "$FF" stimuli "$SPEC" -o "$WORK/x" --threads 0
 expect_status 0 "$FF" stimuli --help
+
+# ---- valgrind: no leak or memory error with the thread pool (tests/valgrind.supp: libgomp's own) ----
+if vg_usable; then
+  expect_status 0 "${VG[@]}" "$FF" stimuli "$WORK/random.xml" -o "$WORK/vg" --quiet --threads 2
+  expect_status 0 diff -r "$WORK/r1" "$WORK/vg"
+  expect_status 1 "${VG[@]}" "$FF" stimuli "$WORK/missing.xml" -o "$WORK/vg-missing" --quiet --threads 2
+else
+  echo "skipped the valgrind checks: valgrind absent or an instrumented build"
+fi
 finish
