@@ -3,6 +3,8 @@
 #   unit/anim/test_<name>.c       the same on fuzzyface-anim (linked with it)
 #   unit/render/test_<name>.c     the same on fuzzyface-render
 #   unit/tools/test_<name>.c      the command's shared code (tools/common) that is not a command
+#   unit/oom/test_oom_<part>.c    allocation-failure injection on a part (core, anim, render): the
+#                                 allocators wrapped at link time (oom.h), label "unit"
 #   abi/<name>.sh                 checks of the built libraries (exports), label "unit"
 #   cli/<name>.sh                 CLI test with golden outputs, label "cli" (needs the command)
 #   oracle/<name>.sh              checks against independent programs (fuzzylite), label "oracle"
