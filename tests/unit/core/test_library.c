@@ -229,6 +229,26 @@ static void check_error(const char *text, int code, long line, const char *messa
 
 #define LIB(body) "<library name='x'>\n<expression name='a'>\n" body "\n</expression>\n</library>\n"
 
+/* <source> and <notes> holding only white space are absent (NULL), not "": the writer leaves absent
+ * ones out, so a library read and written back does not grow empty elements (a mutant storing ""
+ * survived the suite once); inner white space collapses to one blank. */
+static void test_blank_text_is_absent(void **state)
+{
+    (void)state;
+    const char *text = "<library name='x'>\n<expression name='a'>\n<source> \n\t </source><notes>   </notes>\n"
+                       "<fap num='31' value='1'/>\n</expression>\n<expression name='b'>\n"
+                       "<source>\n  Ekman  1978 </source><notes> n </notes>\n<fap num='31' value='2'/>\n"
+                       "</expression>\n</library>\n";
+    fface_library *lib = NULL;
+    fface_error err;
+    assert_int_equal(fface_library_load_memory(text, strlen(text), "t.xml", &lib, &err), FFACE_OK);
+    assert_null(lib->expr[0].source);
+    assert_null(lib->expr[0].notes);
+    assert_string_equal(lib->expr[1].source, "Ekman 1978");
+    assert_string_equal(lib->expr[1].notes, "n");
+    fface_library_free(lib);
+}
+
 static void test_reader_errors(void **state)
 {
     (void)state;
@@ -534,6 +554,7 @@ int main(void)
         cmocka_unit_test(test_read_every_kind_of_entry),
         cmocka_unit_test(test_save_is_byte_stable),
         cmocka_unit_test(test_numbers_round_trip),
+        cmocka_unit_test(test_blank_text_is_absent),
         cmocka_unit_test(test_reader_errors),
         cmocka_unit_test(test_streaming_precedence),
         cmocka_unit_test(test_lines_beyond_65535),
