@@ -236,6 +236,14 @@ int fface_mesh_pose_iris(const fface_mesh_pose *pose, int side, double centre[2]
     return FFACE_OK;
 }
 
+int fface_mesh_pose_pupil(const fface_mesh_pose *pose, int side, double *radius)
+{
+    if (side < 0 || side > 1 || !pose->face->eye[side].present)
+        return FFACE_EINVAL;
+    *radius = pose->pupil_r[side];
+    return FFACE_OK;
+}
+
 /* ---- area circles ---- */
 
 typedef struct bbox {

@@ -183,6 +183,40 @@ static void test_constraint(void **state)
 /* Head yaw 0.1 rad (FAP 49 = 10000 AU, positive to the face's left) about the pivot (0, -105, -35):
  * the nose tip (0, -14, 28) is 63 in front of the pivot, so it moves to x = 63 sin 0.1; the neck
  * (head="no") stays. Eye yaw 0.2 rad moves the left iris by depth 12 x sin 0.2. */
+/* The pupil dilation FAPs 29 and 30 count the pupil's diameter in IRISD (the bundled face's lids
+ * 3.1/3.3 are 12 apart: IRISD = 12/1024), so the radius 2.7 grows by half of v * 12/1024, v within
+ * the face's range for them, [-300, 300]. A renderer doubling the dilation went unnoticed once. */
+static void test_pupil_dilation(void **state)
+{
+    (void)state;
+    fface_mesh *f = bundled();
+    fface_mesh_pose *p = fface_mesh_pose_alloc(f);
+    fface_fap_frame fr;
+    fface_fap_frame_clear(&fr);
+    fface_mesh_pose_set(p, &fr, NULL);
+    double r;
+    assert_int_equal(fface_mesh_pose_pupil(p, 0, &r), FFACE_OK);
+    assert_close(r, 2.7, 1e-12);
+    set(&fr, 29, 256);     /* left: +1.5 */
+    set(&fr, 30, -128);    /* right: -0.75 */
+    fface_mesh_pose_set(p, &fr, NULL);
+    assert_int_equal(fface_mesh_pose_pupil(p, 0, &r), FFACE_OK);
+    assert_close(r, 4.2, 1e-12);
+    assert_int_equal(fface_mesh_pose_pupil(p, 1, &r), FFACE_OK);
+    assert_close(r, 1.95, 1e-12);
+    set(&fr, 29, 1024);    /* clamped to 300 first: +1.7578125 */
+    set(&fr, 30, -2048);   /* to -300 */
+    fface_mesh_pose_set(p, &fr, NULL);
+    assert_int_equal(fface_mesh_pose_pupil(p, 0, &r), FFACE_OK);
+    assert_close(r, 2.7 + 0.5 * 300 * 12 / 1024.0, 1e-12);
+    assert_int_equal(fface_mesh_pose_pupil(p, 1, &r), FFACE_OK);
+    assert_close(r, 2.7 - 0.5 * 300 * 12 / 1024.0, 1e-12);
+    assert_int_equal(fface_mesh_pose_pupil(p, 2, &r), FFACE_EINVAL);
+    assert_int_equal(fface_mesh_pose_pupil(p, -1, &r), FFACE_EINVAL);
+    fface_mesh_pose_free(p);
+    fface_mesh_free(f);
+}
+
 static void test_head_and_eyes(void **state)
 {
     (void)state;
@@ -455,7 +489,7 @@ int main(void)
         cmocka_unit_test(test_fapu),          cmocka_unit_test(test_brow_raise),
         cmocka_unit_test(test_squeeze_and_jaw), cmocka_unit_test(test_lip_corner),
         cmocka_unit_test(test_clamp),         cmocka_unit_test(test_constraint),
-        cmocka_unit_test(test_head_and_eyes), cmocka_unit_test(test_area_circles),
+        cmocka_unit_test(test_head_and_eyes), cmocka_unit_test(test_pupil_dilation), cmocka_unit_test(test_area_circles),
         cmocka_unit_test(test_frame_from_expr), cmocka_unit_test(test_minimal_model),
         cmocka_unit_test(test_reader_errors), cmocka_unit_test(test_limits),
     };

@@ -119,6 +119,11 @@ FFACE_API int fface_mesh_pose_view(const fface_mesh_pose *pose, size_t i, double
  * horizontal and vertical radii (the iris foreshortened by the eye and head angles). FFACE_EINVAL
  * for an eye the model lacks. */
 FFACE_API int fface_mesh_pose_iris(const fface_mesh_pose *pose, int side, double centre[2], double radii[2]);
+/* The radius of the pupil of eye side (0 left, 1 right), in model units before foreshortening: the
+ * model's pupil-radius grown by half of its dilation FAP (29, 30: the pupil's diameter in IRISD),
+ * kept between 0.2 times the rest radius and 0.95 times the iris. FFACE_EINVAL for an eye the model
+ * lacks. */
+FFACE_API int fface_mesh_pose_pupil(const fface_mesh_pose *pose, int side, double *radius);
 
 /* ------------------------------------------------------------------------------------------ */
 /* Facial areas on the picture */
