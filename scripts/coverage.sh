@@ -2,8 +2,8 @@
 # Line and branch coverage of the library (libfuzzyface/src) by the test suite: an instrumented
 # build (FFACE_COVERAGE=ON, -O0) in build-coverage/, the tests run there, then gcovr's report
 # (summary on stdout, build-coverage/coverage/index.html). Fails when the lines fall below
-# FFACE_COVERAGE_MIN_LINES (default 95) or the branches below FFACE_COVERAGE_MIN_BRANCHES (default 0,
-# report only; the aim is 90).
+# FFACE_COVERAGE_MIN_LINES (default 95) or the branches below FFACE_COVERAGE_MIN_BRANCHES (default 90;
+# the full suite reached 91.6 % on 2026-12-25, allocation failures included: tests/unit/oom/).
 # Usage: scripts/coverage.sh [ctest arguments, e.g. -L unit]   (default: every test but the web ones
 #        and cli.install)
 # SPDX-License-Identifier: GPL-3.0-or-later
@@ -12,7 +12,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build="$here/build-coverage"
 FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$build" -DFFACE_COVERAGE=ON -DFFACE_BENCH=OFF \
   -DFFACE_COVERAGE_MIN_LINES="${FFACE_COVERAGE_MIN_LINES:-95}" \
-  -DFFACE_COVERAGE_MIN_BRANCHES="${FFACE_COVERAGE_MIN_BRANCHES:-0}"
+  -DFFACE_COVERAGE_MIN_BRANCHES="${FFACE_COVERAGE_MIN_BRANCHES:-90}"
 find "$build" -name '*.gcda' -delete   # counts of earlier runs
 args=("$@")
 # Left out by default: the web study (a browser, no library code) and cli.install, whose consumers link
