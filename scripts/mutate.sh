@@ -20,8 +20,8 @@ mutants=(
   "libfuzzyface/src/render/pose.c|double r = e->pupil_r + 0.5 * fap_value(|double r = e->pupil_r + 1.0 * fap_value("
   "libfuzzyface/src/fuzzy/owa.c|s += (double)(n - 1 - i) * w[i];|s += (double)(n - i) * w[i];"
   "libfuzzyface/src/fuzzy/measures.c|return clamp_unit(inter / uni);|return clamp_unit(inter / (uni + 1e-12));"
-  "libfuzzyface/src/base/text.c|if (k < 15)|if (k < 14)"
-  "libfuzzyface/src/base/text.c|if (len == BASE_LINE_MAX)|if (len > BASE_LINE_MAX)"
+  "libfuzzyface/src/base/number.c|for (int digits = 15; digits < FFACE_NUMBER_MAX_PRECISION; digits++) {|for (int digits = 16; digits < FFACE_NUMBER_MAX_PRECISION; digits++) {"
+  "libfuzzyface/src/base/text.c|    if (n > BASE_LINE_MAX)|    if (n > BASE_LINE_MAX + 1)"
 )
 
 restore() { [ -n "${saved:-}" ] && [ -f "$saved" ] && cp "$saved" "$here/$file" && rm -f "$saved"; saved=""; }
