@@ -4,8 +4,8 @@
 # command line on the same FLL and rows (`fuzzylite -i FILE -of fld -d IN.fld -o OUT`, its default
 # 3 decimals), 20,000 rows of the bundled SFR engines (and compose) by default.
 # Both sides run in alternation (ROUNDS rounds, each one run of ours then one of theirs), so a load
-# that changes from second to second hits both. Each run's CPU time (user + system, from bash's
-# `time`, i.e. getrusage) and wall time are taken; the figure is the ratio of the fastest CPU times,
+# that changes from second to second hits both. Each run's CPU time (user + system, from
+# getrusage, in microseconds) and wall time are taken; the figure is the ratio of the fastest CPU times,
 # and "rounds" gives the range of the rounds' own ratios. Wall times are printed as well: on a
 # shared machine they measure the other processes too.
 # Checks: ours with --decimals 3 is byte for byte fuzzylite's output; when a reference build is
@@ -24,12 +24,17 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 ff="$build/tools/fuzzyface"
 
-# One run of the command: prints "CPU WALL" in seconds (CPU = user + system).
+# One run of the command: prints "CPU WALL" in seconds (CPU = user + system of the command alone,
+# from getrusage(RUSAGE_CHILDREN) in microseconds: bash's `time` rounds to milliseconds, a twentieth
+# of a 20 ms run). Debian's python3 runs it; its own start-up is in neither figure.
 measure() {
-  local TIMEFORMAT='%3R %3U %3S' wall user sys
-  { time "$@" >/dev/null 2>&1; } 2> "$work/time"
-  read -r wall user sys < "$work/time"
-  awk -v u="$user" -v s="$sys" -v w="$wall" 'BEGIN { printf "%.3f %.3f\n", u + s, w }'
+  /usr/bin/python3 -c '
+import resource, subprocess, sys, time
+t = time.perf_counter()
+subprocess.run(sys.argv[1:], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+w = time.perf_counter() - t
+r = resource.getrusage(resource.RUSAGE_CHILDREN)
+print("%.6f %.6f" % (r.ru_utime + r.ru_stime, w))' "$@"
 }
 
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores; $rows rows, $rounds rounds"
@@ -61,7 +66,7 @@ for f in "$here/rules/sfr_fake.fll" "$here/rules/sfr_felt.fll" "$here/rules/comp
       if (i == 1 || v[i + 2] < tc) tc = v[i + 2]; if (i == 1 || v[i + 3] < tw) tw = v[i + 3]
       if (i == 1 || r < lo) lo = r; if (i == 1 || r > hi) hi = r
     }
-    printf "%-10s %6d %9.3f %9.3f %9.3f %9.3f %6.1fx %5.1f-%5.1fx  %s\n", e, n, oc, tc, ow, tw, tc / oc, lo, hi, c }'
+    printf "%-10s %6d %9.4f %9.4f %9.4f %9.4f %6.1fx %5.1f-%5.1fx  %s\n", e, n, oc, tc, ow, tw, tc / oc, lo, hi, c }'
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "start-up alone (--version, best of $rounds CPU): ours $(for ((k = 1; k <= rounds; k++)); do measure "$ff" --version; done \
