@@ -15,9 +15,10 @@ FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$build" -DFFACE_COVERAGE=ON -DF
   -DFFACE_COVERAGE_MIN_BRANCHES="${FFACE_COVERAGE_MIN_BRANCHES:-90}"
 find "$build" -name '*.gcda' -delete   # counts of earlier runs
 args=("$@")
-# Left out by default: the web study (a browser, no library code) and cli.install, whose consumers link
-# the installed library without gcov's runtime.
-[ ${#args[@]} -gt 0 ] || args=(-E 'study_web|web\.|cli\.install')
+# Left out by default: the web study (a browser, no library code), cli.install, whose consumers link
+# the installed library without gcov's runtime, and abi.exports (the instrumented shared library
+# exports gcov's own symbols too; the check holds for every other build).
+[ ${#args[@]} -gt 0 ] || args=(-E 'study_web|web\.|cli\.install|abi\.exports')
 # -O0 and instrumentation make the slowest tests (the fit of the default profile) several times slower.
 (cd "$build" && ctest -j "${FFACE_JOBS:-2}" --timeout 3600 --output-on-failure "${args[@]}") || echo "coverage: some tests failed; the report covers what ran" >&2
 cmake --build "$build" --target coverage
