@@ -13,9 +13,8 @@
 #include "fuzzyface/anim/bml.h"
 #include "fuzzyface/face.h"
 #include "testutil.h"
+#include "bml_check.h"
 
-#define NS "xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" xmlns:ff=\"urn:fuzzyface:bml:1.0\""
-#define BLOCK "<bml " NS " id=\"b\">"
 #define SPEECH3 "<speech id=\"s\"><text>one <sync id=\"x\"/>two three<sync id=\"z\"/></text></speech>"
 
 static fface_library *library(void)
@@ -24,32 +23,6 @@ static fface_library *library(void)
     fface_error err;
     assert_int_equal(fface_library_load_bundled(&lib, &err), FFACE_OK);
     return lib;
-}
-
-static fface_bml_doc *read_ok(const char *xml)
-{
-    fface_bml_doc *doc = NULL;
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = fface_bml_read_memory(xml, strlen(xml), "t.bml", &doc, &err);
-    if (rc) fprintf(stderr, "unexpected: %s:%ld: %s\n", err.file, err.line, err.message);
-    assert_int_equal(rc, FFACE_OK);
-    return doc;
-}
-
-static void read_fails(const char *xml, int code, long line, const char *msg)
-{
-    fface_bml_doc *doc = (fface_bml_doc *)1;
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = fface_bml_read_memory(xml, strlen(xml), "bad.bml", &doc, &err);
-    if (rc != code || err.line != line || !strstr(err.message, msg))
-        fprintf(stderr, "got %d %s:%ld: %s (wanted %d at line %ld, '%s')\n", rc, err.file, err.line, err.message, code,
-                line, msg);
-    assert_int_equal(rc, code);
-    assert_null(doc);
-    assert_int_equal(err.line, line);
-    assert_non_null(strstr(err.message, msg));
 }
 
 typedef struct fake_speech {

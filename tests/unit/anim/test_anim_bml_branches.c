@@ -17,36 +17,7 @@
 #include "fuzzyface/face.h"
 #include "fuzzyface/fap.h"
 #include "testutil.h"
-
-#define NS "xmlns=\"http://www.bml-initiative.org/bml/bml-1.0\" xmlns:ff=\"urn:fuzzyface:bml:1.0\""
-#define BLOCK "<bml " NS " id=\"b\">"
-
-static fface_bml_doc *read_ok(const char *xml)
-{
-    fface_bml_doc *doc = NULL;
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = fface_bml_read_memory(xml, strlen(xml), "t.bml", &doc, &err);
-    if (rc) fprintf(stderr, "unexpected: %s:%ld: %s\n", err.file, err.line, err.message);
-    assert_int_equal(rc, FFACE_OK);
-    return doc;
-}
-
-static void read_fails(const char *xml, int code, long line, const char *msg)
-{
-    fface_bml_doc *doc = (fface_bml_doc *)1;
-    fface_error err;
-    fface_error_clear(&err);
-    int rc = fface_bml_read_memory(xml, strlen(xml), "bad.bml", &doc, &err);
-    if (rc != code || err.line != line || !strstr(err.message, msg))
-        fprintf(stderr, "got %d %s:%ld: %s (wanted %d at line %ld, '%s')\n", rc, err.file, err.line, err.message, code,
-                line, msg);
-    assert_int_equal(rc, code);
-    assert_null(doc);
-    assert_string_equal(err.file, "bad.bml");
-    assert_int_equal(err.line, line);
-    assert_non_null(strstr(err.message, msg));
-}
+#include "bml_check.h"
 
 /* Warning i of doc is at line and holds msg. */
 static void warned(const fface_bml_doc *doc, size_t i, long line, const char *msg)

@@ -35,52 +35,7 @@ static int table5(double f, double g, double t)
     return g > t ? FFACE_SOURCE_FAKE : g < -t ? FFACE_SOURCE_FELT : FFACE_SOURCE_UNDECIDED;
 }
 
-typedef struct fixture {
-    fface_library *lib;
-    fface_complex *ctx;
-    fface_complex_workspace *ws;
-    fface_complex_result *res;
-    fface_complex_opts opts;
-} fixture;
-
-static int setup(void **state)
-{
-    fixture *fx = calloc(1, sizeof *fx);
-    fface_error err;
-    if (fface_library_load_bundled(&fx->lib, &err)) {
-        print_error("%s: %s\n", err.file, err.message);
-        return -1;
-    }
-    if (fface_complex_load(fx->lib, NULL, &fx->ctx, &err)) {
-        print_error("%s:%ld: %s\n", err.file, err.line, err.message);
-        return -1;
-    }
-    fface_library_fuzzify(fx->lib, fface_complex_fuzzifier(fx->ctx));
-    fx->ws = fface_complex_workspace_alloc(fx->ctx);
-    fx->res = fface_complex_result_alloc();
-    fface_complex_opts_default(&fx->opts);
-    *state = fx;
-    return fx->ws && fx->res ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-    fixture *fx = *state;
-    fface_complex_result_free(fx->res);
-    fface_complex_workspace_free(fx->ws);
-    fface_complex_free(fx->ctx);
-    fface_library_free(fx->lib);
-    free(fx);
-    return 0;
-}
-
-static const fface_expr *expr(const fixture *fx, const char *name)
-{
-    const fface_expr *e = fface_library_find(fx->lib, name);
-    if (!e)
-        fail_msg("the default library has no expression '%s'", name);
-    return e;
-}
+#include "complex_fixture.h"
 
 /* Every FAP of the result lies in an area whose source is the expression it came from, with the same
  * value and set; every FAP of a chosen source in its area is present. */
