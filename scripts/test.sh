@@ -43,8 +43,12 @@ stage4() {
   FFACE_BUILD_TYPE=Debug "$here/scripts/setup.sh" "$here/build-clang-asan" -DCMAKE_C_COMPILER=clang \
     -DFFACE_SANITIZE=ON -DFFACE_WERROR=ON -DFFACE_BENCH=OFF
   # the browser tests (cli.study_web) ran in stage 3: they test the pages, and time the face player
-  (cd "$here/build-clang-asan" && env "${asan_env[@]}" ctest --output-on-failure -j "$jobs" -LE oracle \
-     -E '^cli[.]study_web$')
+  # A failed test is run once more, alone: LeakSanitizer's own tracer crashed once under load at a
+  # command's exit ("Tracer caught signal 11", its stop-the-world racing threads that end at exit,
+  # not reproduced in 120 quiet runs); a failure that repeats still fails the stage.
+  (cd "$here/build-clang-asan" && { env "${asan_env[@]}" ctest --output-on-failure -j "$jobs" -LE oracle \
+     -E '^cli[.]study_web$' || { echo "test.sh: stage 4: running the failed tests once more"
+     env "${asan_env[@]}" ctest --output-on-failure --rerun-failed; }; })
 }
 stage5() {
   FFACE_TARGET=fuzz-harnesses "$here/scripts/setup.sh" "$here/build-clang-fuzz" -DCMAKE_C_COMPILER=clang \
