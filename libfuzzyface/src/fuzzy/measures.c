@@ -11,6 +11,7 @@
 #include "fuzzy/trapezoid.h"
 
 #include <ctype.h>
+#include <float.h>
 #include <math.h>
 #include <stddef.h>
 
@@ -42,6 +43,14 @@ static void scale_points(const fface_set *s, int ex, int eh, fface_set *out)
         out->p[i] = (fface_point){ldexp(s->p[i].x, ex), ldexp(s->p[i].mu, eh)};
 }
 
+/* 1 when the higher of the two heights is a subnormal number: its few bits make the areas' products
+ * inexact even when the areas themselves are not small (a width of 1e300), so the pair is rescaled. */
+static int subnormal_height(const fface_set *a, const fface_set *b)
+{
+    double h = fmax(fface_set_height(a), fface_set_height(b));
+    return h > 0 && h < DBL_MIN;
+}
+
 /* The ratio measures are unchanged when the abscissae, and the memberships, of both sets are
  * multiplied by one factor, and a power of two multiplies exactly: copies of a and b whose largest
  * |x| and largest height are in [1, 2), so that their areas are normal numbers again. 0 if there is
@@ -67,7 +76,7 @@ double fface_resemblance(const fface_set *a, const fface_set *b)
     else
         fface_set_areas(a, b, &inter, &uni);
     fface_set sa, sb;
-    if (uni > 0 && uni < TINY_AREA && rescale_pair(a, b, &sa, &sb))
+    if (uni > 0 && (uni < TINY_AREA || subnormal_height(a, b)) && rescale_pair(a, b, &sa, &sb))
         return fface_resemblance(&sa, &sb);
     if (uni > 0)
         return clamp_unit(inter / uni);
@@ -79,7 +88,7 @@ static double ratio_to(const fface_set *a, const fface_set *b, const fface_set *
 {
     double m = fface_set_area(ref);
     fface_set sa, sb;
-    if (m > 0 && m < TINY_AREA && rescale_pair(a, b, &sa, &sb))
+    if (m > 0 && (m < TINY_AREA || subnormal_height(a, b)) && rescale_pair(a, b, &sa, &sb))
         return ratio_to(&sa, &sb, ref == a ? &sa : &sb);
     if (m > 0)
         return clamp_unit(fface_set_area_min(a, b) / m);
@@ -103,7 +112,7 @@ double fface_hamming(const fface_set *a, const fface_set *b)
      * adding keep every bit even for subnormal areas. */
     double total = fface_set_area(a) + fface_set_area(b);
     fface_set sa, sb;
-    if (total > 0 && total < TINY_AREA && rescale_pair(a, b, &sa, &sb))
+    if (total > 0 && (total < TINY_AREA || subnormal_height(a, b)) && rescale_pair(a, b, &sa, &sb))
         return fface_hamming(&sa, &sb);
     if (total > 0)
         return clamp_unit(2 * fface_set_area_min(a, b) / total);

@@ -313,6 +313,14 @@ static void test_tiny_sets_keep_precision(void **state)
     assert_true(fabs(fface_resemblance(&t, &t) - 1) <= 2 * DBL_EPSILON);
     assert_true(fabs(fface_satisfiability(&t, &t) - 1) <= 2 * DBL_EPSILON);
     assert_true(fabs(fface_hamming(&t, &t) - 1) <= 2 * DBL_EPSILON);
+    /* a subnormal height under a huge width: the area (2e-15) is not small, the height's few bits
+     * are (CI's fuzzing of fuzz_set found it: the pair is rescaled too; 1e-9, the harness's bound, as the
+     * widths' sums round at 1e300) */
+    assert_int_equal(fface_set_parse("Trapezoid -1e300 1 9e299 1e300 1e-315", &t, NULL), FFACE_OK);
+    assert_true(fabs(fface_resemblance(&t, &t) - 1) <= 1e-9);
+    assert_true(fabs(fface_satisfiability(&t, &t) - 1) <= 1e-9);
+    assert_true(fabs(fface_inclusion(&t, &t) - 1) <= 1e-9);
+    assert_true(fabs(fface_hamming(&t, &t) - 1) <= 1e-9);
     gsl_rng *r = gsl_rng_alloc(gsl_rng_mt19937);
     gsl_rng_set(r, 16);
     for (int k = 0; k < 2000; k++) {
